@@ -1,0 +1,34 @@
+cmake_minimum_required(VERSION 3.22)
+# C is declared too: PCL's VTK dependency asks for MPI::MPI_C at generate time on Debian 12.
+project(trellis VERSION 0.1.0 LANGUAGES C CXX)
+
+option(TRELLIS_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(TRELLIS_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+find_package(embree 3 REQUIRED)
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(TBB REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(PCL 1.13 REQUIRED COMPONENTS common io kdtree search features filters segmentation sample_consensus)
+
+# Strict warnings for our own targets only (third-party headers are included as SYSTEM).
+add_library(trellis_warnings INTERFACE)
+target_compile_options(trellis_warnings INTERFACE -Wall -Wextra -Wpedantic -Wconversion -Wshadow
+  $<$<BOOL:${TRELLIS_WARNINGS_AS_ERRORS}>:-Werror>)
+
+add_subdirectory(src)
+add_subdirectory(segmenter)
+
+if(TRELLIS_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,2 @@
+# Placeholder: the evaluator library lands here (target trellis_evaluation).
+add_library(trellis_evaluation INTERFACE)

@@ -1,0 +1,41 @@
+# The generator, as one library per concept; data flows core -> sensor/scene -> raycast -> io -> cli.
+add_library(trellis_core
+  core/Types.cpp
+  core/Yaml.cpp)
+target_include_directories(trellis_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(trellis_core SYSTEM PUBLIC ${PCL_INCLUDE_DIRS})
+target_link_libraries(trellis_core PUBLIC Eigen3::Eigen yaml-cpp ${PCL_COMMON_LIBRARIES}
+  PRIVATE trellis_warnings)
+
+add_library(trellis_sensor
+  sensor/SensorSpec.cpp
+  sensor/SensorFile.cpp
+  sensor/BeamTable.cpp)
+target_link_libraries(trellis_sensor PUBLIC trellis_core PRIVATE trellis_warnings)
+
+add_library(trellis_scene
+  scene/Scene.cpp
+  scene/Builders.cpp
+  scene/SensorPlacement.cpp
+  scene/SceneFile.cpp)
+target_link_libraries(trellis_scene PUBLIC trellis_core PRIVATE trellis_warnings)
+
+add_library(trellis_raycast
+  raycast/EmbreeScene.cpp
+  raycast/Scanner.cpp)
+target_link_libraries(trellis_raycast PUBLIC trellis_scene trellis_sensor embree TBB::tbb
+  PRIVATE trellis_warnings)
+
+add_library(trellis_io
+  io/PcdFile.cpp
+  io/CloudReader.cpp)
+target_link_libraries(trellis_io PUBLIC trellis_core ${PCL_IO_LIBRARIES} PRIVATE trellis_warnings)
+
+add_executable(trellis
+  cli/main.cpp
+  cli/GenerateCommand.cpp
+  cli/SegmentCommand.cpp
+  cli/EvaluateCommand.cpp
+  cli/BenchCommand.cpp)
+target_link_libraries(trellis PRIVATE trellis_raycast trellis_io trellis_segmenter trellis_evaluation
+  CLI11::CLI11 TBB::tbb trellis_warnings)

@@ -1,0 +1,13 @@
+#pragma once
+// One function per subcommand; each registers its options and a callback on the app.
+// Callbacks report failures by throwing trellis::Error; main() prints them and exits non-zero.
+#include <CLI/CLI.hpp>
+
+namespace trellis::cli {
+
+void addGenerateCommand(CLI::App& app);
+void addSegmentCommand(CLI::App& app);
+void addEvaluateCommand(CLI::App& app);
+void addBenchCommand(CLI::App& app);
+
+}  // namespace trellis::cli

@@ -1,0 +1,38 @@
+// trellis: synthetic labelled LiDAR of lattice structures, the segmenter, and its evaluator.
+#include <iostream>
+
+#include <pcl/console/print.h>
+
+#include "cli/Commands.hpp"
+#include "core/Error.hpp"
+
+int main(int argc, char** argv) {
+  // PCL prints its own diagnostics; every failure reaches the user once, as our own error line.
+  pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
+
+  CLI::App app{
+      "trellis - labelled OS1-128 LiDAR datasets of lattice structures, a segmenter and its "
+      "evaluator.\n\nExample:\n  trellis generate --scene scenes/eval_reticular.yaml --count 10 "
+      "--seed 1 --out out/eval\n  trellis segment --config segmenter/configs/hybrid.yaml --in "
+      "out/eval --out out/pred\n  trellis evaluate --truth out/eval --pred out/pred --out "
+      "out/report",
+      "trellis"};
+  app.require_subcommand(1);
+  trellis::cli::addGenerateCommand(app);
+  trellis::cli::addSegmentCommand(app);
+  trellis::cli::addEvaluateCommand(app);
+  trellis::cli::addBenchCommand(app);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const trellis::Error& e) {
+    std::cerr << "trellis: " << e.what() << "\n";
+    return 1;
+  } catch (const std::exception& e) {
+    std::cerr << "trellis: internal error: " << e.what() << "\n";
+    return 2;
+  }
+  return 0;
+}

@@ -1,0 +1,15 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# trellis_add_test(NAME SOURCES... LIBS...): one GoogleTest executable per concept.
+function(trellis_add_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main trellis_warnings)
+  target_compile_definitions(${name} PRIVATE
+    TRELLIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}" TRELLIS_BINARY="$<TARGET_FILE:trellis>")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+add_subdirectory(segmenter)
+add_subdirectory(evaluation)
