@@ -39,3 +39,5 @@ add_executable(trellis
   cli/BenchCommand.cpp)
 target_link_libraries(trellis PRIVATE trellis_raycast trellis_io trellis_segmenter trellis_evaluation
   CLI11::CLI11 TBB::tbb trellis_warnings)
+target_compile_definitions(trellis PRIVATE TRELLIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  TRELLIS_VERSION="${PROJECT_VERSION}")

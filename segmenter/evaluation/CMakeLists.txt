@@ -1,2 +1,19 @@
-# Placeholder: the evaluator library lands here (target trellis_evaluation).
-add_library(trellis_evaluation INTERFACE)
+# The evaluator: metrics over plain structs, the readers of truth/prediction folders, and the
+# writers of per_cloud.csv, summary.json and report.html (with libpng pictures).
+find_package(PNG REQUIRED)
+
+add_library(trellis_evaluation
+  Metrics.cpp
+  Timing.cpp
+  EvaluationInputs.cpp
+  Evaluation.cpp
+  Format.cpp
+  OutcomePictures.cpp
+  SvgCharts.cpp
+  ResultFiles.cpp
+  HtmlReport.cpp
+  EvaluationOutputs.cpp)
+# Included as "segmenter/evaluation/X.hpp", which cannot collide with src/'s "core/", "io/", ...
+target_include_directories(trellis_evaluation PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(trellis_evaluation PUBLIC trellis_core trellis_io
+  PRIVATE PNG::PNG TBB::tbb trellis_warnings)

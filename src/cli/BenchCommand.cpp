@@ -1,1 +1,4 @@
-// in progress
+#include "cli/Commands.hpp"
+namespace trellis::cli {
+void addBenchCommand(CLI::App& /*app*/) {}
+}  // namespace trellis::cli

@@ -25,8 +25,14 @@ int main(int argc, char** argv) {
 
   try {
     app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
+  } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    // One line, like every other error, instead of CLI11's two.
+    std::cerr << "trellis: " << e.what() << " (see --help)\n";
+    return e.get_exit_code();
   } catch (const trellis::Error& e) {
     std::cerr << "trellis: " << e.what() << "\n";
     return 1;

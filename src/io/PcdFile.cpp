@@ -1,1 +1,53 @@
-// in progress
+#include "io/PcdFile.hpp"
+
+#include <filesystem>
+#include <system_error>
+
+#include <unistd.h>
+
+#include <pcl/io/pcd_io.h>
+
+#include "core/Error.hpp"
+
+namespace trellis {
+
+bool parsePcdEncoding(const std::string& name, PcdEncoding& out) {
+  if (name == "binary") out = PcdEncoding::kBinary;
+  else if (name == "binary_compressed") out = PcdEncoding::kBinaryCompressed;
+  else if (name == "ascii") out = PcdEncoding::kAscii;
+  else return false;
+  return true;
+}
+
+void writeCloud(const std::string& path, const Cloud& cloud, PcdEncoding encoding) {
+  namespace fs = std::filesystem;
+  const fs::path target(path);
+  const fs::path temporary =
+      target.parent_path() / ("." + target.filename().string() + ".tmp" + std::to_string(getpid()));
+  pcl::PCDWriter writer;
+  int status = -1;
+  try {
+    switch (encoding) {
+      case PcdEncoding::kBinary: status = writer.writeBinary(temporary.string(), cloud); break;
+      case PcdEncoding::kBinaryCompressed:
+        status = writer.writeBinaryCompressed(temporary.string(), cloud);
+        break;
+      case PcdEncoding::kAscii: status = writer.writeASCII(temporary.string(), cloud, 9); break;
+    }
+  } catch (const std::exception&) {
+    status = -1;
+  }
+  std::error_code ignored;
+  if (status != 0) {
+    fs::remove(temporary, ignored);
+    throw Error(path + ": cannot write the cloud (folder missing, not writable, or disk full)");
+  }
+  std::error_code renameError;
+  fs::rename(temporary, target, renameError);
+  if (renameError) {
+    fs::remove(temporary, ignored);
+    throw Error(path + ": cannot move the written cloud into place: " + renameError.message());
+  }
+}
+
+}  // namespace trellis

@@ -1,1 +1,216 @@
-// in progress
+#include "raycast/Scanner.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <pmmintrin.h>
+#include <xmmintrin.h>
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include "core/Rng.hpp"
+
+namespace trellis {
+
+namespace {
+
+constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
+
+struct Hit {
+  bool valid = false;
+  float distance = 0;  // along the ray from the beam origin
+  float cosIncidence = 1;
+  unsigned geometry = 0;
+};
+
+Hit castRay(RTCScene scene, const Eigen::Vector3f& origin, const Eigen::Vector3f& direction,
+            float maxDistance) {
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  RTCRayHit rh;
+  rh.ray.org_x = origin.x();
+  rh.ray.org_y = origin.y();
+  rh.ray.org_z = origin.z();
+  rh.ray.dir_x = direction.x();
+  rh.ray.dir_y = direction.y();
+  rh.ray.dir_z = direction.z();
+  rh.ray.tnear = 0.0f;
+  rh.ray.tfar = maxDistance;
+  rh.ray.time = 0.0f;
+  rh.ray.mask = 0xFFFFFFFFu;
+  rh.ray.id = 0;
+  rh.ray.flags = 0;
+  rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+  rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+  rtcIntersect1(scene, &context, &rh);
+  Hit hit;
+  if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return hit;
+  const Eigen::Vector3f normal(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z);
+  const float normalLength = normal.norm();
+  hit.valid = true;
+  hit.distance = rh.ray.tfar;
+  hit.cosIncidence = normalLength > 0 ? std::abs(normal.dot(direction)) / normalLength : 1.0f;
+  hit.geometry = rh.hit.geomID;
+  return hit;
+}
+
+// Perpendicular unit vectors of d, to spread divergence sub-rays around it.
+void perpendiculars(const Eigen::Vector3f& d, Eigen::Vector3f& a, Eigen::Vector3f& b) {
+  a = (std::abs(d.z()) < 0.9f ? Eigen::Vector3f::UnitZ() : Eigen::Vector3f::UnitX()).cross(d).normalized();
+  b = d.cross(a);
+}
+
+// Pose of the sensor at `seconds` into the sweep, for constant body-frame velocities.
+Pose poseAt(const Pose& start, const MotionSpec& motion, double seconds) {
+  Pose pose = start;
+  pose.translation() += start.linear() * (motion.linearVelocity * seconds);
+  const double angle = motion.angularVelocity.norm() * seconds;
+  if (angle > 0)
+    pose.linear() = start.linear() *
+                    Eigen::AngleAxisd(angle, motion.angularVelocity.normalized()).matrix();
+  return pose;
+}
+
+std::uint16_t toCounts(double value) {
+  return static_cast<std::uint16_t>(std::clamp(std::lround(value), 0L, 65535L));
+}
+
+}  // namespace
+
+Scanner::Scanner(SensorSpec spec) : spec_(std::move(spec)), beams_(spec_) {}
+
+Cloud Scanner::scan(const EmbreeScene& scene, const Pose& sensorPose, std::uint64_t seed,
+                    std::uint64_t cloudIndex, const ScanOptions& options) const {
+  const int rows = beams_.rows();
+  const int columns = beams_.columns();
+  const SensorSpec& s = spec_;
+  const float beamOffset = beams_.beamOriginOffset();
+  const float maxCast = static_cast<float>(s.maxRange + 6.0 * s.rangeNoiseSigma + 1.0);
+  const double sigmaDivergence = s.divergenceFwhmDeg * M_PI / 180.0 / 2.354820045;
+  const Eigen::Matrix4f lidarToOutput =
+      options.frame == PointFrame::kSensor ? Eigen::Matrix4f(s.lidarToSensor.matrix().cast<float>())
+                                           : Eigen::Matrix4f(Eigen::Matrix4f::Identity());
+
+  Cloud cloud;
+  cloud.width = static_cast<std::uint32_t>(columns);
+  cloud.height = static_cast<std::uint32_t>(rows);
+  cloud.is_dense = false;
+  cloud.points.resize(static_cast<std::size_t>(rows) * static_cast<std::size_t>(columns));
+
+  tbb::parallel_for(tbb::blocked_range<int>(0, columns, 8), [&](const tbb::blocked_range<int>& block) {
+    // Embree's advice: denormals off on every thread that traces.
+    _MM_SET_FLUSH_ZERO_MODE(_MM_FLUSH_ZERO_ON);
+    _MM_SET_DENORMALS_ZERO_MODE(_MM_DENORMALS_ZERO_ON);
+    for (int m = block.begin(); m != block.end(); ++m) {
+      const double firingNs = s.columnTimeNs(m);
+      const Pose worldFromLidar =
+          (s.motion.active() ? poseAt(sensorPose, s.motion, firingNs * 1e-9) : sensorPose) *
+          s.lidarToSensor;
+      const Eigen::Matrix3f rotation = worldFromLidar.linear().cast<float>();
+      const Eigen::Vector3f beamOrigin = beams_.origin(m);
+      const Eigen::Vector3f worldOrigin = (worldFromLidar * beamOrigin.cast<double>()).cast<float>();
+      const auto t = static_cast<std::uint32_t>(std::lround(firingNs));
+
+      for (int row = 0; row < rows; ++row) {
+        const int column = options.order == ColumnOrder::kDestaggered ? s.destaggeredColumn(row, m) : m;
+        OusterPoint& p = cloud.points[static_cast<std::size_t>(row) * static_cast<std::size_t>(columns) +
+                                      static_cast<std::size_t>(column)];
+        p.x = p.y = p.z = kNaN;
+        p.data[3] = 1.0f;
+        p.intensity = 0;
+        p.t = t;
+        p.reflectivity = 0;
+        p.ring = static_cast<std::uint16_t>(row);
+        p.range = 0;
+        p.label = 0;
+        p.instance = 0;
+        p.ambient = toCounts(s.intensity.skyAmbient);
+
+        const Eigen::Vector3f direction = beams_.direction(row, m);
+        const Eigen::Vector3f worldDirection = rotation * direction;
+        const auto r = static_cast<std::uint64_t>(row);
+        const auto c = static_cast<std::uint64_t>(m);
+
+        // The strongest of the sub-rays inside the beam cone is the return (datasheet: strongest).
+        Hit hit = castRay(scene.handle(), worldOrigin, worldDirection, maxCast);
+        double signal = 0;
+        auto signalOf = [&](const Hit& h) {
+          const float refl = scene.surface(h.geometry).reflectivity;
+          const double distance = std::max(0.1, static_cast<double>(h.distance + beamOffset));
+          return std::min(s.intensity.signalMax,
+                          s.intensity.signalAt1m * refl * h.cosIncidence / (distance * distance));
+        };
+        if (hit.valid) signal = signalOf(hit);
+        if (s.divergenceSamples > 0 && sigmaDivergence > 0) {
+          CounterRng cone(seed, cloudIndex, RngPurpose::kDivergence, r, c);
+          Eigen::Vector3f a, b;
+          perpendiculars(worldDirection, a, b);
+          for (int k = 0; k < s.divergenceSamples; ++k) {
+            const auto da = static_cast<float>(cone.normal() * sigmaDivergence);
+            const auto db = static_cast<float>(cone.normal() * sigmaDivergence);
+            const Hit sub = castRay(scene.handle(), worldOrigin,
+                                    (worldDirection + da * a + db * b).normalized(), maxCast);
+            if (!sub.valid) continue;
+            const double subSignal = signalOf(sub);
+            if (!hit.valid || subSignal > signal) {
+              hit = sub;
+              signal = subSignal;
+            }
+          }
+        }
+        if (!hit.valid) continue;
+
+        const Surface& surface = scene.surface(hit.geometry);
+        CounterRng noise(seed, cloudIndex, RngPurpose::kRangeNoise, r, c);
+        double range = hit.distance + beamOffset + s.rangeNoiseSigma * noise.normal();
+        if (s.rangeResolution > 0) range = std::round(range / s.rangeResolution) * s.rangeResolution;
+        if (range < s.minRange || range > s.maxRange) continue;
+
+        // Photon shot noise on the signal, then the three dropout mechanisms.
+        signal = std::max(0.0, signal + std::sqrt(signal) * noise.normal());
+        if (s.dropout.randomProbability > 0 &&
+            CounterRng(seed, cloudIndex, RngPurpose::kRandomDropout, r, c).uniform() <
+                s.dropout.randomProbability)
+          continue;
+        if (s.dropout.grazingStartDeg > 0) {
+          const double incidenceDeg = std::acos(std::min(1.0f, hit.cosIncidence)) * 180.0 / M_PI;
+          const double ramp = (incidenceDeg - s.dropout.grazingStartDeg) / (90.0 - s.dropout.grazingStartDeg);
+          if (ramp > 0 && CounterRng(seed, cloudIndex, RngPurpose::kGrazingDropout, r, c).uniform() < ramp)
+            continue;
+        }
+        if (s.dropout.minSignal > 0 && signal < s.dropout.minSignal) continue;
+
+        // Vendor convention: the point lies (range - beam offset) along the nominal beam.
+        const Eigen::Vector3f lidarPoint = beamOrigin + static_cast<float>(range - beamOffset) * direction;
+        const Eigen::Vector3f out = lidarToOutput.topLeftCorner<3, 3>() * lidarPoint +
+                                    lidarToOutput.topRightCorner<3, 1>();
+        p.x = out.x();
+        p.y = out.y();
+        p.z = out.z();
+        p.range = static_cast<std::uint32_t>(std::lround(range * 1000.0));
+        p.intensity = static_cast<float>(signal);
+        p.reflectivity = static_cast<std::uint16_t>(
+            std::clamp(std::lround(100.0 * surface.reflectivity * hit.cosIncidence), 0L, 255L));
+        const double ambient = s.intensity.ambientLevel * surface.reflectivity;
+        p.ambient = toCounts(ambient + std::sqrt(ambient) * noise.normal());
+        p.label = static_cast<std::uint32_t>(surface.semantic);
+        p.instance = surface.instance;
+      }
+    }
+  });
+
+  if (options.layout == CloudLayoutKind::kDense) {
+    // Keep returns in row-major image order, so dense clouds stay deterministic too.
+    auto last = std::remove_if(cloud.points.begin(), cloud.points.end(),
+                               [](const OusterPoint& p) { return !std::isfinite(p.x); });
+    cloud.points.erase(last, cloud.points.end());
+    cloud.width = static_cast<std::uint32_t>(cloud.points.size());
+    cloud.height = 1;
+    cloud.is_dense = true;
+  }
+  return cloud;
+}
+
+}  // namespace trellis

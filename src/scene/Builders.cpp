@@ -1,1 +1,76 @@
-// in progress
+#include "scene/Builders.hpp"
+
+#include <cmath>
+
+#include "core/Error.hpp"
+
+namespace trellis {
+
+TriangleMesh boxMesh(const Pose& pose, const Vec3& size, const Surface& surface) {
+  TriangleMesh mesh;
+  mesh.surface = surface;
+  const Vec3 half = 0.5 * size;
+  for (int i = 0; i < 8; ++i) {
+    const Vec3 corner((i & 1 ? 1 : -1) * half.x(), (i & 2 ? 1 : -1) * half.y(),
+                      (i & 4 ? 1 : -1) * half.z());
+    mesh.vertices.push_back((pose * corner).cast<float>());
+  }
+  // Two triangles per face, wound counter-clockwise seen from outside.
+  mesh.triangles = {{0, 2, 3}, {0, 3, 1}, {4, 5, 7}, {4, 7, 6}, {0, 1, 5}, {0, 5, 4},
+                    {2, 6, 7}, {2, 7, 3}, {0, 4, 6}, {0, 6, 2}, {1, 3, 7}, {1, 7, 5}};
+  return mesh;
+}
+
+void addGroundPlane(Scene& scene, const Eigen::Vector2d& size, double z, float reflectivity) {
+  TriangleMesh mesh;
+  mesh.surface = {SemanticClass::kGround, scene.nextInstance++, reflectivity};
+  // 10 m tiles keep every triangle small relative to the scene, which keeps hit distances exact
+  // in float even far from the origin.
+  const int nx = std::max(1, static_cast<int>(std::ceil(size.x() / 10.0)));
+  const int ny = std::max(1, static_cast<int>(std::ceil(size.y() / 10.0)));
+  for (int j = 0; j <= ny; ++j)
+    for (int i = 0; i <= nx; ++i)
+      mesh.vertices.emplace_back(static_cast<float>(-0.5 * size.x() + size.x() * i / nx),
+                                 static_cast<float>(-0.5 * size.y() + size.y() * j / ny),
+                                 static_cast<float>(z));
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i) {
+      const int a = j * (nx + 1) + i;
+      mesh.triangles.emplace_back(a, a + 1, a + nx + 2);
+      mesh.triangles.emplace_back(a, a + nx + 2, a + nx + 1);
+    }
+  scene.meshes.push_back(std::move(mesh));
+  scene.hasGround = true;
+  scene.groundZ = z;
+}
+
+std::uint32_t addBox(Scene& scene, const Pose& pose, const Vec3& size, SemanticClass semantic,
+                     float reflectivity) {
+  const std::uint32_t id = scene.nextInstance++;
+  scene.meshes.push_back(boxMesh(pose, size, {semantic, id, reflectivity}));
+  scene.solids.push_back({pose, 0.5 * size});
+  return id;
+}
+
+std::uint32_t addBoxMember(Scene& scene, const Vec3& from, const Vec3& to,
+                           const Eigen::Vector2d& section, double rollDeg,
+                           SemanticClass semantic, float reflectivity) {
+  const Vec3 axis = to - from;
+  const double length = axis.norm();
+  if (!(length > 0)) throw Error("a lattice member has the same start and end point");
+  const Vec3 along = axis / length;
+  // Horizontal members keep their width horizontal; vertical ones keep it along x.
+  Vec3 across = std::abs(along.z()) > 0.999 ? Vec3(Vec3::UnitX() - along.x() * along)
+                                            : Vec3(Vec3::UnitZ().cross(along));
+  across.normalize();
+  Mat3 axes;
+  axes.col(0) = along;
+  axes.col(1) = across;
+  axes.col(2) = along.cross(across);
+  Pose pose = Pose::Identity();
+  pose.linear() = axes * Eigen::AngleAxisd(rollDeg * M_PI / 180.0, Vec3::UnitX()).matrix();
+  pose.translation() = 0.5 * (from + to);
+  return addBox(scene, pose, Vec3(length, section.x(), section.y()), semantic, reflectivity);
+}
+
+}  // namespace trellis

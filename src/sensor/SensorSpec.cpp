@@ -1,1 +1,60 @@
-// in progress
+#include "sensor/SensorSpec.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/Error.hpp"
+
+namespace trellis {
+
+std::vector<double> uniformAltitudes(int beams, double topDeg, double bottomDeg) {
+  std::vector<double> altitudes(static_cast<std::size_t>(beams));
+  for (int i = 0; i < beams; ++i)
+    altitudes[static_cast<std::size_t>(i)] =
+        beams == 1 ? topDeg : topDeg + (bottomDeg - topDeg) * i / (beams - 1);
+  return altitudes;
+}
+
+std::vector<int> pixelShiftsFromAzimuths(const std::vector<double>& azimuthDeg, int columns) {
+  std::vector<int> shifts;
+  shifts.reserve(azimuthDeg.size());
+  for (double az : azimuthDeg) shifts.push_back(static_cast<int>(std::lround(az * columns / 360.0)));
+  const int smallest = shifts.empty() ? 0 : *std::min_element(shifts.begin(), shifts.end());
+  for (int& s : shifts) s -= smallest;
+  return shifts;
+}
+
+void validateSensor(const SensorSpec& s, const std::string& source) {
+  auto fail = [&](const std::string& what) { throw Error(source + ": " + what); };
+  if (s.altitudeDeg.empty()) fail("the sensor has no beams");
+  if (s.altitudeDeg.size() > 65535) fail("at most 65535 beams are supported");
+  if (s.azimuthDeg.size() != s.altitudeDeg.size())
+    fail("beam azimuths (" + std::to_string(s.azimuthDeg.size()) + ") and altitudes (" +
+         std::to_string(s.altitudeDeg.size()) + ") differ in count");
+  if (s.pixelShiftByRow.size() != s.altitudeDeg.size())
+    fail("pixel_shift_by_row has " + std::to_string(s.pixelShiftByRow.size()) +
+         " entries for " + std::to_string(s.altitudeDeg.size()) + " beams");
+  for (double a : s.altitudeDeg)
+    if (!(a > -90.0 && a < 90.0)) fail("beam altitudes must lie strictly within -90..90 deg");
+  if (s.columns < 1 || s.columns > 16384) fail("columns per frame must be 1..16384");
+  if (!(s.frameRateHz > 0)) fail("frame rate must be positive");
+  if (!(s.minRange >= 0) || !(s.maxRange > s.minRange)) fail("need 0 <= min range < max range");
+  if (s.maxRange > 4.0e6) fail("max range must be below 4000 km (range is stored in mm as uint32)");
+  if (!(s.rangeNoiseSigma >= 0)) fail("range noise sigma must be >= 0");
+  if (!(s.rangeResolution >= 0)) fail("range resolution must be >= 0");
+  if (!(s.beamOriginM >= 0)) fail("beam origin offset must be >= 0");
+  if (!(s.divergenceFwhmDeg >= 0) || s.divergenceSamples < 0 || s.divergenceSamples > 64)
+    fail("divergence needs fwhm_deg >= 0 and 0..64 samples");
+  const auto& d = s.dropout;
+  if (!(d.randomProbability >= 0 && d.randomProbability <= 1))
+    fail("dropout random probability must be within 0..1");
+  if (!(d.grazingStartDeg >= 0 && d.grazingStartDeg < 90))
+    fail("dropout grazing_start_deg must be within 0..90 (0 = off)");
+  if (!(d.minSignal >= 0)) fail("dropout min_signal must be >= 0");
+  if (!(s.intensity.signalAt1m > 0) || !(s.intensity.signalMax > 0))
+    fail("intensity signal_at_1m and signal_max must be positive");
+  const double frameNs = 1.0e9 / s.frameRateHz;
+  if (frameNs > 4.0e9) fail("frame rate too low: t (ns) must fit uint32");
+}
+
+}  // namespace trellis

@@ -1,0 +1,128 @@
+#include "segmenter/GroundPlane.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#define PCL_NO_PRECOMPILE
+#include <pcl/common/eigen.h>
+
+namespace trellis::segmenter {
+
+namespace {
+
+// splitmix64: a tiny counter-style generator; quality is ample for picking samples.
+struct SampleRng {
+  std::uint64_t state;
+  std::uint64_t next() {
+    std::uint64_t z = (state += 0x9E3779B97F4A7C15ull);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    return z ^ (z >> 31);
+  }
+  int below(int n) { return static_cast<int>(next() % static_cast<std::uint64_t>(n)); }
+};
+
+struct Score {
+  int inliers = 0;
+  long long value = -1;  // what hypotheses are ranked by
+};
+
+}  // namespace
+
+Eigen::Vector4f refinePlane(const std::vector<Eigen::Vector3f>& points, const std::vector<int>& indices) {
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for (int i : indices) mean += points[static_cast<std::size_t>(i)].cast<double>();
+  mean /= static_cast<double>(indices.size());
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  for (int i : indices) {
+    const Eigen::Vector3d d = points[static_cast<std::size_t>(i)].cast<double>() - mean;
+    cov.noalias() += d * d.transpose();
+  }
+  double eigenvalue = 0;
+  Eigen::Vector3d normal;
+  pcl::eigen33(cov, eigenvalue, normal);
+  normal.normalize();
+  return {static_cast<float>(normal.x()), static_cast<float>(normal.y()),
+          static_cast<float>(normal.z()), static_cast<float>(-normal.dot(mean))};
+}
+
+PlaneFit fitGroundPlane(const std::vector<Eigen::Vector3f>& points, const CoarseConfig& config,
+                        std::uint64_t seed) {
+  PlaneFit fit;
+  const int n = static_cast<int>(points.size());
+  if (n < 3) return fit;
+  // Structure of arrays so the inlier count vectorises.
+  std::vector<float> xs(points.size()), ys(points.size()), zs(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    xs[i] = points[i].x();
+    ys[i] = points[i].y();
+    zs[i] = points[i].z();
+  }
+  const float band = static_cast<float>(config.oneSidedScore && config.scoreDistance > 0
+                                            ? config.scoreDistance
+                                            : config.distance);
+  SampleRng rng{seed};
+  const double logProbability = std::log(1.0 - 0.99);  // PCL's default confidence
+  double needed = static_cast<double>(config.iterations);
+  int skipped = 0;
+  const int maxSkip = 10 * config.iterations;
+  Score best;
+  Eigen::Vector4f bestPlane = Eigen::Vector4f::Zero();
+  int iteration = 0;
+  while (iteration < needed && iteration < config.iterations && skipped < maxSkip) {
+    const int a = rng.below(n), b = rng.below(n), c = rng.below(n);
+    const Eigen::Vector3f ab = points[static_cast<std::size_t>(b)] - points[static_cast<std::size_t>(a)];
+    const Eigen::Vector3f ac = points[static_cast<std::size_t>(c)] - points[static_cast<std::size_t>(a)];
+    Eigen::Vector3f normal = ab.cross(ac);
+    const float norm = normal.norm();
+    if (a == b || a == c || b == c || !(norm > 1e-6f)) {
+      ++skipped;
+      continue;
+    }
+    normal /= norm;
+    const float nx = normal.x(), ny = normal.y(), nz = normal.z();
+    const float d = -normal.dot(points[static_cast<std::size_t>(a)]);
+    int inliers = 0, above = 0, below = 0;
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      const float s = nx * xs[i] + ny * ys[i] + nz * zs[i] + d;
+      inliers += std::fabs(s) <= band;
+      above += s > band;
+      below += s < -band;
+    }
+    Score score;
+    score.inliers = inliers;
+    // One-sided: the ground has (almost) the whole scene on one side; a layer of beams has the
+    // ground under it, so its minority side is large and its score collapses.
+    score.value = config.oneSidedScore ? static_cast<long long>(inliers) - std::min(above, below)
+                                       : inliers;
+    ++iteration;
+    if (score.value > best.value) {
+      best = score;
+      bestPlane = {nx, ny, nz, d};
+      const double w = static_cast<double>(inliers) / n;
+      const double pNoOutliers = std::clamp(1.0 - w * w * w, 1e-12, 1.0 - 1e-12);
+      needed = logProbability / std::log(pNoOutliers);
+    }
+  }
+  if (best.value < 0) return fit;
+  fit.found = true;
+  fit.iterations = iteration;
+  fit.plane = bestPlane;
+  if (config.optimizeCoefficients) {
+    std::vector<int> inlierIndices;
+    inlierIndices.reserve(static_cast<std::size_t>(best.inliers));
+    for (std::size_t i = 0; i < points.size(); ++i)
+      if (std::fabs(bestPlane.head<3>().dot(points[i]) + bestPlane[3]) <= band)
+        inlierIndices.push_back(static_cast<int>(i));
+    if (inlierIndices.size() >= 3) fit.plane = refinePlane(points, inlierIndices);
+  }
+  // Orient: most points above (positive side).
+  int positive = 0;
+  for (const auto& p : points) positive += fit.plane.head<3>().dot(p) + fit.plane[3] > 0;
+  if (positive * 2 < n) fit.plane = -fit.plane;
+  fit.inliers = 0;
+  for (const auto& p : points) fit.inliers += std::fabs(fit.plane.head<3>().dot(p) + fit.plane[3]) <= band;
+  return fit;
+}
+
+}  // namespace trellis::segmenter

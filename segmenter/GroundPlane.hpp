@@ -1,0 +1,29 @@
+#pragma once
+// RANSAC ground plane over flat arrays, with PCL's semantics (3-point samples, inlier count,
+// adaptive stop at 0.99 confidence, least-squares refinement on the inliers) and, optionally, the
+// improved one-sided score.
+#include <cstdint>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "segmenter/SegmenterConfig.hpp"
+
+namespace trellis::segmenter {
+
+struct PlaneFit {
+  bool found = false;
+  Eigen::Vector4f plane = Eigen::Vector4f::Zero();  // unit normal, n.p + d = 0
+  int inliers = 0;
+  int iterations = 0;
+};
+
+// Fits the ground plane to `points` (NaN-free). The normal is oriented so that most points lie
+// on its positive side (above the ground). Deterministic for a given seed.
+PlaneFit fitGroundPlane(const std::vector<Eigen::Vector3f>& points, const CoarseConfig& config,
+                        std::uint64_t seed = 12345);
+
+// Least-squares plane through points[indices] (smallest PCA axis), PCL's optimizeModelCoefficients.
+Eigen::Vector4f refinePlane(const std::vector<Eigen::Vector3f>& points, const std::vector<int>& indices);
+
+}  // namespace trellis::segmenter

@@ -1,0 +1,56 @@
+#include "segmenter/LocalShape.hpp"
+
+#define PCL_NO_PRECOMPILE
+#include <pcl/common/eigen.h>
+
+namespace trellis::segmenter {
+
+namespace {
+// Covariance about the mean, accumulated relative to the first point for float accuracy.
+Eigen::Matrix3f covariance(const std::vector<Eigen::Vector3f>& points, const int* ids, int count) {
+  const Eigen::Vector3f k = points[static_cast<std::size_t>(ids[0])];
+  float sx = 0, sy = 0, sz = 0, xx = 0, xy = 0, xz = 0, yy = 0, yz = 0, zz = 0;
+  for (int i = 0; i < count; ++i) {
+    const Eigen::Vector3f d = points[static_cast<std::size_t>(ids[i])] - k;
+    sx += d.x(); sy += d.y(); sz += d.z();
+    xx += d.x() * d.x(); xy += d.x() * d.y(); xz += d.x() * d.z();
+    yy += d.y() * d.y(); yz += d.y() * d.z(); zz += d.z() * d.z();
+  }
+  const float inv = 1.0f / static_cast<float>(count);
+  sx *= inv; sy *= inv; sz *= inv;
+  Eigen::Matrix3f c;
+  c(0, 0) = xx * inv - sx * sx;
+  c(0, 1) = c(1, 0) = xy * inv - sx * sy;
+  c(0, 2) = c(2, 0) = xz * inv - sx * sz;
+  c(1, 1) = yy * inv - sy * sy;
+  c(1, 2) = c(2, 1) = yz * inv - sy * sz;
+  c(2, 2) = zz * inv - sz * sz;
+  return c;
+}
+}  // namespace
+
+void localEigenvalues(const std::vector<Eigen::Vector3f>& points, const int* ids, int count,
+                      float lambda[3]) {
+  Eigen::Matrix3f c = covariance(points, ids, count);
+  // Scale to avoid over/underflow in the cubic, as pcl::eigen33 does.
+  const float scale = c.cwiseAbs().maxCoeff();
+  if (!(scale > 0)) {
+    lambda[0] = lambda[1] = lambda[2] = 0;
+    return;
+  }
+  c /= scale;
+  Eigen::Vector3f roots;
+  pcl::computeRoots(c, roots);  // ascending
+  for (int i = 0; i < 3; ++i) lambda[i] = std::max(0.0f, roots[i] * scale);
+}
+
+void localNormal(const std::vector<Eigen::Vector3f>& points, const int* ids, int count,
+                 Eigen::Vector3f& normal, float& curvature) {
+  const Eigen::Matrix3f c = covariance(points, ids, count);
+  float eigenvalue = 0;
+  pcl::eigen33(c, eigenvalue, normal);
+  const float sum = c(0, 0) + c(1, 1) + c(2, 2);
+  curvature = sum != 0 ? std::fabs(eigenvalue / sum) : 0.0f;
+}
+
+}  // namespace trellis::segmenter

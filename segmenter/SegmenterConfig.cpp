@@ -1,0 +1,182 @@
+#include "segmenter/SegmenterConfig.hpp"
+
+#include <sstream>
+
+#include "core/Error.hpp"
+#include "core/Yaml.hpp"
+
+namespace trellis::segmenter {
+
+const char* implementationName(Implementation i) {
+  return i == Implementation::kReference ? "reference" : "fast";
+}
+
+Implementation parseImplementation(const std::string& text) {
+  if (text == "reference") return Implementation::kReference;
+  if (text == "fast") return Implementation::kFast;
+  throw Error("implementation must be 'reference' or 'fast', not '" + text + "'");
+}
+
+const char* clusterTestName(ClusterTest t) {
+  switch (t) {
+    case ClusterTest::kRatio: return "ratio";
+    case ClusterTest::kModule: return "module";
+    case ClusterTest::kHybrid: return "hybrid";
+  }
+  return "hybrid";
+}
+
+namespace {
+
+int positiveInt(YamlMap& map, const std::string& key, int fallback) {
+  const YAML::Node n = map.child(key);
+  if (!n) return fallback;
+  const long long v = map.asInteger(n, key);
+  if (v < 1 || v > 100000000) map.fail(n, "'" + key + "' must be a whole number >= 1");
+  return static_cast<int>(v);
+}
+
+double nonNegative(YamlMap& map, const std::string& key, double fallback) {
+  const YAML::Node n = map.child(key);
+  if (!n) return fallback;
+  const double v = map.asNumber(n, key);
+  if (v < 0) map.fail(n, "'" + key + "' must be >= 0");
+  return v;
+}
+
+double positive(YamlMap& map, const std::string& key, double fallback) {
+  const YAML::Node n = map.child(key);
+  if (!n) return fallback;
+  const double v = map.asNumber(n, key);
+  if (v <= 0) map.fail(n, "'" + key + "' must be > 0");
+  return v;
+}
+
+// Sections are optional; an absent one keeps its defaults.
+template <typename ReadSection>
+void section(YamlMap& top, const std::string& key, ReadSection read) {
+  const YAML::Node n = top.child(key);
+  if (!n) return;
+  YamlMap map(n, top.file(), "segmenter '" + key + "' section");
+  read(map);
+  map.finish();
+}
+
+void readCoarse(YamlMap& m, CoarseConfig& c) {
+  c.enabled = m.boolean("enabled", c.enabled);
+  c.voxelLeaf = nonNegative(m, "voxel_leaf", c.voxelLeaf);
+  c.distance = positive(m, "distance", c.distance);
+  c.iterations = positiveInt(m, "iterations", c.iterations);
+  c.optimizeCoefficients = m.boolean("optimize_coefficients", c.optimizeCoefficients);
+  c.oneSidedScore = m.boolean("one_sided_score", c.oneSidedScore);
+  c.scoreDistance = nonNegative(m, "score_distance", c.scoreDistance);
+}
+
+void readFine(YamlMap& m, FineConfig& c) {
+  c.enabled = m.boolean("enabled", c.enabled);
+  c.normalsK = positiveInt(m, "normals_k", c.normalsK);
+  if (c.normalsK < 3) m.fail(m.child("normals_k"), "'normals_k' must be >= 3");
+  c.smoothnessDeg = positive(m, "smoothness_deg", c.smoothnessDeg);
+  c.curvatureThreshold = nonNegative(m, "curvature_threshold", c.curvatureThreshold);
+  c.neighbours = positiveInt(m, "neighbours", c.neighbours);
+  c.minClusterSize = positiveInt(m, "min_cluster_size", c.minClusterSize);
+  c.maxClusterSize = positiveInt(m, "max_cluster_size", c.maxClusterSize);
+  if (c.maxClusterSize < c.minClusterSize)
+    m.fail(m.child("max_cluster_size"), "'max_cluster_size' must be >= 'min_cluster_size'");
+  const YAML::Node test = m.child("test");
+  if (test) {
+    const std::string t = test.IsScalar() ? test.Scalar() : "";
+    if (t == "ratio") c.test = ClusterTest::kRatio;
+    else if (t == "module") c.test = ClusterTest::kModule;
+    else if (t == "hybrid") c.test = ClusterTest::kHybrid;
+    else m.fail(test, "'test' must be ratio, module or hybrid");
+  }
+  c.maxRatio = positive(m, "max_ratio", c.maxRatio);
+  c.maxModule = positive(m, "max_module", c.maxModule);
+}
+
+void readShape(YamlMap& m, ShapeConfig& c) {
+  c.enabled = m.boolean("enabled", c.enabled);
+  c.neighbours = positiveInt(m, "neighbours", c.neighbours);
+  if (c.neighbours < 3) m.fail(m.child("neighbours"), "'neighbours' must be >= 3");
+  c.maxScatter = positive(m, "max_scatter", c.maxScatter);
+}
+
+void readDensity(YamlMap& m, DensityConfig& c) {
+  c.enabled = m.boolean("enabled", c.enabled);
+  c.radius = positive(m, "radius", c.radius);
+  c.minNeighbours = positiveInt(m, "min_neighbours", c.minNeighbours);
+  c.rangeAdaptive = m.boolean("range_adaptive", c.rangeAdaptive);
+  c.rangeFactor = positive(m, "range_factor", c.rangeFactor);
+  const YAML::Node cols = m.child("columns");
+  if (cols) {
+    const long long v = m.asInteger(cols, "columns");
+    if (v < 0 || v > 100000) m.fail(cols, "'columns' must be 0 (the cloud's width) or a column count");
+    c.columns = static_cast<int>(v);
+  }
+}
+
+}  // namespace
+
+SegmenterConfig loadSegmenterConfig(const std::string& path) {
+  const YAML::Node root = loadYamlFile(path);
+  if (!root || root.IsNull()) throw Error(path + ": empty segmenter config");
+  YamlMap top(root, path, "segmenter config");
+  SegmenterConfig config;
+  config.name = top.text("name", config.name);
+  const YAML::Node impl = top.child("implementation");
+  if (impl) {
+    try {
+      config.implementation = parseImplementation(impl.IsScalar() ? impl.Scalar() : "");
+    } catch (const Error& e) {
+      top.fail(impl, e.what());
+    }
+  }
+  section(top, "coarse", [&](YamlMap& m) { readCoarse(m, config.coarse); });
+  section(top, "fine", [&](YamlMap& m) { readFine(m, config.fine); });
+  section(top, "shape", [&](YamlMap& m) { readShape(m, config.shape); });
+  section(top, "density", [&](YamlMap& m) { readDensity(m, config.density); });
+  top.finish();
+  return config;
+}
+
+std::string toYaml(const SegmenterConfig& c) {
+  std::ostringstream out;
+  out.precision(10);
+  const auto b = [](bool v) { return v ? "true" : "false"; };
+  out << "name: " << c.name << "\n"
+      << "implementation: " << implementationName(c.implementation) << "\n"
+      << "coarse:\n"
+      << "  enabled: " << b(c.coarse.enabled) << "\n"
+      << "  voxel_leaf: " << c.coarse.voxelLeaf << "\n"
+      << "  distance: " << c.coarse.distance << "\n"
+      << "  iterations: " << c.coarse.iterations << "\n"
+      << "  optimize_coefficients: " << b(c.coarse.optimizeCoefficients) << "\n"
+      << "  one_sided_score: " << b(c.coarse.oneSidedScore) << "\n"
+      << "  score_distance: " << c.coarse.scoreDistance << "\n"
+      << "fine:\n"
+      << "  enabled: " << b(c.fine.enabled) << "\n"
+      << "  normals_k: " << c.fine.normalsK << "\n"
+      << "  smoothness_deg: " << c.fine.smoothnessDeg << "\n"
+      << "  curvature_threshold: " << c.fine.curvatureThreshold << "\n"
+      << "  neighbours: " << c.fine.neighbours << "\n"
+      << "  min_cluster_size: " << c.fine.minClusterSize << "\n"
+      << "  max_cluster_size: " << c.fine.maxClusterSize << "\n"
+      << "  test: " << clusterTestName(c.fine.test) << "\n"
+      << "  max_ratio: " << c.fine.maxRatio << "\n"
+      << "  max_module: " << c.fine.maxModule << "\n"
+      << "shape:\n"
+      << "  enabled: " << b(c.shape.enabled) << "\n"
+      << "  neighbours: " << c.shape.neighbours << "\n"
+      << "  max_scatter: " << c.shape.maxScatter << "\n"
+      << "density:\n"
+      << "  enabled: " << b(c.density.enabled) << "\n"
+      << "  radius: " << c.density.radius << "\n"
+      << "  min_neighbours: " << c.density.minNeighbours << "\n"
+      << "  range_adaptive: " << b(c.density.rangeAdaptive) << "\n"
+      << "  range_factor: " << c.density.rangeFactor << "\n"
+      << "  columns: " << c.density.columns << "\n";
+  return out.str();
+}
+
+}  // namespace trellis::segmenter

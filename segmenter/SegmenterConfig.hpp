@@ -1,0 +1,79 @@
+#pragma once
+// The segmenter's settings: one plain struct per stage, every field defaulted to the ICINCO 2023
+// paper's value, composed into SegmenterConfig. YAML is read (strictly) and written at the edge.
+#include <string>
+
+namespace trellis::segmenter {
+
+enum class Implementation { kReference, kFast };
+
+// Coarse stage: voxel grid (RANSAC input only) + RANSAC ground plane; points off the band are
+// structure candidates, points in it go to the fine stage.
+struct CoarseConfig {
+  bool enabled = true;             // false = "without coarse": the fine stage sees the whole cloud
+  double voxelLeaf = 0.05;         // m; 0 disables the voxel grid
+  double distance = 0.5;           // m; RANSAC inlier distance and near-ground half band
+  int iterations = 1000;           // RANSAC cap (PCL stops earlier at 0.99 confidence)
+  bool optimizeCoefficients = true;
+  // Improved plane choice (off = the paper): among RANSAC hypotheses keep the one whose inliers
+  // minus points on its minority side is largest, i.e. a plane with the cloud on one side.
+  bool oneSidedScore = false;
+  double scoreDistance = 0.0;      // m; inlier band for scoring hypotheses (0 = `distance`)
+};
+
+enum class ClusterTest { kRatio, kModule, kHybrid };
+
+// Fine stage: normals, region growing (PCL semantics), PCA test per cluster.
+struct FineConfig {
+  bool enabled = true;  // false = "without fine": coarse (+ density) only
+  int normalsK = 30;
+  double smoothnessDeg = 10.0;      // max angle between neighbouring normals
+  double curvatureThreshold = 1.0;  // seeds stop growing above it (PCL curvature <= 1/3: never)
+  int neighbours = 10;              // region-growing neighbourhood (k nearest, self included)
+  int minClusterSize = 50;
+  int maxClusterSize = 25000;
+  ClusterTest test = ClusterTest::kHybrid;
+  double maxRatio = 0.4;   // lambda1 / lambda2 <= this passes (bar width / band)
+  double maxModule = 0.5;  // m; largest extent along the principal axes < this passes
+};
+
+// Structure candidates off the ground band may also be checked point-wise by local shape
+// (improved only): scattered neighbourhoods (tree crowns) are rejected.
+struct ShapeConfig {
+  bool enabled = false;
+  int neighbours = 16;         // k nearest structure candidates used for the local covariance
+  double maxScatter = 0.12;    // lambda0 / lambda2 above this = volumetric scatter, not a member
+};
+
+// Density filter last: radius outlier removal on the structure points.
+struct DensityConfig {
+  bool enabled = true;
+  double radius = 0.1;     // m
+  int minNeighbours = 5;   // neighbours (not counting the point) needed to stay structure
+  // Range-adaptive radius (improved): radius = max(radius, rangeFactor * range * column spacing)
+  // so the filter means "isolated in the scan" at every range instead of gating at ~8 m.
+  bool rangeAdaptive = false;
+  double rangeFactor = 2.5;  // multiples of the sensor's column spacing at the point's range
+  int columns = 0;           // column count for the spacing; 0 = the cloud's width (organized)
+};
+
+struct SegmenterConfig {
+  std::string name = "hybrid";
+  Implementation implementation = Implementation::kFast;
+  CoarseConfig coarse;
+  FineConfig fine;
+  ShapeConfig shape;
+  DensityConfig density;
+};
+
+// Reads a config file; every problem (missing file, bad value, unknown key) throws trellis::Error
+// naming FILE:LINE.
+SegmenterConfig loadSegmenterConfig(const std::string& path);
+// The resolved config as YAML that loadSegmenterConfig reads back to the same values.
+std::string toYaml(const SegmenterConfig& config);
+
+const char* implementationName(Implementation i);
+Implementation parseImplementation(const std::string& text);  // throws trellis::Error
+const char* clusterTestName(ClusterTest t);
+
+}  // namespace trellis::segmenter

@@ -1,0 +1,66 @@
+#include "segmenter/evaluation/EvaluationOutputs.hpp"
+
+#include <filesystem>
+#include <fstream>
+
+#include <unistd.h>
+
+#include "core/Error.hpp"
+#include "segmenter/evaluation/HtmlReport.hpp"
+#include "segmenter/evaluation/OutcomePictures.hpp"
+#include "segmenter/evaluation/ResultFiles.hpp"
+
+namespace fs = std::filesystem;
+
+namespace trellis::eval {
+
+std::vector<OutputFile> renderEvaluationOutputs(const EvaluationResult& result) {
+  PictureFiles pictures;
+  for (const SampleCloud& sample : result.samples) {
+    pictures[birdsEyePicturePath(sample)] = encodePng(birdsEyeImage(sample.points, sample.outcomes));
+    if (sample.organized()) {
+      pictures[rangePicturePath(sample)] = encodePng(rangeImage(sample.width, sample.height, sample.outcomes));
+    }
+  }
+  std::vector<OutputFile> files;
+  files.push_back({"per_cloud.csv", perCloudCsv(result)});
+  files.push_back({"summary.json", summaryJson(result)});
+  files.push_back({"report.html", htmlReport(result, pictures)});
+  for (const auto& [path, png] : pictures) files.push_back({path, std::string(png.begin(), png.end())});
+  return files;
+}
+
+void writeOutputFiles(const std::string& outDir, const std::vector<OutputFile>& files) {
+  const std::string suffix = ".partial-" + std::to_string(::getpid());
+  std::vector<fs::path> temporaries;
+  const auto removeTemporaries = [&] {
+    std::error_code ignored;
+    for (const fs::path& t : temporaries) fs::remove(t, ignored);
+  };
+  try {
+    for (const OutputFile& file : files) {
+      const fs::path target = fs::path(outDir) / file.relativePath;
+      std::error_code ec;
+      fs::create_directories(target.parent_path(), ec);
+      if (ec) throw Error(target.parent_path().string() + ": cannot create folder: " + ec.message());
+      const fs::path temporary = target.string() + suffix;
+      temporaries.push_back(temporary);
+      std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+      out.write(file.bytes.data(), static_cast<std::streamsize>(file.bytes.size()));
+      out.close();
+      if (!out) throw Error(target.string() + ": cannot write");
+    }
+    // Only once every file is complete on disk do any of them replace the previous outputs.
+    for (std::size_t i = 0; i < files.size(); ++i) {
+      const fs::path target = fs::path(outDir) / files[i].relativePath;
+      std::error_code ec;
+      fs::rename(temporaries[i], target, ec);
+      if (ec) throw Error(target.string() + ": cannot move into place: " + ec.message());
+    }
+  } catch (...) {
+    removeTemporaries();
+    throw;
+  }
+}
+
+}  // namespace trellis::eval

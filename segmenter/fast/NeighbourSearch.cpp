@@ -1,0 +1,159 @@
+#include "segmenter/fast/NeighbourSearch.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#define PCL_NO_PRECOMPILE
+#include <pcl/kdtree/kdtree_flann.h>
+
+namespace trellis::segmenter {
+
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+// OS1-128 rows are 0.26-0.39 deg apart (DESIGN §2); the smallest spacing makes the angular lower
+// bound below conservative. Half a pixel is given away for destaggering round-off.
+constexpr double kMinRowSpacingDeg = 0.26;
+constexpr float kOriginSlack = 0.06f;  // m: beam origins sit up to ~4 cm off the frame origin
+
+struct Offset {
+  int dr, dc;
+  float minAngle;  // lower bound of the angle between the two pixels' rays
+};
+
+class RangeImageNeighbours final : public NeighbourSearch {
+ public:
+  RangeImageNeighbours(const LabelledCloud& cloud, const FastWindow& window)
+      : points_(cloud.points), width_(static_cast<int>(cloud.width)),
+        height_(static_cast<int>(cloud.height)) {
+    const double colDeg = 360.0 / width_;
+    nearest_ = offsets(window.nearestHalfDeg, colDeg, 0.35);
+    radius_ = offsets(window.radiusHalfDeg, colDeg, kMinRowSpacingDeg);
+    ranges_.resize(points_.size());
+    for (std::size_t i = 0; i < points_.size(); ++i) ranges_[i] = points_[i].norm();
+    candidates_.reserve(nearest_.size());
+  }
+
+  int nearest(int i, const std::uint8_t* mask, int k, int* out) override {
+    const int r = i / width_, c = i % width_;
+    const Eigen::Vector3f p = points_[static_cast<std::size_t>(i)];
+    candidates_.clear();
+    for (const Offset& o : nearest_) {
+      const int rr = r + o.dr;
+      if (rr < 0 || rr >= height_) continue;
+      int cc = c + o.dc;
+      cc += cc < 0 ? width_ : (cc >= width_ ? -width_ : 0);
+      const int j = rr * width_ + cc;
+      if (!mask[j]) continue;
+      candidates_.emplace_back((points_[static_cast<std::size_t>(j)] - p).squaredNorm(), j);
+    }
+    const std::size_t n = std::min(candidates_.size(), static_cast<std::size_t>(k));
+    std::partial_sort(candidates_.begin(), candidates_.begin() + static_cast<std::ptrdiff_t>(n),
+                      candidates_.end());
+    for (std::size_t m = 0; m < n; ++m) out[m] = candidates_[m].second;
+    return static_cast<int>(n);
+  }
+
+  int countWithin(int i, const std::uint8_t* mask, float radius, int enough) override {
+    const int r = i / width_, c = i % width_;
+    const Eigen::Vector3f p = points_[static_cast<std::size_t>(i)];
+    const float range = ranges_[static_cast<std::size_t>(i)];
+    const float r2 = radius * radius;
+    int count = 0;
+    // Offsets run in order of their angular lower bound: once range * sin(bound) exceeds the
+    // radius, no later pixel can be within it.
+    for (const Offset& o : radius_) {
+      if (range * std::sin(o.minAngle) > radius + kOriginSlack) break;
+      const int rr = r + o.dr;
+      if (rr < 0 || rr >= height_) continue;
+      int cc = c + o.dc;
+      cc += cc < 0 ? width_ : (cc >= width_ ? -width_ : 0);
+      const int j = rr * width_ + cc;
+      if (j == i || !mask[j]) continue;
+      if ((points_[static_cast<std::size_t>(j)] - p).squaredNorm() <= r2 && ++count >= enough) break;
+    }
+    return count;
+  }
+
+ private:
+  std::vector<Offset> offsets(double halfDeg, double colDeg, double rowDeg) const {
+    const int halfRows = std::max(1, static_cast<int>(std::lround(halfDeg / rowDeg)));
+    const int halfCols = std::min(width_ / 2 - 1,
+                                  std::max(1, static_cast<int>(std::lround(halfDeg / colDeg))));
+    std::vector<Offset> list;
+    for (int dr = -halfRows; dr <= halfRows; ++dr)
+      for (int dc = -halfCols; dc <= halfCols; ++dc) {
+        const double a = std::max(0.0, std::abs(dr) - 0.5) * rowDeg;
+        const double b = std::max(0.0, std::abs(dc) - 0.5) * colDeg;
+        list.push_back({dr, dc, static_cast<float>(std::min(89.0, std::hypot(a, b)) * kDeg)});
+      }
+    std::stable_sort(list.begin(), list.end(),
+                     [](const Offset& x, const Offset& y) { return x.minAngle < y.minAngle; });
+    return list;
+  }
+
+  const std::vector<Eigen::Vector3f>& points_;
+  int width_, height_;
+  std::vector<Offset> nearest_, radius_;
+  std::vector<float> ranges_;
+  std::vector<std::pair<float, int>> candidates_;
+};
+
+class KdTreeNeighbours final : public NeighbourSearch {
+ public:
+  explicit KdTreeNeighbours(const LabelledCloud& cloud) : tree_(false) {
+    auto xyz = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
+    local_.assign(cloud.points.size(), -1);
+    for (std::size_t i = 0; i < cloud.points.size(); ++i) {
+      if (!cloud.hasReturn(i)) continue;
+      local_[i] = static_cast<int>(origin_.size());
+      origin_.push_back(static_cast<int>(i));
+      const Eigen::Vector3f& p = cloud.points[i];
+      xyz->push_back(pcl::PointXYZ(p.x(), p.y(), p.z()));
+    }
+    if (!xyz->empty()) tree_.setInputCloud(xyz);
+  }
+
+  int nearest(int i, const std::uint8_t* mask, int k, int* out) override {
+    const int total = static_cast<int>(origin_.size());
+    // Grow the query until k masked points are found (subsets are mostly spatially coherent).
+    for (int query = std::min(k, total);; query = std::min(2 * query, total)) {
+      tree_.nearestKSearch(local_[static_cast<std::size_t>(i)], query, ids_, d2_);
+      int n = 0;
+      for (int id : ids_) {
+        const int j = origin_[static_cast<std::size_t>(id)];
+        if (mask[j] && n < k) out[n++] = j;
+      }
+      if (n >= k || query >= total) return n;
+    }
+  }
+
+  int countWithin(int i, const std::uint8_t* mask, float radius, int enough) override {
+    tree_.radiusSearch(local_[static_cast<std::size_t>(i)], radius, ids_, d2_);
+    int count = 0;
+    for (int id : ids_) {
+      const int j = origin_[static_cast<std::size_t>(id)];
+      if (j != i && mask[j] && ++count >= enough) break;
+    }
+    return count;
+  }
+
+ private:
+  pcl::KdTreeFLANN<pcl::PointXYZ> tree_;
+  std::vector<int> local_, origin_;
+  std::vector<int> ids_;
+  std::vector<float> d2_;
+};
+
+}  // namespace
+
+std::unique_ptr<NeighbourSearch> makeRangeImageNeighbours(const LabelledCloud& cloud,
+                                                          const FastWindow& window) {
+  return std::make_unique<RangeImageNeighbours>(cloud, window);
+}
+
+std::unique_ptr<NeighbourSearch> makeKdTreeNeighbours(const LabelledCloud& cloud) {
+  return std::make_unique<KdTreeNeighbours>(cloud);
+}
+
+}  // namespace trellis::segmenter

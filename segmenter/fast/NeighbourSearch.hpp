@@ -1,0 +1,39 @@
+#pragma once
+// The fast path's one neighbour structure per cloud, shared by normals, region growing, the shape
+// test and the density filter. Queries take a mask so each stage searches only its own subset
+// (near-ground points, structure candidates) without building a structure per subset.
+//   RangeImageNeighbours - organized scans: the pixel window around a point, 3D distances.
+//   KdTreeNeighbours     - dense (height 1) clouds: one kd-tree over all returns.
+#include <cstdint>
+#include <memory>
+#include <utility>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "io/CloudReader.hpp"
+
+namespace trellis::segmenter {
+
+struct FastWindow {
+  double nearestHalfDeg = 2.1;  // half size of the k-nearest window (~13 x 7 pixels at 512 cols)
+  double radiusHalfDeg = 6.0;   // largest half window the radius count may scan
+};
+
+class NeighbourSearch {
+ public:
+  virtual ~NeighbourSearch() = default;
+  // Up to k points j with mask[j] != 0, nearest first (i itself first when masked). Returns the
+  // count written to out. Not thread-safe (uses the object's scratch).
+  virtual int nearest(int i, const std::uint8_t* mask, int k, int* out) = 0;
+  // Number of points j != i with mask[j] != 0 within radius of point i, counting stops at enough.
+  virtual int countWithin(int i, const std::uint8_t* mask, float radius, int enough) = 0;
+};
+
+// For an organized cloud (height > 1, row-major, NaN = no return). Columns wrap around (360 deg).
+std::unique_ptr<NeighbourSearch> makeRangeImageNeighbours(const LabelledCloud& cloud,
+                                                          const FastWindow& window);
+// For any cloud; the tree holds every return once.
+std::unique_ptr<NeighbourSearch> makeKdTreeNeighbours(const LabelledCloud& cloud);
+
+}  // namespace trellis::segmenter

@@ -1,0 +1,206 @@
+#include "segmenter/reference/ReferenceSegmenter.hpp"
+
+#define PCL_NO_PRECOMPILE
+#include <pcl/features/normal_3d.h>
+#include <pcl/filters/radius_outlier_removal.h>
+#include <pcl/filters/voxel_grid.h>
+#include <pcl/kdtree/kdtree_flann.h>
+#include <pcl/sample_consensus/method_types.h>
+#include <pcl/sample_consensus/model_types.h>
+#include <pcl/search/kdtree.h>
+#include <pcl/segmentation/region_growing.h>
+#include <pcl/segmentation/sac_segmentation.h>
+
+#include "segmenter/ClusterTest.hpp"
+#include "segmenter/GroundPlane.hpp"
+#include "segmenter/LocalShape.hpp"
+#include "segmenter/StageClock.hpp"
+
+namespace trellis::segmenter {
+
+namespace {
+
+using XyzCloud = pcl::PointCloud<pcl::PointXYZ>;
+
+XyzCloud::Ptr subset(const XyzCloud& cloud, const std::vector<int>& ids) {
+  auto out = std::make_shared<XyzCloud>();
+  out->reserve(ids.size());
+  for (int i : ids) out->push_back(cloud[static_cast<std::size_t>(i)]);
+  return out;
+}
+
+std::vector<Eigen::Vector3f> asVectors(const XyzCloud& cloud) {
+  std::vector<Eigen::Vector3f> v(cloud.size());
+  for (std::size_t i = 0; i < cloud.size(); ++i) v[i] = cloud[i].getVector3fMap();
+  return v;
+}
+
+// RANSAC on the voxel cloud; the paper's plane, or the improved one-sided choice (not in PCL).
+PlaneFit groundPlane(const XyzCloud& voxels, const CoarseConfig& config) {
+  if (config.oneSidedScore) return fitGroundPlane(asVectors(voxels), config);
+  PlaneFit fit;
+  if (voxels.size() < 3) return fit;
+  pcl::SACSegmentation<pcl::PointXYZ> sac;
+  sac.setOptimizeCoefficients(config.optimizeCoefficients);
+  sac.setModelType(pcl::SACMODEL_PLANE);
+  sac.setMethodType(pcl::SAC_RANSAC);
+  sac.setMaxIterations(config.iterations);
+  sac.setDistanceThreshold(config.distance);
+  sac.setInputCloud(std::make_shared<XyzCloud>(voxels));
+  pcl::PointIndices inliers;
+  pcl::ModelCoefficients coefficients;
+  sac.segment(inliers, coefficients);
+  if (coefficients.values.size() != 4 || inliers.indices.empty()) return fit;
+  fit.found = true;
+  fit.inliers = static_cast<int>(inliers.indices.size());
+  fit.plane = {coefficients.values[0], coefficients.values[1], coefficients.values[2],
+               coefficients.values[3]};
+  fit.plane /= fit.plane.head<3>().norm();
+  return fit;
+}
+
+// Region growing on the near-ground points; members of passing clusters -> structure.
+void fineStage(const XyzCloud& cloud, const std::vector<int>& nearGround, const FineConfig& config,
+               std::vector<int>& structure, StageClock& clock) {
+  if (nearGround.size() < static_cast<std::size_t>(std::max(config.normalsK, 3))) return;
+  const XyzCloud::Ptr near = subset(cloud, nearGround);
+  auto normals = std::make_shared<pcl::PointCloud<pcl::Normal>>();
+  auto tree = std::make_shared<pcl::search::KdTree<pcl::PointXYZ>>();
+  pcl::NormalEstimation<pcl::PointXYZ, pcl::Normal> estimator;
+  estimator.setSearchMethod(tree);
+  estimator.setKSearch(config.normalsK);
+  estimator.setInputCloud(near);
+  estimator.compute(*normals);
+  clock.mark("normals");
+
+  pcl::RegionGrowing<pcl::PointXYZ, pcl::Normal> growing;
+  growing.setMinClusterSize(config.minClusterSize);
+  growing.setMaxClusterSize(config.maxClusterSize);
+  growing.setSearchMethod(std::make_shared<pcl::search::KdTree<pcl::PointXYZ>>());
+  growing.setNumberOfNeighbours(static_cast<unsigned int>(config.neighbours));
+  growing.setInputCloud(near);
+  growing.setInputNormals(normals);
+  growing.setSmoothnessThreshold(static_cast<float>(config.smoothnessDeg * M_PI / 180.0));
+  growing.setCurvatureThreshold(static_cast<float>(config.curvatureThreshold));
+  std::vector<pcl::PointIndices> clusters;
+  growing.extract(clusters);
+  clock.mark("region_growing");
+
+  const std::vector<Eigen::Vector3f> nearPoints = asVectors(*near);
+  for (const auto& cluster : clusters) {
+    const ClusterShape shape = clusterShape(nearPoints, cluster.indices.data(), cluster.indices.size());
+    if (!passesClusterTest(shape, config)) continue;
+    for (int i : cluster.indices) structure.push_back(nearGround[static_cast<std::size_t>(i)]);
+  }
+  clock.mark("cluster_test");
+}
+
+// Improved only: drop candidates whose k-neighbourhood is volumetric scatter (tree crowns).
+std::vector<int> shapeStage(const XyzCloud& cloud, const std::vector<int>& candidates,
+                            const ShapeConfig& config) {
+  if (candidates.size() < static_cast<std::size_t>(config.neighbours)) return candidates;
+  const XyzCloud::Ptr points = subset(cloud, candidates);
+  pcl::KdTreeFLANN<pcl::PointXYZ> tree;
+  tree.setInputCloud(points);
+  const std::vector<Eigen::Vector3f> local = asVectors(*points);
+  std::vector<int> kept, ids;
+  std::vector<float> d2;
+  for (std::size_t i = 0; i < points->size(); ++i) {
+    const int found = tree.nearestKSearch(static_cast<int>(i), config.neighbours, ids, d2);
+    float lambda[3];
+    localEigenvalues(local, ids.data(), found, lambda);
+    if (lambda[2] > 0 && lambda[0] / lambda[2] > config.maxScatter) continue;
+    kept.push_back(candidates[i]);
+  }
+  return kept;
+}
+
+std::vector<int> densityStage(const XyzCloud& cloud, const std::vector<int>& candidates,
+                              const DensityConfig& config, int columns) {
+  if (candidates.empty()) return candidates;
+  const XyzCloud::Ptr points = subset(cloud, candidates);
+  std::vector<int> keptLocal;
+  if (!config.rangeAdaptive) {
+    pcl::RadiusOutlierRemoval<pcl::PointXYZ> filter;
+    filter.setInputCloud(points);
+    filter.setRadiusSearch(config.radius);
+    filter.setMinNeighborsInRadius(config.minNeighbours);
+    filter.filter(keptLocal);
+  } else {  // PCL's filter has one radius; same rule, per-point radius.
+    pcl::KdTreeFLANN<pcl::PointXYZ> tree;
+    tree.setInputCloud(points);
+    std::vector<int> ids;
+    std::vector<float> d2;
+    for (std::size_t i = 0; i < points->size(); ++i) {
+      const float radius = densityRadius(config, (*points)[i].getVector3fMap(), columns);
+      if (tree.radiusSearch(static_cast<int>(i), radius, ids, d2) > config.minNeighbours)
+        keptLocal.push_back(static_cast<int>(i));
+    }
+  }
+  std::vector<int> kept;
+  kept.reserve(keptLocal.size());
+  for (int i : keptLocal) kept.push_back(candidates[static_cast<std::size_t>(i)]);
+  return kept;
+}
+
+}  // namespace
+
+SegmentResult ReferenceSegmenter::segment(const LabelledCloud& in) const {
+  SegmentResult result;
+  result.structure.assign(in.points.size(), 0);
+  StageClock clock(result);
+  XyzCloud cloud;  // the returns only, as the authors' clouds were dense
+  std::vector<int> origin;
+  cloud.reserve(in.points.size());
+  origin.reserve(in.points.size());
+  for (std::size_t i = 0; i < in.points.size(); ++i) {
+    if (!in.hasReturn(i)) continue;
+    const Eigen::Vector3f& p = in.points[i];
+    cloud.push_back(pcl::PointXYZ(p.x(), p.y(), p.z()));
+    origin.push_back(static_cast<int>(i));
+  }
+  clock.mark("prepare");
+
+  std::vector<int> nearGround, structure;
+  if (config_.coarse.enabled) {
+    auto voxels = std::make_shared<XyzCloud>();
+    if (config_.coarse.voxelLeaf > 0) {
+      pcl::VoxelGrid<pcl::PointXYZ> grid;
+      const float leaf = static_cast<float>(config_.coarse.voxelLeaf);
+      grid.setLeafSize(leaf, leaf, leaf);
+      grid.setInputCloud(std::make_shared<XyzCloud>(cloud));
+      grid.filter(*voxels);
+    } else {
+      *voxels = cloud;
+    }
+    clock.mark("voxel");
+    const PlaneFit fit = groundPlane(*voxels, config_.coarse);
+    clock.mark("ransac");
+    result.groundFound = fit.found;
+    result.ground = fit.plane;
+    for (std::size_t i = 0; i < cloud.size(); ++i) {
+      const float s = fit.plane.head<3>().dot(cloud[i].getVector3fMap()) + fit.plane[3];
+      (fit.found && std::fabs(s) <= config_.coarse.distance ? nearGround : structure)
+          .push_back(static_cast<int>(i));
+    }
+    clock.mark("split");
+  } else {
+    nearGround.resize(cloud.size());
+    for (std::size_t i = 0; i < cloud.size(); ++i) nearGround[i] = static_cast<int>(i);
+  }
+  if (config_.fine.enabled) fineStage(cloud, nearGround, config_.fine, structure, clock);
+  if (config_.shape.enabled) {
+    structure = shapeStage(cloud, structure, config_.shape);
+    clock.mark("shape");
+  }
+  if (config_.density.enabled) {
+    structure = densityStage(cloud, structure, config_.density,
+                             densityColumns(config_.density, in.width, in.organized()));
+    clock.mark("density");
+  }
+  for (int i : structure) result.structure[static_cast<std::size_t>(origin[static_cast<std::size_t>(i)])] = 1;
+  clock.finish();
+  return result;
+}
+
+}  // namespace trellis::segmenter

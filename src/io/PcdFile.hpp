@@ -1,0 +1,18 @@
+#pragma once
+// Writes labelled clouds as PCD through PCL's own writer, atomically: a temporary file in the same
+// folder is renamed into place, so an interrupted or failed write never leaves a partial cloud.
+#include <string>
+
+#include "core/Point.hpp"
+
+namespace trellis {
+
+enum class PcdEncoding { kBinary, kBinaryCompressed, kAscii };
+
+// Parses "binary", "binary_compressed" or "ascii"; false when unknown.
+bool parsePcdEncoding(const std::string& name, PcdEncoding& out);
+
+// Throws trellis::Error naming `path` when the file cannot be written.
+void writeCloud(const std::string& path, const Cloud& cloud, PcdEncoding encoding);
+
+}  // namespace trellis

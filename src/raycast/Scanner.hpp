@@ -1,0 +1,41 @@
+#pragma once
+// Turns a sensor pose in a scene into one labelled scan: casts every (beam, column) ray with
+// Embree and applies the measurement model of the SensorSpec (noise, quantization, range gate,
+// intensity, ambient, dropout, divergence, motion). Every random draw is keyed by
+// (seed, cloud, row, column), so the scan is identical whatever the thread count.
+#include <cstdint>
+
+#include "core/Point.hpp"
+#include "raycast/EmbreeScene.hpp"
+#include "sensor/BeamTable.hpp"
+#include "sensor/SensorSpec.hpp"
+
+namespace trellis {
+
+enum class PointFrame { kSensor, kLidar };        // Ouster "sensor" frame (default) or lidar frame
+enum class CloudLayoutKind { kOrganized, kDense };  // rows x columns with NaN holes, or returns only
+enum class ColumnOrder { kDestaggered, kStaggered }; // one column per azimuth, or as fired
+
+struct ScanOptions {
+  PointFrame frame = PointFrame::kSensor;
+  CloudLayoutKind layout = CloudLayoutKind::kOrganized;
+  ColumnOrder order = ColumnOrder::kDestaggered;
+};
+
+class Scanner {
+ public:
+  explicit Scanner(SensorSpec spec);
+
+  const SensorSpec& spec() const { return spec_; }
+  const BeamTable& beams() const { return beams_; }
+
+  // `sensorPose` is the sensor frame in the world at the start of the sweep.
+  Cloud scan(const EmbreeScene& scene, const Pose& sensorPose, std::uint64_t seed,
+             std::uint64_t cloudIndex, const ScanOptions& options = {}) const;
+
+ private:
+  SensorSpec spec_;
+  BeamTable beams_;
+};
+
+}  // namespace trellis

@@ -1,0 +1,24 @@
+#pragma once
+// Geometry builders. Each appends meshes (and solids) to a Scene and hands out instance ids.
+#include "scene/Scene.hpp"
+
+namespace trellis {
+
+// A closed box of full size `size` centred at pose (12 triangles, outward faces).
+TriangleMesh boxMesh(const Pose& pose, const Vec3& size, const Surface& surface);
+
+// A square-tiled flat ground of extent size.x() by size.y() at height z, centred on the origin.
+void addGroundPlane(Scene& scene, const Eigen::Vector2d& size, double z, float reflectivity);
+
+// A solid box (parallelepiped) with its own instance id; returns the id.
+std::uint32_t addBox(Scene& scene, const Pose& pose, const Vec3& size, SemanticClass semantic,
+                     float reflectivity);
+
+// One straight lattice member of rectangular section from `from` to `to` (world frame). The
+// section's width lies horizontal (or along x for vertical members), turned by `rollDeg` about
+// the member's axis. Returns the member's instance id.
+std::uint32_t addBoxMember(Scene& scene, const Vec3& from, const Vec3& to,
+                           const Eigen::Vector2d& section, double rollDeg,
+                           SemanticClass semantic, float reflectivity);
+
+}  // namespace trellis
