@@ -1,3 +1,21 @@
-# Placeholder: the segmenter library lands here (target trellis_segmenter).
-add_library(trellis_segmenter INTERFACE)
+# The ICINCO 2023 segmenter: shared stage code, the PCL reference and the fast implementation.
+add_library(trellis_segmenter
+  SegmenterConfig.cpp
+  Segmenter.cpp
+  ClusterTest.cpp
+  GroundPlane.cpp
+  LocalShape.cpp
+  LabelledPcdWriter.cpp
+  reference/ReferenceSegmenter.cpp
+  fast/NeighbourSearch.cpp
+  fast/VoxelCentroids.cpp
+  fast/FastSegmenter.cpp)
+# Headers are included as "segmenter/...".
+target_include_directories(trellis_segmenter PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(trellis_segmenter
+  PUBLIC trellis_core trellis_io
+  PRIVATE ${PCL_COMMON_LIBRARIES} ${PCL_KDTREE_LIBRARIES} ${PCL_SEARCH_LIBRARIES}
+          ${PCL_FEATURES_LIBRARIES} ${PCL_FILTERS_LIBRARIES} ${PCL_SEGMENTATION_LIBRARIES}
+          ${PCL_SAMPLE_CONSENSUS_LIBRARIES} trellis_warnings)
+
 add_subdirectory(evaluation)

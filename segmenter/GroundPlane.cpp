@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#define PCL_NO_PRECOMPILE
 #include <pcl/common/eigen.h>
 
 namespace trellis::segmenter {

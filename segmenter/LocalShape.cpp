@@ -1,6 +1,5 @@
 #include "segmenter/LocalShape.hpp"
 
-#define PCL_NO_PRECOMPILE
 #include <pcl/common/eigen.h>
 
 namespace trellis::segmenter {

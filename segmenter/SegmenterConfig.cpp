@@ -116,6 +116,11 @@ void readDensity(YamlMap& m, DensityConfig& c) {
   }
 }
 
+void readFast(YamlMap& m, FastConfig& c) {
+  c.nearestHalfDeg = positive(m, "nearest_window_deg", c.nearestHalfDeg);
+  c.radiusHalfDeg = positive(m, "radius_window_deg", c.radiusHalfDeg);
+}
+
 }  // namespace
 
 SegmenterConfig loadSegmenterConfig(const std::string& path) {
@@ -136,6 +141,7 @@ SegmenterConfig loadSegmenterConfig(const std::string& path) {
   section(top, "fine", [&](YamlMap& m) { readFine(m, config.fine); });
   section(top, "shape", [&](YamlMap& m) { readShape(m, config.shape); });
   section(top, "density", [&](YamlMap& m) { readDensity(m, config.density); });
+  section(top, "fast", [&](YamlMap& m) { readFast(m, config.fast); });
   top.finish();
   return config;
 }
@@ -175,7 +181,10 @@ std::string toYaml(const SegmenterConfig& c) {
       << "  min_neighbours: " << c.density.minNeighbours << "\n"
       << "  range_adaptive: " << b(c.density.rangeAdaptive) << "\n"
       << "  range_factor: " << c.density.rangeFactor << "\n"
-      << "  columns: " << c.density.columns << "\n";
+      << "  columns: " << c.density.columns << "\n"
+      << "fast:\n"
+      << "  nearest_window_deg: " << c.fast.nearestHalfDeg << "\n"
+      << "  radius_window_deg: " << c.fast.radiusHalfDeg << "\n";
   return out.str();
 }
 

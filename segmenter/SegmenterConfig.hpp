@@ -57,6 +57,12 @@ struct DensityConfig {
   int columns = 0;           // column count for the spacing; 0 = the cloud's width (organized)
 };
 
+// The fast implementation's shared neighbourhood on organized scans (range-image windows).
+struct FastConfig {
+  double nearestHalfDeg = 2.1;  // half window for k-nearest queries (~13 x 7 pixels at 512 cols)
+  double radiusHalfDeg = 6.0;   // largest half window a radius count may scan
+};
+
 struct SegmenterConfig {
   std::string name = "hybrid";
   Implementation implementation = Implementation::kFast;
@@ -64,6 +70,7 @@ struct SegmenterConfig {
   FineConfig fine;
   ShapeConfig shape;
   DensityConfig density;
+  FastConfig fast;
 };
 
 // Reads a config file; every problem (missing file, bad value, unknown key) throws trellis::Error

@@ -13,3 +13,6 @@ endfunction()
 
 add_subdirectory(segmenter)
 add_subdirectory(evaluation)
+
+trellis_add_test(test_sensor SOURCES test_sensor.cpp LIBS trellis_sensor)
+trellis_add_test(test_scan SOURCES test_scan.cpp LIBS trellis_raycast)

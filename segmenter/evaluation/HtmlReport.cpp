@@ -23,6 +23,7 @@ th { background: #f2f2f2; } td:first-child, th:first-child { text-align: left; }
 .legend span { display: inline-block; margin-right: 14px; font-size: 13px; }
 .legend i { display: inline-block; width: 12px; height: 12px; margin-right: 4px; vertical-align: middle; }
 .sample img { border: 1px solid #ccc; image-rendering: pixelated; }
+.birdseye { width: 600px; max-width: 100%; }
 .range { width: 100%; max-width: 1100px; }
 pre { background: #f7f7f7; padding: 8px; font-size: 12px; overflow: auto; max-height: 300px; }
 )";

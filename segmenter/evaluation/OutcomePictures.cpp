@@ -14,8 +14,9 @@ namespace trellis::eval {
 namespace {
 
 constexpr Rgb kBackground{255, 255, 255};
-constexpr Rgb kRing{215, 222, 235};
-constexpr Rgb kNoReturnPixel{30, 30, 30};
+constexpr Rgb kRing{200, 218, 245};  // light blue, so rings never read as scan lines
+// Light, so that the dark-red false negatives stand out in the sky of a range image too.
+constexpr Rgb kNoReturnPixel{236, 236, 236};
 
 void drawRings(RgbImage& image, double halfExtent, double ringStep) {
   const double centre = image.width / 2.0;
@@ -45,9 +46,9 @@ RgbImage::RgbImage(std::uint32_t w, std::uint32_t h, Rgb fill) : width(w), heigh
 Rgb outcomeColour(Outcome o) {
   switch (o) {
     case Outcome::kTruePositive: return {26, 152, 80};    // green
-    case Outcome::kTrueNegative: return {170, 170, 170};  // grey
-    case Outcome::kFalsePositive: return {240, 40, 40};   // bright red
-    case Outcome::kFalseNegative: return {130, 0, 30};    // dark crimson
+    case Outcome::kTrueNegative: return {150, 150, 150};  // grey
+    case Outcome::kFalsePositive: return {235, 30, 30};   // bright red
+    case Outcome::kFalseNegative: return {140, 0, 50};    // dark crimson
     case Outcome::kNoReturn: break;
   }
   return kNoReturnPixel;
@@ -74,12 +75,13 @@ RgbImage birdsEyeImage(const std::vector<Eigen::Vector3f>& points, const std::ve
   drawRings(image, halfExtent, ringStep);
   const double pxPerM = sizePx / (2.0 * halfExtent);
   // Painter's order: errors last so that a few misclassified points are never hidden by the many
-  // correct ones beneath or above them; errors also get 2 x 2 pixels.
+  // correct ones beneath or above them. Everything but the (many) true negatives gets 2 x 2 pixels
+  // so that thin structure stays visible at this scale.
   const Outcome order[] = {Outcome::kTrueNegative, Outcome::kTruePositive, Outcome::kFalseNegative,
                            Outcome::kFalsePositive};
   for (const Outcome pass : order) {
     const Rgb colour = outcomeColour(pass);
-    const int dot = (pass == Outcome::kFalseNegative || pass == Outcome::kFalsePositive) ? 2 : 1;
+    const int dot = pass == Outcome::kTrueNegative ? 1 : 2;
     for (std::size_t i = 0; i < points.size(); ++i) {
       if (outcomes[i] != pass) continue;
       const double px = (points[i].x() + halfExtent) * pxPerM;

@@ -35,7 +35,9 @@ std::string svgBarChart(const BarChartSpec& spec, int width, int height) {
       if (v) dataMax = std::max(dataMax, *v);
     }
   }
-  const double yMax = spec.yMax.value_or(niceCeiling(dataMax));
+  // Counts (no decimals) get at least 0-5 so that every tick is a whole number.
+  const bool counts = spec.valueDecimals == 0;
+  const double yMax = spec.yMax.value_or(counts ? std::max(5.0, niceCeiling(dataMax)) : niceCeiling(dataMax));
 
   std::ostringstream svg;
   svg << "<svg xmlns=\"http://www.w3.org/2000/svg\" class=\"chart\" width=\"" << width << "\" height=\""
@@ -60,7 +62,7 @@ std::string svgBarChart(const BarChartSpec& spec, int width, int height) {
     svg << "<line x1=\"" << num(left) << "\" x2=\"" << num(left + plotW) << "\" y1=\"" << num(y) << "\" y2=\""
         << num(y) << "\" stroke=\"#e3e3e3\"/>"
         << "<text x=\"" << num(left - 4) << "\" y=\"" << num(y + 4) << "\" text-anchor=\"end\" font-size=\"10\">"
-        << formatFixed(value, yMax < 5 ? 1 : 0) << "</text>\n";
+        << formatFixed(value, counts || yMax >= 5 ? 0 : 1) << "</text>\n";
   }
   svg << "<line x1=\"" << num(left) << "\" x2=\"" << num(left) << "\" y1=\"" << num(top) << "\" y2=\""
       << num(top + plotH) << "\" stroke=\"#555\"/>"
@@ -79,7 +81,7 @@ std::string svgBarChart(const BarChartSpec& spec, int width, int height) {
   const double groupW = plotW / static_cast<double>(nCat);
   const double barW = groupW * 0.8 / static_cast<double>(nSeries);
   // Thin out labels when there are many categories (histogram bins) so they do not overlap.
-  const std::size_t labelEvery = std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(nCat * 40.0 / plotW)));
+  const std::size_t labelEvery = std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(static_cast<double>(nCat) * 40.0 / plotW)));
   for (std::size_t c = 0; c < nCat; ++c) {
     const double groupX = left + groupW * static_cast<double>(c);
     for (std::size_t s = 0; s < spec.series.size(); ++s) {
@@ -96,7 +98,7 @@ std::string svgBarChart(const BarChartSpec& spec, int width, int height) {
           << "\" height=\"" << num(h) << "\" fill=\"" << series.colour << "\"><title>" << htmlEscape(series.name)
           << " " << htmlEscape(spec.categories[c]) << ": " << formatFixed(*value, spec.valueDecimals)
           << "</title></rect>\n";
-      if (spec.showValues) {
+      if (spec.showValues && (spec.showZeroValues || *value != 0.0)) {
         svg << "<text x=\"" << num(x + barW / 2) << "\" y=\"" << num(top + plotH - h - 2)
             << "\" text-anchor=\"middle\" font-size=\"8\">" << formatFixed(*value, spec.valueDecimals)
             << "</text>\n";
@@ -124,6 +126,7 @@ std::string svgHistogram(const std::string& title, const std::vector<double>& va
   spec.yLabel = "count";
   spec.valueDecimals = 0;
   spec.showValues = bins <= 25;
+  spec.showZeroValues = false;
   BarSeries series{xLabel, colour, std::vector<Figure>(static_cast<std::size_t>(bins), 0.0)};
   const double span = hi > lo ? hi - lo : 1.0;
   for (const double v : values) {

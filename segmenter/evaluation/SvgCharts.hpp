@@ -24,6 +24,7 @@ struct BarChartSpec {
   std::optional<double> yMax;  // fixed top (1.0 for figures); else the data's maximum
   int valueDecimals = 2;
   bool showValues = true;      // print each bar's value above it
+  bool showZeroValues = true;  // false for histograms, where empty bins would only add noise
 };
 
 std::string svgBarChart(const BarChartSpec& spec, int width = 560, int height = 300);

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#define PCL_NO_PRECOMPILE
 #include <pcl/kdtree/kdtree_flann.h>
 
 namespace trellis::segmenter {
@@ -23,7 +22,7 @@ struct Offset {
 
 class RangeImageNeighbours final : public NeighbourSearch {
  public:
-  RangeImageNeighbours(const LabelledCloud& cloud, const FastWindow& window)
+  RangeImageNeighbours(const LabelledCloud& cloud, const FastConfig& window)
       : points_(cloud.points), width_(static_cast<int>(cloud.width)),
         height_(static_cast<int>(cloud.height)) {
     const double colDeg = 360.0 / width_;
@@ -148,7 +147,7 @@ class KdTreeNeighbours final : public NeighbourSearch {
 }  // namespace
 
 std::unique_ptr<NeighbourSearch> makeRangeImageNeighbours(const LabelledCloud& cloud,
-                                                          const FastWindow& window) {
+                                                          const FastConfig& window) {
   return std::make_unique<RangeImageNeighbours>(cloud, window);
 }
 

@@ -12,13 +12,9 @@
 #include <Eigen/Core>
 
 #include "io/CloudReader.hpp"
+#include "segmenter/SegmenterConfig.hpp"
 
 namespace trellis::segmenter {
-
-struct FastWindow {
-  double nearestHalfDeg = 2.1;  // half size of the k-nearest window (~13 x 7 pixels at 512 cols)
-  double radiusHalfDeg = 6.0;   // largest half window the radius count may scan
-};
 
 class NeighbourSearch {
  public:
@@ -32,7 +28,7 @@ class NeighbourSearch {
 
 // For an organized cloud (height > 1, row-major, NaN = no return). Columns wrap around (360 deg).
 std::unique_ptr<NeighbourSearch> makeRangeImageNeighbours(const LabelledCloud& cloud,
-                                                          const FastWindow& window);
+                                                          const FastConfig& window);
 // For any cloud; the tree holds every return once.
 std::unique_ptr<NeighbourSearch> makeKdTreeNeighbours(const LabelledCloud& cloud);
 

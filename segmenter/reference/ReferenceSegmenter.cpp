@@ -1,6 +1,6 @@
 #include "segmenter/reference/ReferenceSegmenter.hpp"
+#include "segmenter/reference/ReferenceStages.hpp"
 
-#define PCL_NO_PRECOMPILE
 #include <pcl/features/normal_3d.h>
 #include <pcl/filters/radius_outlier_removal.h>
 #include <pcl/filters/voxel_grid.h>
@@ -18,10 +18,9 @@
 
 namespace trellis::segmenter {
 
+namespace reference {
+
 namespace {
-
-using XyzCloud = pcl::PointCloud<pcl::PointXYZ>;
-
 XyzCloud::Ptr subset(const XyzCloud& cloud, const std::vector<int>& ids) {
   auto out = std::make_shared<XyzCloud>();
   out->reserve(ids.size());
@@ -34,6 +33,7 @@ std::vector<Eigen::Vector3f> asVectors(const XyzCloud& cloud) {
   for (std::size_t i = 0; i < cloud.size(); ++i) v[i] = cloud[i].getVector3fMap();
   return v;
 }
+}  // namespace
 
 // RANSAC on the voxel cloud; the paper's plane, or the improved one-sided choice (not in PCL).
 PlaneFit groundPlane(const XyzCloud& voxels, const CoarseConfig& config) {
@@ -143,7 +143,9 @@ std::vector<int> densityStage(const XyzCloud& cloud, const std::vector<int>& can
   return kept;
 }
 
-}  // namespace
+}  // namespace reference
+
+using namespace reference;  // this file is the reference implementation
 
 SegmentResult ReferenceSegmenter::segment(const LabelledCloud& in) const {
   SegmentResult result;

@@ -36,7 +36,8 @@ std::vector<int> asInts(const YamlMap& map, const YAML::Node& n, const std::stri
 
 YAML::Node childOf(const YAML::Node& node, const char* key) {
   const YAML::Node& constNode = node;
-  return node.IsMap() ? constNode[key] : YAML::Node();
+  // A default-constructed Node is a defined null; "absent" must be an undefined node.
+  return node.IsMap() ? constNode[key] : YAML::Node(YAML::NodeType::Undefined);
 }
 
 bool looksLikeOusterMetadata(const YAML::Node& root) {
@@ -47,7 +48,7 @@ bool looksLikeOusterMetadata(const YAML::Node& root) {
 YAML::Node ousterKey(const YAML::Node& root, const char* section, const char* key) {
   if (YAML::Node flat = childOf(root, key)) return flat;
   if (YAML::Node nested = childOf(root, section)) return childOf(nested, key);
-  return {};
+  return YAML::Node(YAML::NodeType::Undefined);
 }
 
 void readBeams(YamlMap& beams, SensorSpec& s) {
@@ -156,18 +157,19 @@ SensorSpec sensorFromOusterMetadata(const YAML::Node& root, const std::string& f
     top.fail("Ouster metadata has " + std::to_string(s.altitudeDeg.size()) +
              " beam_altitude_angles but " + std::to_string(s.azimuthDeg.size()) +
              " beam_azimuth_angles");
-  if (YAML::Node pixels = ousterKey(root, "lidar_data_format", "pixels_per_column");
+  s.beamOriginM = top.asNumber(require("beam_intrinsics", "lidar_origin_to_beam_origin_mm"),
+                               "lidar_origin_to_beam_origin_mm") * 1e-3;
+  // columns_per_frame lives in data_format (FW 2.0-2.3) or lidar_data_format (FW 2.4+).
+  // (yaml-cpp cannot re-assign an undefined node, so pick before constructing.)
+  const bool legacyFormat = static_cast<bool>(childOf(root, "data_format"));
+  YAML::Node format = childOf(root, legacyFormat ? "data_format" : "lidar_data_format");
+  if (!format) top.fail("Ouster metadata lacks 'data_format' (columns_per_frame)");
+  YamlMap formatMap(format, file, "'data_format'");
+  if (YAML::Node pixels = childOf(format, "pixels_per_column");
       pixels && top.asInteger(pixels, "pixels_per_column") !=
                     static_cast<long long>(s.altitudeDeg.size()))
     top.fail(pixels, "pixels_per_column disagrees with the " +
                          std::to_string(s.altitudeDeg.size()) + " beam angles");
-  s.beamOriginM = top.asNumber(require("beam_intrinsics", "lidar_origin_to_beam_origin_mm"),
-                               "lidar_origin_to_beam_origin_mm") * 1e-3;
-  // columns_per_frame lives in data_format (FW 2.0-2.3) or lidar_data_format (FW 2.4+).
-  YAML::Node format = childOf(root, "data_format");
-  if (!format) format = childOf(root, "lidar_data_format");
-  if (!format) top.fail("Ouster metadata lacks 'data_format' (columns_per_frame)");
-  YamlMap formatMap(format, file, "'data_format'");
   s.columns = static_cast<int>(top.asInteger(formatMap.requireChild("columns_per_frame"),
                                               "columns_per_frame"));
   if (s.columns < 1 || s.columns > 16384) top.fail(format, "columns_per_frame must be 1..16384");

@@ -1,1 +1,6 @@
-# Evaluation tests land here.
+# The evaluator's tests: each builds its own crafted clouds (EvaluationTestData.hpp) in a temp dir.
+trellis_add_test(evaluation_metrics_test SOURCES MetricsTest.cpp LIBS trellis_evaluation)
+trellis_add_test(evaluation_timing_test SOURCES TimingTest.cpp LIBS trellis_evaluation)
+trellis_add_test(evaluation_run_test SOURCES EvaluationRunTest.cpp LIBS trellis_evaluation)
+trellis_add_test(evaluation_report_test SOURCES ReportTest.cpp LIBS trellis_evaluation)
+trellis_add_test(evaluate_command_test SOURCES EvaluateCommandTest.cpp LIBS trellis_evaluation)

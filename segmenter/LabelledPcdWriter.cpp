@@ -1,0 +1,78 @@
+#include "segmenter/LabelledPcdWriter.hpp"
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include "core/Error.hpp"
+
+namespace trellis::segmenter {
+
+namespace {
+
+// A temp name unique per thread, in the target's folder so the rename never crosses devices.
+std::string tempPath(const std::string& path) {
+  std::ostringstream name;
+  name << path << ".tmp." << std::hash<std::thread::id>{}(std::this_thread::get_id());
+  return name.str();
+}
+
+void commit(const std::string& temp, const std::string& path) {
+  std::error_code ec;
+  std::filesystem::rename(temp, path, ec);
+  if (ec) {
+    std::filesystem::remove(temp, ec);
+    throw Error(path + ": cannot write (" + ec.message() + ")");
+  }
+}
+
+void writeBytes(const std::string& path, const char* data, std::size_t size) {
+  const std::string temp = tempPath(path);
+  {
+    std::ofstream out(temp, std::ios::binary | std::ios::trunc);
+    if (out) out.write(data, static_cast<std::streamsize>(size));
+    if (out) out.flush();
+    if (!out) {
+      const std::string reason = std::strerror(errno);
+      std::error_code ec;
+      std::filesystem::remove(temp, ec);
+      throw Error(path + ": cannot write (" + reason + ")");
+    }
+  }
+  commit(temp, path);
+}
+
+}  // namespace
+
+void writeFileAtomically(const std::string& path, const std::string& text) {
+  writeBytes(path, text.data(), text.size());
+}
+
+void writeLabelledPcd(const std::string& path, const LabelledCloud& cloud,
+                      const std::vector<std::uint8_t>& labels) {
+  const std::size_t n = cloud.points.size();
+  if (labels.size() != n) throw Error(path + ": label count does not match the cloud");
+  const std::uint32_t width = cloud.width > 0 ? cloud.width : static_cast<std::uint32_t>(n);
+  const std::uint32_t height = cloud.height > 0 ? cloud.height : 1;
+  std::ostringstream header;
+  header << "# .PCD v0.7 - Point Cloud Data file format\n"
+         << "VERSION 0.7\nFIELDS x y z label\nSIZE 4 4 4 4\nTYPE F F F U\nCOUNT 1 1 1 1\n"
+         << "WIDTH " << width << "\nHEIGHT " << height << "\nVIEWPOINT 0 0 0 1 0 0 0\n"
+         << "POINTS " << n << "\nDATA binary\n";
+  std::string bytes = header.str();
+  const std::size_t offset = bytes.size();
+  bytes.resize(offset + n * 16);
+  char* out = bytes.data() + offset;
+  for (std::size_t i = 0; i < n; ++i, out += 16) {
+    const std::uint32_t label = cloud.hasReturn(i) ? labels[i] : 0u;
+    std::memcpy(out, cloud.points[i].data(), 12);
+    std::memcpy(out + 12, &label, 4);
+  }
+  writeBytes(path, bytes.data(), bytes.size());
+}
+
+}  // namespace trellis::segmenter

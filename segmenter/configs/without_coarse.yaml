@@ -1,0 +1,25 @@
+# ICINCO 2023 "without coarse": no RANSAC split; region growing on the whole cloud, clusters
+# kept with ratio <= 0.1 and module < 2.0 m. Paper Table 1: P 0.9952 R 0.4422 F1 0.6123.
+name: without_coarse
+implementation: fast          # reference (PCL classes) | fast (shared range-image neighbourhood)
+coarse:
+  enabled: false              # region growing sees the whole cloud
+  voxel_leaf: 0.05            # m, RANSAC input only
+  distance: 0.5               # m, RANSAC inlier distance = near-ground half band
+  iterations: 1000
+  optimize_coefficients: true
+fine:
+  enabled: true
+  normals_k: 30
+  smoothness_deg: 10
+  curvature_threshold: 1.0
+  neighbours: 10
+  min_cluster_size: 50
+  max_cluster_size: 25000
+  test: hybrid                # ratio | module | hybrid
+  max_ratio: 0.1              # lambda1 / lambda2 (paper value for this variant)
+  max_module: 2.0             # m, largest extent along the principal axes
+density:
+  enabled: true
+  radius: 0.1                 # m
+  min_neighbours: 5

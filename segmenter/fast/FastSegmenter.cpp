@@ -1,0 +1,219 @@
+#include "segmenter/fast/FastSegmenter.hpp"
+#include "segmenter/fast/FastStages.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "segmenter/ClusterTest.hpp"
+#include "segmenter/GroundPlane.hpp"
+#include "segmenter/LocalShape.hpp"
+#include "segmenter/StageClock.hpp"
+#include "segmenter/fast/NeighbourSearch.hpp"
+#include "segmenter/fast/VoxelCentroids.hpp"
+
+namespace trellis::segmenter {
+
+namespace fast {
+
+
+// Normals from k nearest near-ground points; the first `neighbours` of the same sorted list are
+// kept for region growing (PCL's two kNN searches answered by one).
+void normalsStage(const LabelledCloud& cloud, const FineConfig& config, NeighbourSearch& search,
+                  Workspace& w) {
+  const int k = config.normalsK;
+  w.stride = std::min(config.neighbours, k);
+  w.normals.assign(cloud.points.size(), Eigen::Vector3f::Zero());
+  w.curvature.assign(cloud.points.size(), std::numeric_limits<float>::infinity());
+  w.neighbours.assign(cloud.points.size() * static_cast<std::size_t>(w.stride), -1);
+  w.neighbourCount.assign(cloud.points.size(), 0);
+  std::vector<int> ids(static_cast<std::size_t>(k));
+  for (int i : w.nearIds) {
+    const int n = search.nearest(i, w.nearGround.data(), k, ids.data());
+    const int kept = std::min(n, w.stride);
+    std::copy(ids.begin(), ids.begin() + kept,
+              w.neighbours.begin() + static_cast<std::ptrdiff_t>(i) * w.stride);
+    w.neighbourCount[static_cast<std::size_t>(i)] = static_cast<std::uint8_t>(kept);
+    // Fewer than 3 points span no plane: a zero normal joins no region, an infinite curvature
+    // seeds last and never grows.
+    if (n < 3) continue;
+    localNormal(cloud.points, ids.data(), n, w.normals[static_cast<std::size_t>(i)],
+                w.curvature[static_cast<std::size_t>(i)]);
+  }
+}
+
+// pcl::RegionGrowing's algorithm exactly: seeds in order of curvature, breadth-first growth over
+// each point's neighbour list, a neighbour joins if its normal is within the smoothness angle of
+// the current point's and grows further if its curvature is under the threshold. Returns the
+// cluster id per point (-1 = none) and the cluster count.
+int regionGrowingStage(const FineConfig& config, Workspace& w, std::vector<int>& labels,
+                       std::vector<int>& sizes) {
+  std::vector<std::pair<float, int>> order;
+  order.reserve(w.nearIds.size());
+  for (int i : w.nearIds) order.emplace_back(w.curvature[static_cast<std::size_t>(i)], i);
+  std::sort(order.begin(), order.end(),
+            [](const auto& a, const auto& b) { return a.first < b.first; });
+  labels.assign(w.curvature.size(), -1);
+  sizes.clear();
+  const float cosine = static_cast<float>(std::cos(config.smoothnessDeg * M_PI / 180.0));
+  const float curvatureLimit = static_cast<float>(config.curvatureThreshold);
+  std::vector<int> queue(w.nearIds.size());
+  int region = 0;
+  for (const auto& entry : order) {
+    const int seed = entry.second;
+    if (labels[static_cast<std::size_t>(seed)] != -1) continue;
+    std::size_t head = 0, tail = 0;
+    queue[tail++] = seed;
+    labels[static_cast<std::size_t>(seed)] = region;
+    int size = 1;
+    while (head < tail) {
+      const int current = queue[head++];
+      const Eigen::Vector3f& normal = w.normals[static_cast<std::size_t>(current)];
+      const int* list = w.neighbours.data() + static_cast<std::ptrdiff_t>(current) * w.stride;
+      const int count = w.neighbourCount[static_cast<std::size_t>(current)];
+      for (int m = 0; m < count; ++m) {
+        const int j = list[m];
+        if (labels[static_cast<std::size_t>(j)] != -1) continue;
+        if (std::fabs(w.normals[static_cast<std::size_t>(j)].dot(normal)) < cosine) continue;
+        labels[static_cast<std::size_t>(j)] = region;
+        ++size;
+        if (!(w.curvature[static_cast<std::size_t>(j)] > curvatureLimit)) queue[tail++] = j;
+      }
+    }
+    sizes.push_back(size);
+    ++region;
+  }
+  return region;
+}
+
+// PCA test of every cluster within the size limits; members of passing clusters -> structure.
+void clusterTestStage(const LabelledCloud& cloud, const FineConfig& config, const std::vector<int>& labels,
+                      const std::vector<int>& sizes, Workspace& w) {
+  // Counting sort of the near-ground points by cluster, so each cluster is one contiguous run.
+  std::vector<int> start(sizes.size() + 1, 0);
+  for (std::size_t c = 0; c < sizes.size(); ++c) start[c + 1] = start[c] + sizes[c];
+  std::vector<int> members(static_cast<std::size_t>(start.back()));
+  std::vector<int> fill(start.begin(), start.end() - 1);
+  for (int i : w.nearIds) {
+    const int c = labels[static_cast<std::size_t>(i)];
+    if (c >= 0) members[static_cast<std::size_t>(fill[static_cast<std::size_t>(c)]++)] = i;
+  }
+  for (std::size_t c = 0; c < sizes.size(); ++c) {
+    if (sizes[c] < config.minClusterSize || sizes[c] > config.maxClusterSize) continue;
+    const int* run = members.data() + start[c];
+    const ClusterShape shape = clusterShape(cloud.points, run, static_cast<std::size_t>(sizes[c]));
+    if (!passesClusterTest(shape, config)) continue;
+    for (int m = 0; m < sizes[c]; ++m) w.structure[static_cast<std::size_t>(run[m])] = 1;
+  }
+}
+
+void shapeStage(const LabelledCloud& cloud, const ShapeConfig& config, NeighbourSearch& search,
+                Workspace& w) {
+  std::vector<int> ids(static_cast<std::size_t>(config.neighbours));
+  std::vector<int> rejected;
+  for (int i : w.validIds) {
+    if (!w.structure[static_cast<std::size_t>(i)]) continue;
+    const int n = search.nearest(i, w.structure.data(), config.neighbours, ids.data());
+    if (n < 3) continue;
+    float lambda[3];
+    localEigenvalues(cloud.points, ids.data(), n, lambda);
+    if (lambda[2] > 0 && lambda[0] / lambda[2] > config.maxScatter) rejected.push_back(i);
+  }
+  for (int i : rejected) w.structure[static_cast<std::size_t>(i)] = 0;
+}
+
+void densityStage(const LabelledCloud& cloud, const DensityConfig& config, NeighbourSearch& search,
+                  Workspace& w) {
+  const int columns = densityColumns(config, cloud.width, cloud.organized());
+  std::vector<int> rejected;  // applied after the pass: every point sees the same input set
+  for (int i : w.validIds) {
+    if (!w.structure[static_cast<std::size_t>(i)]) continue;
+    const float radius = densityRadius(config, cloud.points[static_cast<std::size_t>(i)], columns);
+    if (search.countWithin(i, w.structure.data(), radius, config.minNeighbours) < config.minNeighbours)
+      rejected.push_back(i);
+  }
+  for (int i : rejected) w.structure[static_cast<std::size_t>(i)] = 0;
+}
+
+void initWorkspace(const LabelledCloud& cloud, Workspace& w) {
+  const std::size_t n = cloud.points.size();
+  w = Workspace();
+  w.valid.assign(n, 0);
+  w.structure.assign(n, 0);
+  w.validIds.reserve(n);
+  for (std::size_t i = 0; i < n; ++i)
+    if (cloud.hasReturn(i)) {
+      w.valid[i] = 1;
+      w.validIds.push_back(static_cast<int>(i));
+    }
+}
+
+}  // namespace fast
+
+using namespace fast;  // this file is the fast implementation
+
+SegmentResult FastSegmenter::segment(const LabelledCloud& cloud) const {
+  SegmentResult result;
+  StageClock clock(result);
+  const std::size_t n = cloud.points.size();
+  Workspace w;
+  initWorkspace(cloud, w);
+  const bool organized = cloud.organized() && static_cast<std::size_t>(cloud.width) * cloud.height == n;
+  std::unique_ptr<NeighbourSearch> search =
+      organized ? makeRangeImageNeighbours(cloud, config_.fast) : makeKdTreeNeighbours(cloud);
+  clock.mark("prepare");
+
+  if (config_.coarse.enabled) {
+    std::vector<Eigen::Vector3f> voxels;
+    if (config_.coarse.voxelLeaf > 0) {
+      voxelCentroids(cloud.points, w.validIds, static_cast<float>(config_.coarse.voxelLeaf), voxels);
+    } else {
+      voxels.reserve(w.validIds.size());
+      for (int i : w.validIds) voxels.push_back(cloud.points[static_cast<std::size_t>(i)]);
+    }
+    clock.mark("voxel");
+    const PlaneFit fit = fitGroundPlane(voxels, config_.coarse);
+    clock.mark("ransac");
+    result.groundFound = fit.found;
+    result.ground = fit.plane;
+    w.nearGround.assign(n, 0);
+    const float band = static_cast<float>(config_.coarse.distance);
+    for (int i : w.validIds) {
+      const float s = fit.plane.head<3>().dot(cloud.points[static_cast<std::size_t>(i)]) + fit.plane[3];
+      if (fit.found && std::fabs(s) <= band) {
+        w.nearGround[static_cast<std::size_t>(i)] = 1;
+        w.nearIds.push_back(i);
+      } else {
+        w.structure[static_cast<std::size_t>(i)] = 1;
+      }
+    }
+    clock.mark("split");
+  } else {
+    w.nearGround = w.valid;
+    w.nearIds = w.validIds;
+  }
+
+  if (config_.fine.enabled &&
+      w.nearIds.size() >= static_cast<std::size_t>(std::max(config_.fine.normalsK, 3))) {
+    normalsStage(cloud, config_.fine, *search, w);
+    clock.mark("normals");
+    std::vector<int> labels, sizes;
+    regionGrowingStage(config_.fine, w, labels, sizes);
+    clock.mark("region_growing");
+    clusterTestStage(cloud, config_.fine, labels, sizes, w);
+    clock.mark("cluster_test");
+  }
+  if (config_.shape.enabled) {
+    shapeStage(cloud, config_.shape, *search, w);
+    clock.mark("shape");
+  }
+  if (config_.density.enabled) {
+    densityStage(cloud, config_.density, *search, w);
+    clock.mark("density");
+  }
+  result.structure = std::move(w.structure);
+  clock.finish();
+  return result;
+}
+
+}  // namespace trellis::segmenter

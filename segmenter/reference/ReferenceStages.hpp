@@ -1,0 +1,30 @@
+#pragma once
+// The reference implementation's stages: PCL classes over a dense pcl::PointXYZ cloud of the
+// returns, subsets given as index lists into it.
+#include <vector>
+
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+
+#include "segmenter/GroundPlane.hpp"
+#include "segmenter/SegmenterConfig.hpp"
+#include "segmenter/StageClock.hpp"
+
+namespace trellis::segmenter::reference {
+
+using XyzCloud = pcl::PointCloud<pcl::PointXYZ>;
+
+// pcl::SACSegmentation (SACMODEL_PLANE, SAC_RANSAC), or the improved one-sided RANSAC.
+PlaneFit groundPlane(const XyzCloud& voxels, const CoarseConfig& config);
+// pcl::NormalEstimation + pcl::RegionGrowing on cloud[nearGround]; members of clusters passing the
+// PCA test are appended to `structure`. Marks normals, region_growing, cluster_test on the clock.
+void fineStage(const XyzCloud& cloud, const std::vector<int>& nearGround, const FineConfig& config,
+               std::vector<int>& structure, StageClock& clock);
+// Improved: candidates whose k-neighbourhood is not volumetric scatter.
+std::vector<int> shapeStage(const XyzCloud& cloud, const std::vector<int>& candidates,
+                            const ShapeConfig& config);
+// pcl::RadiusOutlierRemoval on cloud[candidates] (or its range-adaptive variant): the kept ones.
+std::vector<int> densityStage(const XyzCloud& cloud, const std::vector<int>& candidates,
+                              const DensityConfig& config, int columns);
+
+}  // namespace trellis::segmenter::reference

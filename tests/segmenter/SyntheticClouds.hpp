@@ -1,0 +1,101 @@
+#pragma once
+// Synthetic clouds the segmenter tests build for themselves: an analytic OS1-like scan of a ground
+// plane with a few vertical bars (organized 128 x 512), plus small dense helpers.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <random>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "io/CloudReader.hpp"
+
+namespace trellis::test {
+
+struct Box {
+  Eigen::Vector3f lo, hi;
+};
+
+// Ray from the origin against an axis-aligned box (slab test); +inf when missed.
+inline float hitBox(const Eigen::Vector3f& d, const Box& b) {
+  float t0 = 0, t1 = std::numeric_limits<float>::infinity();
+  for (int a = 0; a < 3; ++a) {
+    if (std::fabs(d[a]) < 1e-9f) {
+      if (0 < b.lo[a] || 0 > b.hi[a]) return std::numeric_limits<float>::infinity();
+      continue;
+    }
+    float ta = b.lo[a] / d[a], tb = b.hi[a] / d[a];
+    if (ta > tb) std::swap(ta, tb);
+    t0 = std::max(t0, ta);
+    t1 = std::min(t1, tb);
+  }
+  return t0 <= t1 && t0 > 0 ? t0 : std::numeric_limits<float>::infinity();
+}
+
+// Ground at z = -groundDepth, vertical 0.2 m bars 4 m tall standing on it, a 30 m range limit,
+// 8 mm range noise. Labels: 1 ground, 2 structure, 0 no return.
+inline LabelledCloud scanBarsOnGround(float groundDepth = 1.8f, unsigned seed = 1) {
+  const std::uint32_t rows = 128, cols = 512;
+  std::vector<Box> bars;
+  const float ground = -groundDepth;
+  for (const auto& xy : std::vector<Eigen::Vector2f>{{2.0f, 0.5f}, {-2.0f, 1.5f}, {0.5f, -3.0f},
+                                                     {3.0f, 3.0f}, {-4.0f, -4.0f}, {6.0f, -1.0f}})
+    bars.push_back({{xy.x() - 0.1f, xy.y() - 0.1f, ground}, {xy.x() + 0.1f, xy.y() + 0.1f, ground + 4.0f}});
+  bars.push_back({{-2.0f, 1.4f, ground + 2.0f}, {2.0f, 1.6f, ground + 2.2f}});  // a beam
+  std::mt19937 rng(seed);
+  std::normal_distribution<float> noise(0.0f, 0.008f);
+  LabelledCloud cloud;
+  cloud.width = cols;
+  cloud.height = rows;
+  cloud.layout = CloudLayout::kTrellis;
+  cloud.points.assign(rows * cols, Eigen::Vector3f::Constant(std::numeric_limits<float>::quiet_NaN()));
+  cloud.classes.assign(rows * cols, 0);
+  cloud.instances.assign(rows * cols, 0);
+  for (std::uint32_t r = 0; r < rows; ++r) {
+    const float elevation = static_cast<float>((22.5 - 45.0 * r / (rows - 1)) * M_PI / 180.0);
+    for (std::uint32_t c = 0; c < cols; ++c) {
+      const float azimuth = static_cast<float>(2.0 * M_PI * (1.0 - static_cast<double>(c) / cols));
+      const Eigen::Vector3f d(std::cos(azimuth) * std::cos(elevation),
+                              std::sin(azimuth) * std::cos(elevation), std::sin(elevation));
+      float t = d.z() < 0 ? ground / d.z() : std::numeric_limits<float>::infinity();
+      std::uint32_t label = 1;
+      for (const Box& b : bars) {
+        const float tb = hitBox(d, b);
+        if (tb < t) {
+          t = tb;
+          label = 2;
+        }
+      }
+      if (!(t < 30.0f)) continue;
+      const std::size_t i = r * cols + c;
+      cloud.points[i] = d * (t + noise(rng));
+      cloud.classes[i] = label;
+    }
+  }
+  return cloud;
+}
+
+// A dense (height 1) cloud from a list of points, labelled 0.
+inline LabelledCloud denseCloud(const std::vector<Eigen::Vector3f>& points) {
+  LabelledCloud cloud;
+  cloud.width = static_cast<std::uint32_t>(points.size());
+  cloud.height = 1;
+  cloud.points = points;
+  return cloud;
+}
+
+// F1 of predictions (1 = structure) against classes (2 = structure) over returns.
+inline double structureF1(const LabelledCloud& cloud, const std::vector<std::uint8_t>& predicted) {
+  double tp = 0, fp = 0, fn = 0;
+  for (std::size_t i = 0; i < cloud.points.size(); ++i) {
+    if (!cloud.hasReturn(i)) continue;
+    const bool truth = cloud.classes[i] == 2, pred = predicted[i] == 1;
+    tp += truth && pred;
+    fp += !truth && pred;
+    fn += truth && !pred;
+  }
+  return tp > 0 ? 2 * tp / (2 * tp + fp + fn) : 0.0;
+}
+
+}  // namespace trellis::test

@@ -1,0 +1,261 @@
+// The scanner against analytic geometry, and the measurement model's statistics.
+#include <cmath>
+#include <cstring>
+
+#include <gtest/gtest.h>
+#include <tbb/global_control.h>
+
+#include "TestScenes.hpp"
+#include "raycast/Scanner.hpp"
+
+namespace trellis {
+namespace {
+
+using test::groundOnly;
+using test::idealSensor;
+using test::poseAt;
+
+constexpr double kDeg = M_PI / 180.0;
+
+TEST(Scan, GroundReturnsAtAnalyticRange) {
+  const double h = 1.5;
+  const Scene scene = groundOnly();
+  const EmbreeScene embree(scene);
+  const SensorSpec spec = idealSensor();
+  const Scanner scanner(spec);
+  const Cloud cloud = scanner.scan(embree, poseAt({0, 0, h}), 1, 0);
+  int checked = 0;
+  for (int row = 0; row < 128; ++row) {
+    const double altitude = spec.altitudeDeg[static_cast<std::size_t>(row)] * kDeg;
+    const double expected = altitude < 0 ? h / std::sin(-altitude) : INFINITY;
+    for (int col = 0; col < 512; ++col) {
+      const OusterPoint& p = cloud.at(col, row);
+      if (expected > spec.maxRange) {
+        EXPECT_FALSE(std::isfinite(p.x)) << "row " << row;
+        continue;
+      }
+      ASSERT_TRUE(std::isfinite(p.x)) << "row " << row << " col " << col;
+      EXPECT_NEAR(Eigen::Vector3f(p.x, p.y, p.z).norm(), expected, 1e-3);
+      EXPECT_NEAR(p.range * 1e-3, expected, 1e-3);
+      EXPECT_NEAR(p.z, -h, 1e-3);
+      EXPECT_EQ(p.label, static_cast<std::uint32_t>(SemanticClass::kGround));
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 60 * 512);
+}
+
+TEST(Scan, SlantedPlaneAtAnalyticRange) {
+  // A big box whose top face is tilted 20 deg about y: ray-plane distances are closed form.
+  Scene scene;
+  const Mat3 tilt = Eigen::AngleAxisd(20 * kDeg, Vec3::UnitY()).matrix();
+  // Centre chosen so that the top face passes through (0, 0, -1), 3 m below the sensor.
+  const Pose boxPose = poseAt(Vec3(0, 0, -1) - tilt * Vec3(0, 0, 50), tilt);
+  addBox(scene, boxPose, {400, 400, 100}, SemanticClass::kOther, 0.5f);
+  const EmbreeScene embree(scene);
+  const Scanner scanner(idealSensor(32, 128, 100.0));
+  const Cloud cloud = scanner.scan(embree, poseAt({0, 0, 2.0}), 1, 0);
+  const Vec3 normal = tilt * Vec3::UnitZ();
+  const Vec3 onPlane = boxPose * Vec3(0, 0, 50);
+  int checked = 0;
+  for (const auto& p : cloud.points) {
+    if (!std::isfinite(p.x)) continue;
+    const Vec3 d = Vec3(p.x, p.y, p.z).normalized();
+    const Vec3 origin(0, 0, 2.0);
+    const double expected = (onPlane - origin).dot(normal) / d.dot(normal);
+    EXPECT_NEAR(p.range * 1e-3, expected, 1e-3);
+    ++checked;
+  }
+  EXPECT_GT(checked, 500);
+}
+
+TEST(Scan, BoxFaceHitCarriesItsLabels) {
+  Scene scene;
+  const std::uint32_t id = addBox(scene, poseAt({5.1, 0, 0}), {0.2, 2, 2}, SemanticClass::kStructure, 0.5f);
+  const EmbreeScene embree(scene);
+  // One horizontal beam looking along +x from the origin: encoder column 0 points at +x.
+  SensorSpec spec = idealSensor(1, 4, 100.0);
+  spec.altitudeDeg = {0.0};
+  const Scanner scanner(spec);
+  const Cloud cloud = scanner.scan(embree, poseAt({0, 0, 0}), 1, 0);
+  const OusterPoint& p = cloud.points[0];
+  ASSERT_TRUE(std::isfinite(p.x));
+  EXPECT_NEAR(p.x, 5.0, 1e-3);
+  EXPECT_NEAR(p.range * 1e-3, 5.0, 1e-3);
+  EXPECT_EQ(p.label, static_cast<std::uint32_t>(SemanticClass::kStructure));
+  EXPECT_EQ(p.instance, id);
+  EXPECT_FALSE(std::isfinite(cloud.points[2].x)) << "the beam looking along -x sees nothing";
+}
+
+TEST(Scan, RangeNoiseHasConfiguredSigma) {
+  const double h = 1.5, sigma = 0.01;
+  const Scene scene = groundOnly();
+  const EmbreeScene embree(scene);
+  SensorSpec spec = idealSensor(128, 2048);
+  spec.rangeNoiseSigma = sigma;
+  const Scanner scanner(spec);
+  const Cloud cloud = scanner.scan(embree, poseAt({0, 0, h}), 7, 3);
+  double sum = 0, sumSquares = 0;
+  std::size_t n = 0;
+  for (int row = 64; row < 128; ++row) {
+    const double expected = h / std::sin(-spec.altitudeDeg[static_cast<std::size_t>(row)] * kDeg);
+    for (int col = 0; col < 2048; ++col) {
+      const OusterPoint& p = cloud.at(col, row);
+      if (!std::isfinite(p.x)) continue;
+      const double error = Eigen::Vector3f(p.x, p.y, p.z).norm() - expected;
+      sum += error;
+      sumSquares += error * error;
+      ++n;
+    }
+  }
+  ASSERT_GE(n, 100000u);
+  const double mean = sum / static_cast<double>(n);
+  const double measured = std::sqrt(sumSquares / static_cast<double>(n) - mean * mean);
+  EXPECT_NEAR(measured, sigma, 0.05 * sigma);
+  EXPECT_NEAR(mean, 0.0, 5 * sigma / std::sqrt(static_cast<double>(n)));
+}
+
+TEST(Scan, RangeIsQuantizedToResolution) {
+  const Scene scene = groundOnly();
+  const EmbreeScene embree(scene);
+  SensorSpec spec = idealSensor(16, 64);
+  spec.rangeNoiseSigma = 0.008;
+  spec.rangeResolution = 0.001;
+  const Cloud cloud = Scanner(spec).scan(embree, poseAt({0, 0, 1.3}), 1, 0);
+  for (const auto& p : cloud.points) {
+    if (std::isfinite(p.x)) {
+      EXPECT_NEAR(Eigen::Vector3f(p.x, p.y, p.z).norm(), p.range * 1e-3, 1e-5);
+    }
+  }
+}
+
+std::size_t countReturns(const Cloud& cloud) {
+  std::size_t n = 0;
+  for (const auto& p : cloud.points) n += std::isfinite(p.x) ? 1 : 0;
+  return n;
+}
+
+TEST(Dropout, RandomRateWithinBinomialTolerance) {
+  const Scene scene = groundOnly();
+  const EmbreeScene embree(scene);
+  SensorSpec spec = idealSensor(128, 1024);
+  const std::size_t all = countReturns(Scanner(spec).scan(embree, poseAt({0, 0, 1.5}), 1, 0));
+  spec.dropout.randomProbability = 0.2;
+  const std::size_t kept = countReturns(Scanner(spec).scan(embree, poseAt({0, 0, 1.5}), 1, 0));
+  const double rate = 1.0 - static_cast<double>(kept) / static_cast<double>(all);
+  const double tolerance = 4 * std::sqrt(0.2 * 0.8 / static_cast<double>(all));
+  EXPECT_NEAR(rate, 0.2, tolerance);
+}
+
+TEST(Dropout, GrazingRateFollowsTheRamp) {
+  // On flat ground a beam of altitude a meets the plane at incidence 90 - |a| deg.
+  const double start = 60.0;
+  const Scene scene = groundOnly();
+  const EmbreeScene embree(scene);
+  SensorSpec spec = idealSensor(128, 1024);
+  spec.dropout.grazingStartDeg = start;
+  const Cloud cloud = Scanner(spec).scan(embree, poseAt({0, 0, 1.5}), 1, 0);
+  double expectedKept = 0, variance = 0;
+  for (int row = 0; row < 128; ++row) {
+    const double altitude = spec.altitudeDeg[static_cast<std::size_t>(row)];
+    if (altitude >= 0 || 1.5 / std::sin(-altitude * kDeg) > spec.maxRange) continue;
+    const double incidence = 90.0 + altitude;
+    const double drop = std::clamp((incidence - start) / (90.0 - start), 0.0, 1.0);
+    expectedKept += 1024 * (1 - drop);
+    variance += 1024 * drop * (1 - drop);
+  }
+  EXPECT_NEAR(static_cast<double>(countReturns(cloud)), expectedKept, 4 * std::sqrt(variance) + 1);
+}
+
+TEST(Dropout, WeakReturnsAreNotReported) {
+  const Scene scene = groundOnly();
+  const EmbreeScene embree(scene);
+  SensorSpec spec = idealSensor(128, 512);
+  const std::size_t all = countReturns(Scanner(spec).scan(embree, poseAt({0, 0, 1.5}), 1, 0));
+  spec.dropout.minSignal = 500;
+  const Cloud cloud = Scanner(spec).scan(embree, poseAt({0, 0, 1.5}), 1, 0);
+  const std::size_t kept = countReturns(cloud);
+  EXPECT_LT(kept, all);
+  EXPECT_GT(kept, 0u);
+  for (const auto& p : cloud.points) {
+    if (std::isfinite(p.x)) {
+      EXPECT_GE(p.intensity, 500.0f);
+    }
+  }
+  spec.dropout.minSignal = 1e9;
+  EXPECT_EQ(countReturns(Scanner(spec).scan(embree, poseAt({0, 0, 1.5}), 1, 0)), 0u);
+}
+
+TEST(Scan, IntensityFallsWithRangeAndIncidence) {
+  const Scene scene = groundOnly();
+  const EmbreeScene embree(scene);
+  SensorSpec spec = idealSensor(128, 512);
+  const Cloud cloud = Scanner(spec).scan(embree, poseAt({0, 0, 1.5}), 1, 0);
+  // The steepest beam (bottom row) sees the ground nearest and most head-on.
+  EXPECT_GT(cloud.at(0, 127).intensity, 5 * cloud.at(0, 70).intensity);
+  EXPECT_GT(cloud.at(0, 127).reflectivity, cloud.at(0, 70).reflectivity);
+}
+
+TEST(Scan, ThreadCountDoesNotChangeOutput) {
+  Scene scene = groundOnly();
+  addBox(scene, poseAt({2, 1, 1}), {0.3, 0.3, 2}, SemanticClass::kStructure, 0.5f);
+  const EmbreeScene embree(scene);
+  SensorSpec spec = idealSensor();
+  spec.rangeNoiseSigma = 0.008;
+  spec.rangeResolution = 0.001;
+  spec.dropout.randomProbability = 0.1;
+  spec.divergenceSamples = 3;
+  const Scanner scanner(spec);
+  Cloud one, two;
+  {
+    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 1);
+    one = scanner.scan(embree, poseAt({0, 0, 1.5}), 9, 4);
+  }
+  {
+    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 2);
+    two = scanner.scan(embree, poseAt({0, 0, 1.5}), 9, 4);
+  }
+  ASSERT_EQ(one.size(), two.size());
+  EXPECT_EQ(std::memcmp(one.points.data(), two.points.data(), one.size() * sizeof(OusterPoint)), 0);
+}
+
+TEST(Scan, OrganizedLayoutAndFiringTime) {
+  const Scene scene = groundOnly();
+  const EmbreeScene embree(scene);
+  const Scanner scanner(idealSensor());
+  ScanOptions options;
+  options.order = ColumnOrder::kStaggered;
+  const Cloud cloud = scanner.scan(embree, poseAt({0, 0, 1.5}), 1, 0, options);
+  EXPECT_EQ(cloud.height, 128u);
+  EXPECT_EQ(cloud.width, 512u);
+  EXPECT_FALSE(cloud.is_dense);
+  EXPECT_FALSE(std::isfinite(cloud.at(0, 0).x)) << "upward beams see the sky: NaN";
+  for (int row = 0; row < 128; ++row) {
+    EXPECT_EQ(cloud.at(0, row).ring, row);
+    for (int col = 1; col < 512; ++col) EXPECT_GT(cloud.at(col, row).t, cloud.at(col - 1, row).t);
+  }
+  EXPECT_EQ(cloud.at(511, 0).t, 99804688u);  // 511/512 of a 100 ms sweep
+  options.layout = CloudLayoutKind::kDense;
+  const Cloud dense = scanner.scan(embree, poseAt({0, 0, 1.5}), 1, 0, options);
+  EXPECT_EQ(dense.height, 1u);
+  EXPECT_EQ(dense.size(), countReturns(cloud));
+}
+
+TEST(Scan, MotionDistortsAStraightWall) {
+  // A wall at x = 5: at rest every hit has x = 5; moving towards it at 10 m/s, later columns
+  // fire closer, so the wall appears at x < 5 in the sensor frame.
+  Scene scene;
+  addBox(scene, poseAt({5.5, 0, 0}), {1, 40, 40}, SemanticClass::kOther, 0.5f);
+  const EmbreeScene embree(scene);
+  SensorSpec spec = idealSensor(16, 512);
+  spec.motion.linearVelocity = Vec3(10, 0, 0);
+  const Cloud cloud = Scanner(spec).scan(embree, poseAt({0, 0, 0}), 1, 0, {});
+  const OusterPoint& early = cloud.at(1, 8);    // fired 0.2 ms into the sweep
+  const OusterPoint& late = cloud.at(511, 8);   // fired at ~99.8 ms
+  ASSERT_TRUE(std::isfinite(early.x) && std::isfinite(late.x));
+  EXPECT_NEAR(early.x, 5.0, 0.01);
+  EXPECT_NEAR(late.x, 5.0 - 10 * 0.0998, 0.01);
+}
+
+}  // namespace
+}  // namespace trellis

@@ -1,0 +1,24 @@
+#!/usr/bin/env bash
+# Installs every Debian 12 package Trellis builds, tests or demos with; a no-op when all are there.
+# Usage: tools/install-deps.sh        (run as root, or with sudo available)
+set -euo pipefail
+
+packages=(
+  cmake make g++ pkg-config
+  libembree-dev libeigen3-dev libassimp-dev liburdfdom-dev libpcl-dev libyaml-cpp-dev
+  libgtest-dev libtbb-dev libcli11-dev libpng-dev
+  # Checks and viewers: Open3D reads our PCDs in a test, Chromium renders the HTML report.
+  python3 python3-numpy python3-open3d pcl-tools chromium
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+[ ${#missing[@]} -eq 0 ] && exit 0
+
+echo "installing: ${missing[*]}"
+sudo=""
+[ "$(id -u)" -ne 0 ] && sudo="sudo"
+$sudo apt-get update -qq
+DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
