@@ -19,6 +19,10 @@ find_package(yaml-cpp REQUIRED)
 find_package(TBB REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(PCL 1.13 REQUIRED COMPONENTS common io kdtree search features filters segmentation sample_consensus)
+# Debian's FLANN headers call LZ4 inline but its CMake target does not link it.
+find_library(LZ4_LIBRARY lz4 REQUIRED)
+list(APPEND PCL_KDTREE_LIBRARIES ${LZ4_LIBRARY})
+list(APPEND PCL_SEARCH_LIBRARIES ${LZ4_LIBRARY})
 
 # Strict warnings for our own targets only (third-party headers are included as SYSTEM).
 add_library(trellis_warnings INTERFACE)

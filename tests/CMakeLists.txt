@@ -16,3 +16,7 @@ add_subdirectory(evaluation)
 
 trellis_add_test(test_sensor SOURCES test_sensor.cpp LIBS trellis_sensor)
 trellis_add_test(test_scan SOURCES test_scan.cpp LIBS trellis_raycast)
+trellis_add_test(test_scene SOURCES test_scene.cpp LIBS trellis_scene)
+# Runs the built CLI; also links PCL's io to read what it wrote.
+trellis_add_test(test_generate_cli SOURCES test_generate_cli.cpp LIBS trellis_io)
+add_dependencies(test_generate_cli trellis)

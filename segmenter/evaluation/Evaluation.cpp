@@ -107,8 +107,17 @@ EvaluationResult summarize(EvaluationConfig config, std::vector<CloudScore> clou
   return result;
 }
 
-EvaluationResult evaluateDataset(const EvaluationConfig& config) {
-  if (!(config.rangeBandWidth > 0.0)) throw Error("range band width must be positive");
+EvaluationResult evaluateDataset(const EvaluationConfig& requested) {
+  if (!(requested.rangeBandWidth > 0.0)) throw Error("range band width must be positive");
+  EvaluationConfig config = requested;
+  if (config.positiveSource == "default") {
+    // A dataset knows its own binary task (a training set counts parallelepipeds as structure).
+    std::string source;
+    if (const auto fromDataset = readDatasetPositiveClasses(config.truthDir, source)) {
+      config.positive = *fromDataset;
+      config.positiveSource = source;
+    }
+  }
   const std::vector<CloudPair> pairs = matchClouds(config.truthDir, config.predictionDir);
   SegmenterRun segmenter = readSegmenterRun(config.predictionDir);
 

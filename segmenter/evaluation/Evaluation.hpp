@@ -16,7 +16,11 @@ namespace trellis::eval {
 struct EvaluationConfig {
   std::string truthDir;
   std::string predictionDir;
-  PositiveClasses positive;      // default {structure}
+  PositiveClasses positive;      // {structure} unless chosen, or taken from TRUTH/dataset.yaml
+  // Who chose `positive`: "default" lets evaluateDataset take TRUTH/dataset.yaml's
+  // positive_classes when present (replacing this with that file's path); anything else, e.g.
+  // "--positive", is kept as given.
+  std::string positiveSource = "default";
   double rangeBandWidth = 5.0;   // m
   std::size_t maxSampleClouds = 3;  // worst, median and best F1
 };

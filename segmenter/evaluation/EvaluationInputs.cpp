@@ -12,6 +12,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "core/Error.hpp"
+#include "core/Yaml.hpp"
 
 namespace fs = std::filesystem;
 
@@ -118,6 +119,26 @@ PredictedLabels readPredictedLabels(const std::string& path) {
   return labels;
 }
 
+std::optional<PositiveClasses> readDatasetPositiveClasses(const std::string& truthDir, std::string& source) {
+  const fs::path manifest = fs::path(truthDir) / "dataset.yaml";
+  std::error_code ec;
+  if (!fs::is_regular_file(manifest, ec)) return std::nullopt;
+  const YAML::Node root = loadYamlFile(manifest.string());
+  if (!root.IsMap() || !root["positive_classes"]) return std::nullopt;
+  const YAML::Node list = root["positive_classes"];
+  if (!list.IsSequence()) {
+    throw Error(where(manifest.string(), list) + ": positive_classes must be a list of class names or ids");
+  }
+  std::string joined;
+  for (const YAML::Node& item : list) joined += (joined.empty() ? "" : ",") + item.as<std::string>();
+  source = manifest.string();
+  try {
+    return PositiveClasses::parse(joined);
+  } catch (const Error& e) {
+    throw Error(where(manifest.string(), list) + ": " + e.what());
+  }
+}
+
 SegmenterRun readSegmenterRun(const std::string& predictionDir) {
   SegmenterRun run;
   std::error_code ec;
@@ -138,6 +159,7 @@ SegmenterRun readSegmenterRun(const std::string& predictionDir) {
       if (root.IsMap()) {
         run.configName = scalarOrEmpty(root["name"]);
         run.configVariant = scalarOrEmpty(root["variant"]);
+        run.configImplementation = scalarOrEmpty(root["implementation"]);
         // The segmenter may nest its variant under a stage (e.g. cluster_test: variant: hybrid).
         for (auto it = root.begin(); run.configVariant.empty() && it != root.end(); ++it) {
           if (it->second.IsMap()) run.configVariant = scalarOrEmpty(it->second["variant"]);

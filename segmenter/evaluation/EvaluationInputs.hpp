@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "segmenter/evaluation/Metrics.hpp"
 #include "segmenter/evaluation/Timing.hpp"
 
 namespace trellis::eval {
@@ -34,6 +35,10 @@ struct PredictedLabels {
 // Reads a prediction PCD with PCL; throws "PATH: ..." if unreadable or without a `label` field.
 PredictedLabels readPredictedLabels(const std::string& path);
 
+// TRUTH/dataset.yaml's `positive_classes` (names or ids), as `trellis generate` writes it; nullopt
+// when there is no such file or key. `source` receives the file's path.
+std::optional<PositiveClasses> readDatasetPositiveClasses(const std::string& truthDir, std::string& source);
+
 // What the segmenter wrote beside its predictions; every part is optional.
 struct SegmenterRun {
   std::optional<Timings> timings;  // PRED/timings.csv
@@ -41,6 +46,7 @@ struct SegmenterRun {
   std::string configPath;          // PRED/segment.yaml when present
   std::string configName;          // its `name`, if any
   std::string configVariant;       // its `variant` (top level, or one level down), if any
+  std::string configImplementation;  // its `implementation` (e.g. reference, fast), if any
   std::string configText;          // the file itself, for the report
 };
 SegmenterRun readSegmenterRun(const std::string& predictionDir);

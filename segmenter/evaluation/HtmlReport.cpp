@@ -132,11 +132,12 @@ void chartsSection(std::ostringstream& html, const EvaluationResult& r) {
     html << svgHistogram("Segmenter total time per cloud", totals, lo, hi, 20, "ms", "#aa3377", 0);
 
     BarChartSpec stages;
-    stages.title = "Mean time by stage";
+    stages.title = "Mean time by stage (total " + formatFigure(s.mean, 1, "n/a") + " ms)";
     stages.yLabel = "ms";
     stages.valueDecimals = 1;
     BarSeries means{"mean ms", "#66ccee", {}};
     for (const StageTiming& t : r.timing) {
+      if (t.stage == "total") continue;  // it would dwarf the stages; it has its own histogram
       stages.categories.push_back(t.stage);
       means.values.push_back(t.stats.mean);
     }
@@ -245,8 +246,8 @@ std::string base64(const std::vector<std::uint8_t>& bytes) {
 std::string htmlReport(const EvaluationResult& r, const PictureFiles& pictures) {
   std::string title = "Trellis evaluation";
   if (!r.segmenter.configName.empty()) title += " - " + r.segmenter.configName;
-  if (!r.segmenter.configVariant.empty() && r.segmenter.configVariant != r.segmenter.configName) {
-    title += " (" + r.segmenter.configVariant + ")";
+  for (const std::string& detail : {r.segmenter.configVariant, r.segmenter.configImplementation}) {
+    if (!detail.empty() && detail != r.segmenter.configName) title += " (" + detail + ")";
   }
   std::string positives;
   for (const std::string& name : r.config.positive.names()) positives += (positives.empty() ? "" : ", ") + name;
@@ -257,7 +258,7 @@ std::string htmlReport(const EvaluationResult& r, const PictureFiles& pictures) 
        << "<p class=\"meta\">Truth: " << htmlEscape(r.config.truthDir) << " &middot; predictions: "
        << htmlEscape(r.config.predictionDir) << " &middot; " << r.clouds.size() << " clouds &middot; "
        << r.totals.withReturn << " points with a return &middot; positive classes: " << htmlEscape(positives)
-       << "</p>\n";
+       << " (" << htmlEscape(r.config.positiveSource) << ")</p>\n";
   summarySection(html, r);
   timingSection(html, r);
   chartsSection(html, r);

@@ -144,10 +144,12 @@ std::string summaryJson(const EvaluationResult& result) {
   json.beginArray("positive_classes");
   for (const std::string& name : config.positive.names()) json.text("", name);
   json.end();
+  json.text("positive_classes_from", config.positiveSource);
   json.number("range_band_m", config.rangeBandWidth, 3);
   json.text("segmenter_config_file", result.segmenter.configPath)
       .text("segmenter_config_name", result.segmenter.configName)
-      .text("segmenter_variant", result.segmenter.configVariant);
+      .text("segmenter_variant", result.segmenter.configVariant)
+      .text("segmenter_implementation", result.segmenter.configImplementation);
   json.end();
 
   json.count("clouds", result.clouds.size()).count("pixels", totals.pixels)

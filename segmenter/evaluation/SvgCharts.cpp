@@ -26,7 +26,12 @@ std::string num(double v) { return formatFixed(v, 1); }
 
 std::string svgBarChart(const BarChartSpec& spec, int width, int height) {
   const double left = 52, right = 12, top = spec.series.size() > 1 ? 46 : 30;
-  const double bottom = spec.categoryNotes.empty() ? 44 : 58;
+  // Long category names (stage names) are slanted rather than left to overlap.
+  std::size_t longestLabel = 0;
+  for (const std::string& c : spec.categories) longestLabel = std::max(longestLabel, c.size());
+  const double roughGroupW = (width - 64.0) / static_cast<double>(std::max<std::size_t>(1, spec.categories.size()));
+  const bool slanted = 6.0 * static_cast<double>(longestLabel) > roughGroupW;
+  const double bottom = (spec.categoryNotes.empty() ? 44 : 58) + (slanted ? 4.5 * static_cast<double>(longestLabel) : 0.0);
   const double plotW = width - left - right, plotH = height - top - bottom;
 
   double dataMax = 0;
@@ -105,8 +110,14 @@ std::string svgBarChart(const BarChartSpec& spec, int width, int height) {
       }
     }
     if (c % labelEvery == 0) {
-      svg << "<text x=\"" << num(groupX + groupW / 2) << "\" y=\"" << num(top + plotH + 14)
-          << "\" text-anchor=\"middle\" font-size=\"10\">" << htmlEscape(spec.categories[c]) << "</text>\n";
+      const double labelX = groupX + groupW / 2, labelY = top + plotH + 14;
+      svg << "<text x=\"" << num(labelX) << "\" y=\"" << num(labelY) << "\" font-size=\"10\" ";
+      if (slanted) {
+        svg << "text-anchor=\"end\" transform=\"rotate(-35 " << num(labelX) << ' ' << num(labelY - 8) << ")\"";
+      } else {
+        svg << "text-anchor=\"middle\"";
+      }
+      svg << ">" << htmlEscape(spec.categories[c]) << "</text>\n";
       if (c < spec.categoryNotes.size()) {
         svg << "<text x=\"" << num(groupX + groupW / 2) << "\" y=\"" << num(top + plotH + 27)
             << "\" text-anchor=\"middle\" font-size=\"9\" fill=\"#666\">" << htmlEscape(spec.categoryNotes[c])

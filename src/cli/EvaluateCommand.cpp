@@ -19,7 +19,7 @@ struct EvaluateOptions {
   std::string truth;
   std::string pred;
   std::string out;
-  std::string positive = "structure";
+  std::string positive;  // empty: TRUTH/dataset.yaml's positive_classes, else structure
   double bandWidth = 5.0;
   std::size_t samples = 3;
 };
@@ -42,6 +42,9 @@ void printSummary(const eval::EvaluationResult& r, const std::string& outDir) {
   std::string title = "trellis evaluate: " + std::to_string(r.clouds.size()) + " clouds, " +
                       std::to_string(r.totals.withReturn) + " points with a return";
   if (!r.segmenter.configName.empty()) title += ", config " + r.segmenter.configName;
+  std::string positives;
+  for (const std::string& name : r.config.positive.names()) positives += (positives.empty() ? "" : ",") + name;
+  title += ", positive " + positives;
   std::cout << title << "\n"
             << "  TP " << c.tp << "  FP " << c.fp << "  TN " << c.tn << "  FN " << c.fn << "\n";
   const std::size_t w = 20;
@@ -80,8 +83,8 @@ void addEvaluateCommand(CLI::App& app) {
       ->required();
   cmd->add_option("--out", options->out, "Output folder (created if needed)")->required();
   cmd->add_option("--positive", options->positive,
-                  "True classes counted as structure: names or ids, e.g. structure,parallelepiped or 2,3")
-      ->capture_default_str();
+                  "True classes counted as structure: names or ids, e.g. structure,parallelepiped or 2,3 "
+                  "(default: TRUTH/dataset.yaml's positive_classes, else structure)");
   cmd->add_option("--range-band", options->bandWidth, "Width of the range bands in m")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
@@ -92,7 +95,10 @@ void addEvaluateCommand(CLI::App& app) {
     eval::EvaluationConfig config;
     config.truthDir = options->truth;
     config.predictionDir = options->pred;
-    config.positive = eval::PositiveClasses::parse(options->positive);
+    if (!options->positive.empty()) {
+      config.positive = eval::PositiveClasses::parse(options->positive);
+      config.positiveSource = "--positive";
+    }
     config.rangeBandWidth = options->bandWidth;
     config.maxSampleClouds = options->samples;
     const eval::EvaluationResult result = eval::evaluateDataset(config);

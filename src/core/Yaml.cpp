@@ -153,6 +153,10 @@ std::vector<double> YamlMap::numbers(const std::string& key, const std::vector<d
 void YamlMap::finish(const std::vector<std::string>& alsoValid) const {
   std::vector<std::string> valid = read_;
   valid.insert(valid.end(), alsoValid.begin(), alsoValid.end());
+  expectOnly(valid);
+}
+
+void YamlMap::expectOnly(const std::vector<std::string>& valid) const {
   for (const auto& entry : node_) {
     const std::string key = entry.first.Scalar();
     if (std::find(valid.begin(), valid.end(), key) != valid.end()) continue;

@@ -36,6 +36,9 @@ class YamlMap {
   Vec3 requireVec3(const std::string& key);
   std::vector<double> numbers(const std::string& key, const std::vector<double>& fallback);
 
+  // Rejects, before anything is read, keys outside `valid`: a mistyped required key then reads
+  // "unknown key 'too' (did you mean 'to'?)" rather than "needs the key 'to'".
+  void expectOnly(const std::vector<std::string>& valid) const;
   // Throws for every key that was never read, naming the nearest key that would have been.
   void finish(const std::vector<std::string>& alsoValid = {}) const;
 

@@ -93,6 +93,7 @@ void readLattice(Scene& scene, YamlMap& lattice) {
     lattice.fail(members, "'members' must be a non-empty list of {from, to}");
   for (const auto& memberNode : members) {
     YamlMap member(memberNode, lattice.file(), "a lattice member");
+    member.expectOnly({"from", "to", "section", "roll_deg"});
     const Vec3 from = pose * member.requireVec3("from");
     const Vec3 to = pose * member.requireVec3("to");
     if ((to - from).norm() < 1e-6) member.fail("a member's 'from' and 'to' must differ");
@@ -135,6 +136,7 @@ void readSensorPlacement(Scene& scene, YamlMap& sensor) {
 Scene loadSceneFile(const std::string& path) {
   const YAML::Node root = loadYamlFile(path);
   YamlMap top(root, path, "the scene file");
+  top.expectOnly({"name", "ground", "objects", "sensor"});
   Scene scene;
   scene.name = top.text("name", path);
   try {

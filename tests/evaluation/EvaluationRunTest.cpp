@@ -222,3 +222,29 @@ TEST(EvaluationRun, SamplePicksAreWorstMedianBestAndDistinct) {
   EXPECT_EQ(picks[2].first, 2u);  // best
   EXPECT_EQ(pickSampleClouds(std::vector<CloudScore>(1, clouds[0]), 3).size(), 1u);
 }
+
+TEST(EvaluationRun, PositiveClassesComeFromDatasetYamlUnlessGiven) {
+  const td::CraftedDataset d = td::writeDataset("manifest", 1, 16, 64);
+  td::SyntheticScan scan = td::makeScan(16, 64, 3);  // cloud index 3: many crown points said structure
+  for (auto& c : scan.classes) c = c == 4 ? 3 : c;   // the crown becomes a parallelepiped
+  td::writeTruth(d.truth / "clouds" / "000000.pcd", scan);
+  td::writePrediction(d.pred / "clouds" / "000000.pcd", scan);
+  std::ofstream(d.truth / "dataset.yaml") << "tool: trellis\npositive_classes: [structure, parallelepiped]\n";
+
+  EvaluationConfig config = configFor(d);
+  const EvaluationResult fromManifest = evaluateDataset(config);
+  EXPECT_EQ(fromManifest.config.positiveSource, (d.truth / "dataset.yaml").string());
+  EXPECT_TRUE(fromManifest.config.positive.contains(3));
+
+  config.positive = PositiveClasses::parse("structure");
+  config.positiveSource = "--positive";
+  const EvaluationResult given = evaluateDataset(config);
+  EXPECT_FALSE(given.config.positive.contains(3));
+  const std::uint64_t boxSaidStructure = given.totals.byClass[3].predictedStructure;
+  ASSERT_GT(boxSaidStructure, 0u);
+  EXPECT_EQ(given.totals.confusion.fp, fromManifest.totals.confusion.fp + boxSaidStructure);
+  EXPECT_EQ(fromManifest.totals.confusion.tp, given.totals.confusion.tp + boxSaidStructure);
+
+  std::ofstream(d.truth / "dataset.yaml") << "positive_classes: [structure, trees]\n";
+  expectErrorNaming(configFor(d), (d.truth / "dataset.yaml").string() + ":1: positive classes: 'trees'");
+}

@@ -1,0 +1,150 @@
+// `trellis generate` end to end: files PCL and Open3D read, byte-identical reruns, and bad input.
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <gtest/gtest.h>
+#include <pcl/io/pcd_io.h>
+#include <pcl/point_types.h>
+
+#include "core/Point.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+const std::string kSource = TRELLIS_SOURCE_DIR;
+const std::string kTrellis = TRELLIS_BINARY;
+
+struct CliRun {
+  int exitCode;
+  std::string out;
+  std::string err;
+};
+
+std::string slurp(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  return buffer.str();
+}
+
+fs::path scratch(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("trellis-cli-" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+CliRun trellis(const std::string& args, const fs::path& dir) {
+  const std::string command = "cd '" + kSource + "' && '" + kTrellis + "' " + args + " > '" +
+                              (dir / "stdout").string() + "' 2> '" + (dir / "stderr").string() + "'";
+  const int status = std::system(command.c_str());
+  return {WEXITSTATUS(status), slurp(dir / "stdout"), slurp(dir / "stderr")};
+}
+
+TEST(GenerateCli, WritesPcdsThatPclReadsWithLabels) {
+  const fs::path dir = scratch("pcl");
+  const CliRun run = trellis("generate --scene scenes/eval_reticular.yaml --count 2 --seed 3 --out " +
+                              (dir / "out").string(), dir);
+  ASSERT_EQ(run.exitCode, 0) << run.err;
+  EXPECT_NE(run.out.find("000001.pcd"), std::string::npos);
+  for (const char* name : {"000000.pcd", "000001.pcd"}) {
+    const std::string path = (dir / "out" / "clouds" / name).string();
+    pcl::PointCloud<pcl::PointXYZL> xyzl;
+    ASSERT_EQ(pcl::io::loadPCDFile(path, xyzl), 0);
+    EXPECT_EQ(xyzl.width, 512u);
+    EXPECT_EQ(xyzl.height, 128u);
+    trellis::Cloud full;
+    ASSERT_EQ(pcl::io::loadPCDFile(path, full), 0);
+    std::size_t ground = 0, structure = 0;
+    for (std::size_t i = 0; i < xyzl.size(); ++i) {
+      ASSERT_EQ(xyzl[i].label, full[i].label);
+      const bool hit = std::isfinite(full[i].x);
+      EXPECT_EQ(hit, full[i].label != 0) << "labels exactly where there is a return";
+      ground += full[i].label == 1;
+      structure += full[i].label == 2;
+      ASSERT_LE(full[i].label, 2u) << "only ground and structure in this scene";
+    }
+    EXPECT_GT(ground, 1000u);
+    EXPECT_GT(structure, 1000u);
+  }
+}
+
+TEST(GenerateCli, SameSeedSameBytesAnyThreadCount) {
+  const fs::path dir = scratch("seed");
+  const std::string base = "generate --scene scenes/eval_reticular.yaml --count 3 --seed 11 ";
+  ASSERT_EQ(trellis(base + "--threads 1 --out " + (dir / "a").string(), dir).exitCode, 0);
+  ASSERT_EQ(trellis(base + "--threads 2 --out " + (dir / "b").string(), dir).exitCode, 0);
+  ASSERT_EQ(trellis("generate --scene scenes/eval_reticular.yaml --count 1 --seed 12 --out " +
+                        (dir / "c").string(), dir).exitCode, 0);
+  for (const char* name : {"000000.pcd", "000001.pcd", "000002.pcd"})
+    EXPECT_EQ(slurp(dir / "a" / "clouds" / name), slurp(dir / "b" / "clouds" / name)) << name;
+  EXPECT_NE(slurp(dir / "a" / "clouds" / "000000.pcd"), slurp(dir / "c" / "clouds" / "000000.pcd"));
+}
+
+TEST(GenerateCli, Open3DKeepsTheLabelField) {
+  if (std::system("/usr/bin/python3 -c 'import open3d' > /dev/null 2>&1") != 0)
+    GTEST_SKIP() << "python3-open3d is not installed (tools/install-deps.sh installs it)";
+  const fs::path dir = scratch("open3d");
+  ASSERT_EQ(trellis("generate --scene scenes/eval_reticular.yaml --count 1 --seed 4 --out " +
+                        (dir / "out").string(), dir).exitCode, 0);
+  const std::string script =
+      "import open3d as o3d, numpy as np\n"
+      "pc = o3d.t.io.read_point_cloud('" + (dir / "out/clouds/000000.pcd").string() + "')\n"
+      "labels = pc.point['label'].numpy().ravel()\n"
+      "assert pc.point['label'].dtype == o3d.core.uint32\n"
+      "assert labels.size == 65536 and set(np.unique(labels)) <= {0, 1, 2}, np.unique(labels)\n"
+      "assert (labels == 2).sum() > 1000\n"
+      "print('ok')\n";
+  std::ofstream(dir / "check.py") << script;
+  EXPECT_EQ(std::system(("/usr/bin/python3 '" + (dir / "check.py").string() + "'").c_str()), 0);
+}
+
+// Bad input: one line on stderr naming the file, a non-zero exit, nothing written.
+void expectCleanFailure(const std::string& name, const std::string& args, const std::string& mention) {
+  SCOPED_TRACE(name);
+  const fs::path dir = scratch("bad-" + name);
+  const CliRun run = trellis(args + " --out " + (dir / "out").string(), dir);
+  EXPECT_NE(run.exitCode, 0);
+  EXPECT_NE(run.err.find(mention), std::string::npos) << run.err;
+  EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << run.err;
+  EXPECT_TRUE(run.out.empty()) << run.out;
+  if (fs::exists(dir / "out")) {
+    for (const auto& entry : fs::recursive_directory_iterator(dir / "out"))
+      EXPECT_TRUE(entry.is_directory()) << "left behind: " << entry.path();
+  }
+}
+
+TEST(GenerateCli, BadInputFailsCleanly) {
+  const fs::path dir = scratch("inputs");
+  std::ofstream(dir / "syntax.yaml") << "ground: {z: 0\nsensor: [\n";
+  std::ofstream(dir / "unknown.yaml") << "ground: {z: 0}\nsensor:\n  region: {min: [0,0,1], max: [1,1,2]}\n  clearence: 0.2\n";
+  std::ofstream(dir / "file") << "not a folder\n";
+  const std::string scene = " --scene scenes/eval_reticular.yaml";
+  expectCleanFailure("missing", "generate --scene /nonexistent/scene.yaml", "/nonexistent/scene.yaml: cannot open file");
+  expectCleanFailure("syntax", "generate --scene " + (dir / "syntax.yaml").string(),
+                     (dir / "syntax.yaml").string() + ":2: YAML syntax error");
+  expectCleanFailure("unknown", "generate --scene " + (dir / "unknown.yaml").string(),
+                     (dir / "unknown.yaml").string() + ":4: unknown key 'clearence' in 'sensor' (did you mean 'clearance'?)");
+  expectCleanFailure("negative", "generate --count -3" + scene, "--count must be at least 1");
+  expectCleanFailure("sensor", "generate --sensor /nonexistent/s.yaml" + scene, "/nonexistent/s.yaml: cannot open file");
+  // An output folder that cannot exist: its parent is a regular file.
+  const CliRun run = trellis("generate" + scene + " --out " + (dir / "file" / "out").string(), dir);
+  EXPECT_NE(run.exitCode, 0);
+  EXPECT_NE(run.err.find((dir / "file" / "out").string()), std::string::npos) << run.err;
+  EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << run.err;
+}
+
+TEST(GenerateCli, HelpExplainsEveryOption) {
+  const fs::path dir = scratch("help");
+  const CliRun run = trellis("generate --help", dir);
+  EXPECT_EQ(run.exitCode, 0);
+  for (const char* option : {"--scene", "--sensor", "--count", "--seed", "--out", "--threads",
+                             "--frame", "--layout", "--order", "--encoding", "Example"})
+    EXPECT_NE(run.out.find(option), std::string::npos) << option;
+}
+
+}  // namespace
