@@ -22,7 +22,8 @@ target_link_libraries(trellis_scene PUBLIC trellis_core PRIVATE trellis_warnings
 
 add_library(trellis_raycast
   raycast/EmbreeScene.cpp
-  raycast/Scanner.cpp)
+  raycast/Scanner.cpp
+  raycast/RayFloor.cpp)
 target_link_libraries(trellis_raycast PUBLIC trellis_scene trellis_sensor embree TBB::tbb
   PRIVATE trellis_warnings)
 

@@ -27,7 +27,7 @@ std::string writeTemp(const std::string& name, const std::string& text) {
 
 TEST(SceneFile, EvaluationStructureHasThePapersBars) {
   const Scene scene = loadSceneFile(kSource + "/scenes/eval_reticular.yaml");
-  ASSERT_TRUE(scene.hasGround);
+  ASSERT_TRUE(scene.groundHeight);
   EXPECT_EQ(scene.solids.size(), 21u);
   int posts = 0, beams = 0;
   for (const auto& mesh : scene.meshes) {
@@ -63,7 +63,7 @@ TEST(SensorPlacement, TenThousandPosesNeverInsideASolid) {
   for (std::uint64_t i = 0; i < 10000; ++i) {
     const Pose pose = sampleSensorPose(scene, 5, i);
     const Vec3 p = pose.translation();
-    ASSERT_GT(p.z(), scene.groundZ);
+    ASSERT_GT(p.z(), scene.groundHeight(p.x(), p.y()));
     for (const auto& solid : scene.solids) ASSERT_FALSE(solid.contains(p, 0.0)) << "pose " << i;
     ASSERT_TRUE(((p - scene.placement.regionMin).array() >= 0).all());
     ASSERT_TRUE(((scene.placement.regionMax - p).array() >= 0).all());

@@ -111,6 +111,9 @@ RgbImage rangeImage(std::uint32_t width, std::uint32_t height, const std::vector
     throw Error("range image: " + std::to_string(width) + " x " + std::to_string(height) + " does not match " +
                 std::to_string(outcomes.size()) + " points");
   }
+  if (rowRepeat == 0) {
+    rowRepeat = std::max<std::uint32_t>(1, (width + 2 * height) / std::max<std::uint32_t>(1, 4 * height));
+  }
   RgbImage image(width, height * rowRepeat, kNoReturnPixel);
   for (std::uint32_t row = 0; row < height; ++row) {
     for (std::uint32_t col = 0; col < width; ++col) {

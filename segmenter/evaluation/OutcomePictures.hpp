@@ -41,9 +41,11 @@ std::string cssColour(Rgb c);
 RgbImage birdsEyeImage(const std::vector<Eigen::Vector3f>& points, const std::vector<Outcome>& outcomes,
                        std::uint32_t sizePx = 800, double ringStep = 5.0);
 
-// One pixel per (row, column) of an organized scan, each row repeated so beams stay visible.
+// One pixel per (row, column) of an organized scan, each row repeated rowRepeat times; 0 picks a
+// repeat that keeps the picture about 4:1 wide (an OS1's 360 x 45 degrees at 512 x 128 pixels is
+// already twice as tall per degree as it is wide, so 512 columns get no repeat, 2048 get 4).
 RgbImage rangeImage(std::uint32_t width, std::uint32_t height, const std::vector<Outcome>& outcomes,
-                    std::uint32_t rowRepeat = 2);
+                    std::uint32_t rowRepeat = 0);
 
 // PNG bytes (libpng, 8-bit RGB). Throws trellis::Error if libpng fails.
 std::vector<std::uint8_t> encodePng(const RgbImage& image);

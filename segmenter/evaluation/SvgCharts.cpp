@@ -30,8 +30,9 @@ std::string svgBarChart(const BarChartSpec& spec, int width, int height) {
   std::size_t longestLabel = 0;
   for (const std::string& c : spec.categories) longestLabel = std::max(longestLabel, c.size());
   const double roughGroupW = (width - 64.0) / static_cast<double>(std::max<std::size_t>(1, spec.categories.size()));
-  const bool slanted = 6.0 * static_cast<double>(longestLabel) > roughGroupW;
-  const double bottom = (spec.categoryNotes.empty() ? 44 : 58) + (slanted ? 4.5 * static_cast<double>(longestLabel) : 0.0);
+  const bool slanted = 5.6 * static_cast<double>(longestLabel) > roughGroupW;  // ~5.6 px a char at 10 px
+  const double slantDrop = slanted ? 3.4 * static_cast<double>(longestLabel) : 0.0;
+  const double bottom = (spec.categoryNotes.empty() ? 44 : 58) + slantDrop;
   const double plotW = width - left - right, plotH = height - top - bottom;
 
   double dataMax = 0;
@@ -119,7 +120,7 @@ std::string svgBarChart(const BarChartSpec& spec, int width, int height) {
       }
       svg << ">" << htmlEscape(spec.categories[c]) << "</text>\n";
       if (c < spec.categoryNotes.size()) {
-        svg << "<text x=\"" << num(groupX + groupW / 2) << "\" y=\"" << num(top + plotH + 27)
+        svg << "<text x=\"" << num(groupX + groupW / 2) << "\" y=\"" << num(top + plotH + 27 + slantDrop)
             << "\" text-anchor=\"middle\" font-size=\"9\" fill=\"#666\">" << htmlEscape(spec.categoryNotes[c])
             << "</text>\n";
       }

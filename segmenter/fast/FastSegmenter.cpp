@@ -29,7 +29,7 @@ void normalsStage(const LabelledCloud& cloud, const FineConfig& config, Neighbou
   w.neighbourCount.assign(cloud.points.size(), 0);
   std::vector<int> ids(static_cast<std::size_t>(k));
   for (int i : w.nearIds) {
-    const int n = search.nearest(i, w.nearGround.data(), k, ids.data());
+    const int n = search.nearest(i, w.nearGround.data(), k, ids.data(), w.stride);
     const int kept = std::min(n, w.stride);
     std::copy(ids.begin(), ids.begin() + kept,
               w.neighbours.begin() + static_cast<std::ptrdiff_t>(i) * w.stride);
@@ -113,7 +113,7 @@ void shapeStage(const LabelledCloud& cloud, const ShapeConfig& config, Neighbour
   std::vector<int> rejected;
   for (int i : w.validIds) {
     if (!w.structure[static_cast<std::size_t>(i)]) continue;
-    const int n = search.nearest(i, w.structure.data(), config.neighbours, ids.data());
+    const int n = search.nearest(i, w.structure.data(), config.neighbours, ids.data(), 0);
     if (n < 3) continue;
     float lambda[3];
     localEigenvalues(cloud.points, ids.data(), n, lambda);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 #include <pcl/kdtree/kdtree_flann.h>
 
@@ -29,28 +30,59 @@ class RangeImageNeighbours final : public NeighbourSearch {
     nearest_ = offsets(window.nearestHalfDeg, colDeg, 0.35);
     radius_ = offsets(window.radiusHalfDeg, colDeg, kMinRowSpacingDeg);
     ranges_.resize(points_.size());
-    for (std::size_t i = 0; i < points_.size(); ++i) ranges_[i] = points_[i].norm();
-    candidates_.reserve(nearest_.size());
+    xs_.resize(points_.size());
+    ys_.resize(points_.size());
+    zs_.resize(points_.size());
+    for (std::size_t i = 0; i < points_.size(); ++i) {
+      ranges_[i] = points_[i].norm();
+      xs_[i] = points_[i].x();
+      ys_[i] = points_[i].y();
+      zs_[i] = points_[i].z();
+    }
+    keys_.resize(nearest_.size());
+    for (const Offset& o : nearest_) {
+      nearestRows_ = std::max(nearestRows_, std::abs(o.dr));
+      nearestCols_ = std::max(nearestCols_, std::abs(o.dc));
+      nearestDelta_.push_back(o.dr * width_ + o.dc);
+    }
   }
 
-  int nearest(int i, const std::uint8_t* mask, int k, int* out) override {
+  int nearest(int i, const std::uint8_t* mask, int k, int* out, int sorted) override {
     const int r = i / width_, c = i % width_;
-    const Eigen::Vector3f p = points_[static_cast<std::size_t>(i)];
-    candidates_.clear();
-    for (const Offset& o : nearest_) {
-      const int rr = r + o.dr;
-      if (rr < 0 || rr >= height_) continue;
-      int cc = c + o.dc;
-      cc += cc < 0 ? width_ : (cc >= width_ ? -width_ : 0);
-      const int j = rr * width_ + cc;
-      if (!mask[j]) continue;
-      candidates_.emplace_back((points_[static_cast<std::size_t>(j)] - p).squaredNorm(), j);
+    const float px = xs_[static_cast<std::size_t>(i)], py = ys_[static_cast<std::size_t>(i)],
+                pz = zs_[static_cast<std::size_t>(i)];
+    // Keys pack (squared distance bits, index): non-negative floats order like their bit
+    // patterns, so selection runs on plain integers.
+    std::uint64_t* keys = keys_.data();
+    std::size_t n = 0;
+    const auto consider = [&](int j) {
+      if (!mask[j]) return;
+      const float dx = xs_[static_cast<std::size_t>(j)] - px, dy = ys_[static_cast<std::size_t>(j)] - py,
+                  dz = zs_[static_cast<std::size_t>(j)] - pz;
+      const float d2 = dx * dx + dy * dy + dz * dz;
+      std::uint32_t bits;
+      std::memcpy(&bits, &d2, 4);
+      keys[n++] = (static_cast<std::uint64_t>(bits) << 32) | static_cast<std::uint32_t>(j);
+    };
+    if (r >= nearestRows_ && r < height_ - nearestRows_ && c >= nearestCols_ && c < width_ - nearestCols_) {
+      for (const int delta : nearestDelta_) consider(i + delta);  // interior: no bounds, no wrap
+    } else {
+      for (const Offset& o : nearest_) {
+        const int rr = r + o.dr;
+        if (rr < 0 || rr >= height_) continue;
+        int cc = c + o.dc;
+        cc += cc < 0 ? width_ : (cc >= width_ ? -width_ : 0);
+        consider(rr * width_ + cc);
+      }
     }
-    const std::size_t n = std::min(candidates_.size(), static_cast<std::size_t>(k));
-    std::partial_sort(candidates_.begin(), candidates_.begin() + static_cast<std::ptrdiff_t>(n),
-                      candidates_.end());
-    for (std::size_t m = 0; m < n; ++m) out[m] = candidates_[m].second;
-    return static_cast<int>(n);
+    const std::size_t count = std::min(n, static_cast<std::size_t>(k));
+    // Selection, then order only the `sorted` nearest (region growing's list): O(window) per point.
+    if (count < n) std::nth_element(keys, keys + count, keys + n);
+    const std::size_t head = std::min(count, static_cast<std::size_t>(std::max(sorted, 0)));
+    if (head > 0 && head < count) std::nth_element(keys, keys + head, keys + count);
+    std::sort(keys, keys + head);
+    for (std::size_t m = 0; m < count; ++m) out[m] = static_cast<int>(keys[m] & 0xFFFFFFFFull);
+    return static_cast<int>(count);
   }
 
   int countWithin(int i, const std::uint8_t* mask, float radius, int enough) override {
@@ -94,8 +126,10 @@ class RangeImageNeighbours final : public NeighbourSearch {
   const std::vector<Eigen::Vector3f>& points_;
   int width_, height_;
   std::vector<Offset> nearest_, radius_;
-  std::vector<float> ranges_;
-  std::vector<std::pair<float, int>> candidates_;
+  std::vector<float> ranges_, xs_, ys_, zs_;  // structure of arrays for the hot loops
+  std::vector<std::uint64_t> keys_;
+  std::vector<int> nearestDelta_;
+  int nearestRows_ = 0, nearestCols_ = 0;
 };
 
 class KdTreeNeighbours final : public NeighbourSearch {
@@ -113,16 +147,17 @@ class KdTreeNeighbours final : public NeighbourSearch {
     if (!xyz->empty()) tree_.setInputCloud(xyz);
   }
 
-  int nearest(int i, const std::uint8_t* mask, int k, int* out) override {
+  int nearest(int i, const std::uint8_t* mask, int k, int* out, int sorted) override {
     const int total = static_cast<int>(origin_.size());
     // Grow the query until k masked points are found (subsets are mostly spatially coherent).
     for (int query = std::min(k, total);; query = std::min(2 * query, total)) {
       tree_.nearestKSearch(local_[static_cast<std::size_t>(i)], query, ids_, d2_);
       int n = 0;
-      for (int id : ids_) {
+      for (int id : ids_) {  // FLANN answers nearest first, so every prefix is sorted
         const int j = origin_[static_cast<std::size_t>(id)];
         if (mask[j] && n < k) out[n++] = j;
       }
+      (void)sorted;
       if (n >= k || query >= total) return n;
     }
   }

@@ -19,9 +19,10 @@ namespace trellis::segmenter {
 class NeighbourSearch {
  public:
   virtual ~NeighbourSearch() = default;
-  // Up to k points j with mask[j] != 0, nearest first (i itself first when masked). Returns the
-  // count written to out. Not thread-safe (uses the object's scratch).
-  virtual int nearest(int i, const std::uint8_t* mask, int k, int* out) = 0;
+  // Up to k nearest points j with mask[j] != 0; the first `sorted` of them are the `sorted`
+  // nearest in order (i itself first when masked), the rest in any order. Returns the count
+  // written to out. Not thread-safe (uses the object's scratch).
+  virtual int nearest(int i, const std::uint8_t* mask, int k, int* out, int sorted) = 0;
   // Number of points j != i with mask[j] != 0 within radius of point i, counting stops at enough.
   virtual int countWithin(int i, const std::uint8_t* mask, float radius, int enough) = 0;
 };

@@ -38,15 +38,25 @@ class CounterRng {
   // Uniform in [0, 1) with 53 random bits.
   double uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
   double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
-  // Standard normal by Box-Muller; both uniforms come from this stream, so it stays keyed.
+  // Standard normal by Box-Muller; both uniforms come from this stream, so it stays keyed. Each
+  // pair of uniforms yields two deviates; the second is kept for the next call.
   double normal() {
+    if (hasSpare_) {
+      hasSpare_ = false;
+      return spare_;
+    }
     const double u1 = 1.0 - uniform();  // (0, 1], keeps log finite
     const double u2 = uniform();
-    return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * M_PI * u2);
+    const double radius = std::sqrt(-2.0 * std::log(u1));
+    spare_ = radius * std::sin(2.0 * M_PI * u2);
+    hasSpare_ = true;
+    return radius * std::cos(2.0 * M_PI * u2);
   }
 
  private:
   std::uint64_t state_;
+  double spare_ = 0.0;
+  bool hasSpare_ = false;
 };
 
 }  // namespace trellis

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/Error.hpp"
+#include "core/Rng.hpp"
 
 namespace trellis {
 
@@ -40,8 +41,54 @@ void addGroundPlane(Scene& scene, const Eigen::Vector2d& size, double z, float r
       mesh.triangles.emplace_back(a, a + nx + 2, a + nx + 1);
     }
   scene.meshes.push_back(std::move(mesh));
-  scene.hasGround = true;
-  scene.groundZ = z;
+  scene.groundHeight = [z](double, double) { return z; };
+}
+
+TerrainHeight::TerrainHeight(const TerrainSpec& spec) : spec_(spec) {
+  CounterRng rng(spec.seed, 0, RngPurpose::kSceneDraw);
+  for (auto& w : waves_) {
+    const double angle = rng.uniform(0, 2 * M_PI);
+    w = {std::cos(angle), std::sin(angle), rng.uniform(0, 2 * M_PI)};
+  }
+}
+
+double TerrainHeight::operator()(double x, double y) const {
+  // Octaves of directional sine waves, each half the wavelength and amplitude of the last:
+  // smooth, seeded and cheap, enough for rolling terrain.
+  double height = spec_.baseZ + spec_.slope.x() * x + spec_.slope.y() * y;
+  double amplitude = spec_.amplitude, wavenumber = 2 * M_PI / spec_.wavelength;
+  for (int octave = 0; octave < spec_.octaves; ++octave) {
+    for (int k = 0; k < 2; ++k) {
+      const auto& w = waves_[static_cast<std::size_t>(2 * octave + k) % waves_.size()];
+      height += 0.5 * amplitude * std::sin(wavenumber * (w[0] * x + w[1] * y) + w[2]);
+    }
+    amplitude *= 0.5;
+    wavenumber *= 2;
+  }
+  return height;
+}
+
+void addTerrain(Scene& scene, const TerrainSpec& spec, float reflectivity) {
+  const TerrainHeight height(spec);
+  TriangleMesh mesh;
+  mesh.surface = {SemanticClass::kGround, scene.nextInstance++, reflectivity};
+  const int nx = spec.cells.x(), ny = spec.cells.y();
+  mesh.vertices.reserve(static_cast<std::size_t>((nx + 1) * (ny + 1)));
+  for (int j = 0; j <= ny; ++j)
+    for (int i = 0; i <= nx; ++i) {
+      const double x = spec.size.x() * (static_cast<double>(i) / nx - 0.5);
+      const double y = spec.size.y() * (static_cast<double>(j) / ny - 0.5);
+      mesh.vertices.emplace_back(static_cast<float>(x), static_cast<float>(y),
+                                 static_cast<float>(height(x, y)));
+    }
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i) {
+      const int a = j * (nx + 1) + i;
+      mesh.triangles.emplace_back(a, a + 1, a + nx + 2);
+      mesh.triangles.emplace_back(a, a + nx + 2, a + nx + 1);
+    }
+  scene.meshes.push_back(std::move(mesh));
+  scene.groundHeight = height;
 }
 
 std::uint32_t addBox(Scene& scene, const Pose& pose, const Vec3& size, SemanticClass semantic,

@@ -1,4 +1,6 @@
 #pragma once
+#include <array>
+
 // Geometry builders. Each appends meshes (and solids) to a Scene and hands out instance ids.
 #include "scene/Scene.hpp"
 
@@ -9,6 +11,31 @@ TriangleMesh boxMesh(const Pose& pose, const Vec3& size, const Surface& surface)
 
 // A square-tiled flat ground of extent size.x() by size.y() at height z, centred on the origin.
 void addGroundPlane(Scene& scene, const Eigen::Vector2d& size, double z, float reflectivity);
+
+// Rolling terrain: a heightfield over size.x() by size.y() centred on the origin, cells.x() by
+// cells.y() quads (two triangles each), height = baseZ + slope . (x, y) + seeded octave noise.
+struct TerrainSpec {
+  Eigen::Vector2d size{100.0, 100.0};
+  Eigen::Vector2i cells{100, 100};
+  double baseZ = 0.0;
+  Eigen::Vector2d slope{0.0, 0.0};  // dz/dx, dz/dy
+  double amplitude = 0.5;           // peak-to-peak of the first octave, metres
+  double wavelength = 20.0;         // of the first octave, metres
+  int octaves = 3;
+  std::uint64_t seed = 0;
+};
+
+class TerrainHeight {
+ public:
+  explicit TerrainHeight(const TerrainSpec& spec);
+  double operator()(double x, double y) const;
+
+ private:
+  TerrainSpec spec_;
+  std::array<std::array<double, 3>, 16> waves_;  // direction x, y and phase, per wave
+};
+
+void addTerrain(Scene& scene, const TerrainSpec& spec, float reflectivity);
 
 // A solid box (parallelepiped) with its own instance id; returns the id.
 std::uint32_t addBox(Scene& scene, const Pose& pose, const Vec3& size, SemanticClass semantic,

@@ -8,7 +8,7 @@ bool OrientedBox::contains(const Vec3& p, double margin) const {
 }
 
 bool Scene::blocked(const Vec3& p, double clearance) const {
-  if (hasGround && p.z() < groundZ + clearance) return true;
+  if (groundHeight && p.z() < groundHeight(p.x(), p.y()) + clearance) return true;
   for (const auto& solid : solids)
     if (solid.contains(p, clearance)) return true;
   return false;

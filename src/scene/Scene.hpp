@@ -2,6 +2,7 @@
 // A built scene: labelled triangle meshes for the ray caster, the solids a sensor may not be
 // placed in, and where the sensor goes.
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -49,8 +50,9 @@ struct Scene {
   std::string name;
   std::vector<TriangleMesh> meshes;
   std::vector<OrientedBox> solids;
-  bool hasGround = false;
-  double groundZ = 0.0;  // the ground plane's height, when hasGround
+  // Height of the ground under (x, y); empty when the scene has no ground. Sensor poses below it
+  // (plus clearance) are rejected.
+  std::function<double(double, double)> groundHeight;
   SensorPlacement placement;
   std::uint32_t nextInstance = 1;  // ids handed out by the builders, 0 = none
 

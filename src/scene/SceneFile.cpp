@@ -66,11 +66,36 @@ Eigen::Vector2d readSection(YamlMap& map, const YAML::Node& n) {
 
 void readGround(Scene& scene, YamlMap& ground) {
   const std::string type = ground.text("type", "plane");
-  if (type != "plane") ground.fail(ground.child("type"), "ground type '" + type + "' is unknown; use 'plane'");
   const std::vector<double> size = ground.numbers("size", {100.0, 100.0});
   if (size.size() != 2 || size[0] <= 0 || size[1] <= 0)
     ground.fail(ground.child("size"), "'size' must be [x, y] in metres, both positive");
-  addGroundPlane(scene, {size[0], size[1]}, ground.number("z", 0.0), readReflectivity(ground, 0.2));
+  const double z = ground.number("z", 0.0);
+  const float reflectivity = readReflectivity(ground, 0.2);
+  if (type == "plane") {
+    addGroundPlane(scene, {size[0], size[1]}, z, reflectivity);
+  } else if (type == "terrain") {
+    TerrainSpec spec;
+    spec.size = {size[0], size[1]};
+    spec.baseZ = z;
+    const std::vector<double> cells = ground.numbers("cells", {100, 100});
+    if (cells.size() != 2 || cells[0] < 1 || cells[1] < 1 || cells[0] * cells[1] > 2.5e7 ||
+        cells[0] != std::floor(cells[0]) || cells[1] != std::floor(cells[1]))
+      ground.fail(ground.child("cells"), "'cells' must be [nx, ny], whole numbers >= 1, at most 25M cells");
+    spec.cells = {static_cast<int>(cells[0]), static_cast<int>(cells[1])};
+    const std::vector<double> slope = ground.numbers("slope", {0.0, 0.0});
+    if (slope.size() != 2) ground.fail(ground.child("slope"), "'slope' must be [dz/dx, dz/dy]");
+    spec.slope = {slope[0], slope[1]};
+    spec.amplitude = ground.number("amplitude", spec.amplitude);
+    spec.wavelength = ground.number("wavelength", spec.wavelength);
+    if (spec.amplitude < 0 || spec.wavelength <= 0)
+      ground.fail("terrain needs amplitude >= 0 and wavelength > 0");
+    spec.octaves = static_cast<int>(ground.integer("octaves", spec.octaves));
+    if (spec.octaves < 0 || spec.octaves > 8) ground.fail(ground.child("octaves"), "'octaves' must be 0..8");
+    spec.seed = static_cast<std::uint64_t>(ground.integer("seed", 0));
+    addTerrain(scene, spec, reflectivity);
+  } else {
+    ground.fail(ground.child("type"), "ground type '" + type + "' is unknown; use plane or terrain");
+  }
   ground.finish();
 }
 
