@@ -119,6 +119,8 @@ void readDensity(YamlMap& m, DensityConfig& c) {
 void readFast(YamlMap& m, FastConfig& c) {
   c.nearestHalfDeg = positive(m, "nearest_window_deg", c.nearestHalfDeg);
   c.radiusHalfDeg = positive(m, "radius_window_deg", c.radiusHalfDeg);
+  c.distanceColumns = positive(m, "distance_columns", c.distanceColumns);
+  c.minDistance = positive(m, "min_distance", c.minDistance);
 }
 
 }  // namespace
@@ -184,7 +186,9 @@ std::string toYaml(const SegmenterConfig& c) {
       << "  columns: " << c.density.columns << "\n"
       << "fast:\n"
       << "  nearest_window_deg: " << c.fast.nearestHalfDeg << "\n"
-      << "  radius_window_deg: " << c.fast.radiusHalfDeg << "\n";
+      << "  radius_window_deg: " << c.fast.radiusHalfDeg << "\n"
+      << "  distance_columns: " << c.fast.distanceColumns << "\n"
+      << "  min_distance: " << c.fast.minDistance << "\n";
   return out.str();
 }
 

@@ -61,6 +61,10 @@ struct DensityConfig {
 struct FastConfig {
   double nearestHalfDeg = 2.1;  // half window for k-nearest queries (~13 x 7 pixels at 512 cols)
   double radiusHalfDeg = 6.0;   // largest half window a radius count may scan
+  // 3D distance check of window neighbours: at most max(min_distance, distance_columns x the
+  // column spacing at the point's range) away (depth edges are cut, surfaces kept).
+  double distanceColumns = 8.0;
+  double minDistance = 0.1;  // m
 };
 
 struct SegmenterConfig {

@@ -27,8 +27,11 @@ class RangeImageNeighbours final : public NeighbourSearch {
       : points_(cloud.points), width_(static_cast<int>(cloud.width)),
         height_(static_cast<int>(cloud.height)) {
     const double colDeg = 360.0 / width_;
-    nearest_ = offsets(window.nearestHalfDeg, colDeg, 0.35);
-    radius_ = offsets(window.radiusHalfDeg, colDeg, kMinRowSpacingDeg);
+    nearest_ = offsets(window.nearestHalfDeg, colDeg, 0.35, false);
+    // A neighbour may be this many column spacings (at the point's range) away in 3D.
+    distanceFactor_ = static_cast<float>(window.distanceColumns * colDeg * kDeg);
+    minDistance_ = static_cast<float>(window.minDistance);
+    radius_ = offsets(window.radiusHalfDeg, colDeg, kMinRowSpacingDeg, true);
     ranges_.resize(points_.size());
     xs_.resize(points_.size());
     ys_.resize(points_.size());
@@ -39,7 +42,6 @@ class RangeImageNeighbours final : public NeighbourSearch {
       ys_[i] = points_[i].y();
       zs_[i] = points_[i].z();
     }
-    keys_.resize(nearest_.size());
     for (const Offset& o : nearest_) {
       nearestRows_ = std::max(nearestRows_, std::abs(o.dr));
       nearestCols_ = std::max(nearestCols_, std::abs(o.dc));
@@ -47,42 +49,38 @@ class RangeImageNeighbours final : public NeighbourSearch {
     }
   }
 
-  int nearest(int i, const std::uint8_t* mask, int k, int* out, int sorted) override {
+  // The first k masked pixels in order of angle from pixel i (a fixed spiral over the window)
+  // that pass the 3D distance check: no selection, no sort. On a surface the angular order is
+  // close to the 3D order; the distance check drops pixels across depth edges, which a kNN
+  // search never picks while nearer points exist.
+  int nearest(int i, const std::uint8_t* mask, int k, int* out, int /*sorted*/) override {
     const int r = i / width_, c = i % width_;
     const float px = xs_[static_cast<std::size_t>(i)], py = ys_[static_cast<std::size_t>(i)],
                 pz = zs_[static_cast<std::size_t>(i)];
-    // Keys pack (squared distance bits, index): non-negative floats order like their bit
-    // patterns, so selection runs on plain integers.
-    std::uint64_t* keys = keys_.data();
-    std::size_t n = 0;
+    const float limit = std::max(minDistance_, distanceFactor_ * ranges_[static_cast<std::size_t>(i)]);
+    const float limit2 = limit * limit;
+    int n = 0;
     const auto consider = [&](int j) {
-      if (!mask[j]) return;
+      if (!mask[j]) return false;
       const float dx = xs_[static_cast<std::size_t>(j)] - px, dy = ys_[static_cast<std::size_t>(j)] - py,
                   dz = zs_[static_cast<std::size_t>(j)] - pz;
-      const float d2 = dx * dx + dy * dy + dz * dz;
-      std::uint32_t bits;
-      std::memcpy(&bits, &d2, 4);
-      keys[n++] = (static_cast<std::uint64_t>(bits) << 32) | static_cast<std::uint32_t>(j);
+      if (dx * dx + dy * dy + dz * dz > limit2) return false;
+      out[n++] = j;
+      return n >= k;
     };
     if (r >= nearestRows_ && r < height_ - nearestRows_ && c >= nearestCols_ && c < width_ - nearestCols_) {
-      for (const int delta : nearestDelta_) consider(i + delta);  // interior: no bounds, no wrap
+      for (const int delta : nearestDelta_)  // interior: no bounds, no wrap
+        if (consider(i + delta)) break;
     } else {
       for (const Offset& o : nearest_) {
         const int rr = r + o.dr;
         if (rr < 0 || rr >= height_) continue;
         int cc = c + o.dc;
         cc += cc < 0 ? width_ : (cc >= width_ ? -width_ : 0);
-        consider(rr * width_ + cc);
+        if (consider(rr * width_ + cc)) break;
       }
     }
-    const std::size_t count = std::min(n, static_cast<std::size_t>(k));
-    // Selection, then order only the `sorted` nearest (region growing's list): O(window) per point.
-    if (count < n) std::nth_element(keys, keys + count, keys + n);
-    const std::size_t head = std::min(count, static_cast<std::size_t>(std::max(sorted, 0)));
-    if (head > 0 && head < count) std::nth_element(keys, keys + head, keys + count);
-    std::sort(keys, keys + head);
-    for (std::size_t m = 0; m < count; ++m) out[m] = static_cast<int>(keys[m] & 0xFFFFFFFFull);
-    return static_cast<int>(count);
+    return n;
   }
 
   int countWithin(int i, const std::uint8_t* mask, float radius, int enough) override {
@@ -107,15 +105,18 @@ class RangeImageNeighbours final : public NeighbourSearch {
   }
 
  private:
-  std::vector<Offset> offsets(double halfDeg, double colDeg, double rowDeg) const {
+  // The window's pixel offsets in order of angle; with `lowerBound`, the angle is the smallest
+  // the pixel pair can span (for early exits), else the nominal one (for the spiral order).
+  std::vector<Offset> offsets(double halfDeg, double colDeg, double rowDeg, bool lowerBound) const {
     const int halfRows = std::max(1, static_cast<int>(std::lround(halfDeg / rowDeg)));
     const int halfCols = std::min(width_ / 2 - 1,
                                   std::max(1, static_cast<int>(std::lround(halfDeg / colDeg))));
     std::vector<Offset> list;
     for (int dr = -halfRows; dr <= halfRows; ++dr)
       for (int dc = -halfCols; dc <= halfCols; ++dc) {
-        const double a = std::max(0.0, std::abs(dr) - 0.5) * rowDeg;
-        const double b = std::max(0.0, std::abs(dc) - 0.5) * colDeg;
+        const double slack = lowerBound ? 0.5 : 0.0;
+        const double a = std::max(0.0, std::abs(dr) - slack) * rowDeg;
+        const double b = std::max(0.0, std::abs(dc) - slack) * colDeg;
         list.push_back({dr, dc, static_cast<float>(std::min(89.0, std::hypot(a, b)) * kDeg)});
       }
     std::stable_sort(list.begin(), list.end(),
@@ -127,7 +128,7 @@ class RangeImageNeighbours final : public NeighbourSearch {
   int width_, height_;
   std::vector<Offset> nearest_, radius_;
   std::vector<float> ranges_, xs_, ys_, zs_;  // structure of arrays for the hot loops
-  std::vector<std::uint64_t> keys_;
+  float distanceFactor_ = 0, minDistance_ = 0;
   std::vector<int> nearestDelta_;
   int nearestRows_ = 0, nearestCols_ = 0;
 };
