@@ -9,5 +9,6 @@ void addGenerateCommand(CLI::App& app);
 void addSegmentCommand(CLI::App& app);
 void addEvaluateCommand(CLI::App& app);
 void addBenchCommand(CLI::App& app);
+void addDatasetCommand(CLI::App& app);
 
 }  // namespace trellis::cli

@@ -1,0 +1,93 @@
+// trellis dataset ...: operations on a generated dataset folder.
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+
+#include <pcl/io/pcd_io.h>
+
+#include "cli/Commands.hpp"
+#include "core/Error.hpp"
+#include "dataset/PaperCut.hpp"
+#include "io/PcdFile.hpp"
+
+namespace trellis::cli {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CutArgs {
+  std::string in;
+  std::string out;
+  std::size_t points = 25000;
+  std::uint64_t seed = 0;
+};
+
+std::vector<fs::path> cloudFiles(const fs::path& folder) {
+  const fs::path clouds = fs::is_directory(folder / "clouds") ? folder / "clouds" : folder;
+  if (!fs::is_directory(clouds)) throw Error(folder.string() + ": no such folder");
+  std::vector<fs::path> files;
+  for (const auto& entry : fs::directory_iterator(clouds))
+    if (entry.path().extension() == ".pcd") files.push_back(entry.path());
+  std::sort(files.begin(), files.end());
+  if (files.empty()) throw Error(clouds.string() + ": no .pcd clouds in this folder");
+  return files;
+}
+
+void runCut(const CutArgs& args) {
+  if (args.points < 1) throw Error("--points must be at least 1");
+  const auto files = cloudFiles(args.in);
+  const fs::path outClouds = fs::path(args.out) / "clouds";
+  std::error_code error;
+  fs::create_directories(outClouds, error);
+  if (error) throw Error(outClouds.string() + ": cannot create the output folder: " + error.message());
+
+  std::size_t short_ = 0, before = 0, after = 0;
+  for (std::size_t i = 0; i < files.size(); ++i) {
+    pcl::PCLPointCloud2 header;
+    bool hasLabels = pcl::PCDReader().readHeader(files[i].string(), header) == 0;
+    for (const char* field : {"label", "instance"})
+      hasLabels = hasLabels && std::any_of(header.fields.begin(), header.fields.end(),
+                                           [&](const auto& f) { return f.name == field; });
+    Cloud cloud;
+    if (!hasLabels || pcl::io::loadPCDFile(files[i].string(), cloud) != 0)
+      throw Error(files[i].string() + ": not a readable Trellis PCD (needs the label field)");
+    // The cloud's own number keys its draws, so cutting a subset reproduces the same files.
+    std::uint64_t index = i;
+    try {
+      index = std::stoull(files[i].stem().string());
+    } catch (const std::exception&) {
+    }
+    const PaperCutResult cut = cutGroundToSize(cloud, args.points, args.seed, index);
+    before += cut.cloud.size() + cut.droppedGround;
+    after += cut.cloud.size();
+    short_ += cut.reachedTarget ? 0 : 1;
+    writeCloud((outClouds / files[i].filename()).string(), cut.cloud, PcdEncoding::kBinary);
+  }
+  std::cout << "cut " << files.size() << " clouds to " << args.points << " points by dropping ground only: "
+            << before / files.size() << " -> " << after / files.size() << " returns per cloud on average";
+  if (short_ > 0) std::cout << "; " << short_ << " clouds kept more (non-ground alone exceeded the target)";
+  std::cout << "\n";
+}
+
+}  // namespace
+
+void addDatasetCommand(CLI::App& app) {
+  CLI::App* dataset = app.add_subcommand("dataset", "Operations on dataset folders.");
+  dataset->require_subcommand(1);
+  auto cut = std::make_shared<CutArgs>();
+  CLI::App* cmd = dataset->add_subcommand(
+      "cut",
+      "The ICINCO 2023 authors' protocol: cut every cloud to --points returns by dropping random "
+      "ground points only (output is dense). It skews metrics; use it only to compare with the "
+      "paper.\n\nExample:\n  trellis dataset cut --in out/eval --out out/eval25k --points 25000");
+  cmd->add_option("--in", cut->in, "Dataset folder (its clouds/ subfolder is used if present)")->required();
+  cmd->add_option("--out", cut->out, "Output folder; clouds go to OUT/clouds/")->required();
+  cmd->add_option("--points", cut->points, "Points per cloud after the cut")->capture_default_str();
+  cmd->add_option("--seed", cut->seed, "Seed of the random choice of ground points")->capture_default_str();
+  cmd->callback([cut] { runCut(*cut); });
+}
+
+}  // namespace trellis::cli

@@ -1,0 +1,73 @@
+#!/usr/bin/env bash
+# Reproduces the ICINCO 2023 paper's Table 1 on a fresh evaluation set: generates --count clouds of
+# scenes/eval_reticular.yaml (default 904, as the paper), runs every variant with the `reference`
+# implementation (PCL stages, the authors' values) plus `improved` on the fast path, and prints
+# P R F1 TP FP TN FN ms with the paper's row beside each, for two protocols:
+#   full  - the full OS1-128 scans (Trellis's default)
+#   paper - each cloud cut to 25,000 points by dropping ground points only, as the authors did.
+# Usage: tools/table1.sh [--count N] [--seed S] [--threads T] [--out DIR] [--protocol full|paper|both]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+count=904 seed=2023 threads=0 out=out/table1 protocol=both
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --count) count="$2"; shift 2 ;;
+    --seed) seed="$2"; shift 2 ;;
+    --threads) threads="$2"; shift 2 ;;
+    --out) out="$2"; shift 2 ;;
+    --protocol) protocol="$2"; shift 2 ;;
+    *) echo "table1.sh: unknown option $1 (see the header of $0)" >&2; exit 2 ;;
+  esac
+done
+[ -x build/src/trellis ] || { tools/install-deps.sh; tools/build.sh; }
+trellis=build/src/trellis
+
+rm -rf "$out"
+mkdir -p "$out"
+start=$(date +%s)
+"$trellis" generate --scene scenes/eval_reticular.yaml --count "$count" --seed "$seed" --out "$out/full/data" > /dev/null
+echo "generated $count clouds in $(( $(date +%s) - start )) s -> $out/full/data"
+protocols=()
+case "$protocol" in
+  full) protocols=(full) ;;
+  paper) protocols=(paper) ;;
+  both) protocols=(full paper) ;;
+  *) echo "table1.sh: --protocol must be full, paper or both" >&2; exit 2 ;;
+esac
+if [[ " ${protocols[*]} " == *" paper "* ]]; then
+  "$trellis" dataset cut --in "$out/full/data" --out "$out/paper/data" --points 25000 --seed "$seed"
+fi
+
+variants=(ratio module hybrid without_coarse without_fine)
+for p in "${protocols[@]}"; do
+  for v in "${variants[@]}" improved; do
+    impl=reference
+    [ "$v" = improved ] && impl=fast
+    "$trellis" segment --config "segmenter/configs/$v.yaml" --implementation "$impl" \
+      --in "$out/$p/data" --out "$out/$p/pred-$v" --threads "$threads" > /dev/null
+    "$trellis" evaluate --truth "$out/$p/data" --pred "$out/$p/pred-$v" --out "$out/$p/eval-$v" > /dev/null
+  done
+done
+
+python3 - "$out" "$count" "${protocols[@]}" <<'PY'
+import json, sys
+out, count, protocols = sys.argv[1], sys.argv[2], sys.argv[3:]
+paper = {  # ICINCO 2023 Table 1: P, R, F1, ms (904 clouds of 25,000 points, i7-10700)
+    "ratio": (0.6972, 0.9658, 0.7961, 62), "module": (0.9920, 0.9645, 0.9775, 72),
+    "hybrid": (0.9922, 0.9643, 0.9775, 72), "without_coarse": (0.9952, 0.4422, 0.6123, 89),
+    "without_fine": (0.9935, 0.9575, 0.9744, 31), "improved": None}
+for p in protocols:
+    title = "full OS1-128 scans" if p == "full" else "paper protocol (25,000 points, ground dropped)"
+    print(f"\nTable 1 - {count} clouds of eval_reticular, {title}; micro figures, ms = segmenter p50 per cloud")
+    print(f"{'method':<15} {'impl':<9} {'P':>6} {'R':>6} {'F1':>6} {'TP':>9} {'FP':>8} {'TN':>9} {'FN':>8} {'ms':>7}   | paper  P      R      F1     ms")
+    for v, ref in paper.items():
+        s = json.load(open(f"{out}/{p}/eval-{v}/summary.json"))
+        m, t = s["micro"], s["timing"]["stages"]["total"]
+        fmt = lambda x: f"{x:6.4f}" if isinstance(x, (int, float)) else f"{'-':>6}"
+        row = (f"{v:<15} {'fast' if v == 'improved' else 'reference':<9} {fmt(m.get('precision'))} {fmt(m.get('recall'))} "
+               f"{fmt(m.get('f1'))} {m['tp']:9d} {m['fp']:8d} {m['tn']:9d} {m['fn']:8d} {t['p50_ms']:7.1f}   |")
+        row += f" {ref[0]:.4f} {ref[1]:.4f} {ref[2]:.4f} {ref[3]:4d}" if ref else "  (not in the paper)"
+        print(row)
+PY
+echo "total $(( $(date +%s) - start )) s; per-cloud CSVs and HTML reports under $out/*/eval-*/"
