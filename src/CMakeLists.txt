@@ -32,13 +32,18 @@ add_library(trellis_io
   io/CloudReader.cpp)
 target_link_libraries(trellis_io PUBLIC trellis_core ${PCL_IO_LIBRARIES} PRIVATE trellis_warnings)
 
+add_library(trellis_dataset
+  dataset/PaperCut.cpp)
+target_link_libraries(trellis_dataset PUBLIC trellis_core PRIVATE trellis_warnings)
+
 add_executable(trellis
   cli/main.cpp
   cli/GenerateCommand.cpp
   cli/SegmentCommand.cpp
   cli/EvaluateCommand.cpp
-  cli/BenchCommand.cpp)
-target_link_libraries(trellis PRIVATE trellis_raycast trellis_io trellis_segmenter trellis_evaluation
+  cli/BenchCommand.cpp
+  cli/DatasetCommand.cpp)
+target_link_libraries(trellis PRIVATE trellis_raycast trellis_io trellis_dataset trellis_segmenter trellis_evaluation
   CLI11::CLI11 TBB::tbb trellis_warnings)
 target_compile_definitions(trellis PRIVATE TRELLIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   TRELLIS_VERSION="${PROJECT_VERSION}")

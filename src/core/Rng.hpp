@@ -15,6 +15,7 @@ enum class RngPurpose : std::uint64_t {
   kAmbient,
   kSensorPose,
   kSceneDraw,
+  kPaperCut,
 };
 
 inline std::uint64_t mix64(std::uint64_t z) {
