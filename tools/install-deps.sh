@@ -6,7 +6,7 @@ set -euo pipefail
 packages=(
   cmake make g++ pkg-config
   libembree-dev libeigen3-dev libassimp-dev liburdfdom-dev libpcl-dev libyaml-cpp-dev
-  libgtest-dev libtbb-dev libcli11-dev libpng-dev
+  libgtest-dev libtbb-dev libcli11-dev libpng-dev libssl-dev
   # Checks and viewers: Open3D reads our PCDs in a test, Chromium renders the HTML report.
   python3 python3-numpy python3-open3d pcl-tools chromium
 )

@@ -1,0 +1,71 @@
+#pragma once
+// A dataset run: makes clouds 0..count-1 (or one shard of them) in parallel, writes each cloud's
+// files atomically, records it in the manifest, and can resume an interrupted run. Cloud i must be
+// a pure function of its index, so any subset, worker count or shard gives the same bytes.
+#include <array>
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "core/Point.hpp"
+#include "core/Types.hpp"
+#include "io/PcdFile.hpp"
+
+namespace trellis {
+
+// Which indices of 0..total-1 a process makes: interleaved (i % count == index) or contiguous.
+struct ShardSpec {
+  std::uint64_t index = 0;
+  std::uint64_t count = 1;
+  bool contiguous = false;
+  bool owns(std::uint64_t i, std::uint64_t total) const;
+};
+// Parses "K/N" (0 <= K < N); throws trellis::Error otherwise.
+ShardSpec parseShard(const std::string& text, bool contiguous);
+
+struct CloudProduct {
+  Cloud cloud;
+  Pose sensorPose = Pose::Identity();
+  std::string drawsJson = "{}";  // what the scene drew for this cloud, a JSON object
+};
+// Called from several worker threads at once; `worker` is 0..workers-1 for per-worker state.
+using CloudMaker = std::function<CloudProduct(std::uint64_t index, std::size_t worker)>;
+
+struct DatasetOptions {
+  std::filesystem::path out;
+  std::uint64_t count = 1;
+  ShardSpec shard;
+  bool resume = false;  // keep clouds whose files match their manifest record
+  PcdEncoding encoding = PcdEncoding::kBinary;
+  bool kitti = false;   // also write velodyne/*.bin and labels/*.label
+  std::size_t workers = 1;
+  std::string datasetYaml;  // written to OUT/dataset.yaml
+};
+
+struct RunProgress {
+  std::uint64_t done = 0;     // made or verified so far
+  std::uint64_t skipped = 0;  // of which verified from an earlier run
+  std::uint64_t total = 0;    // this shard's clouds
+  double seconds = 0;
+};
+
+struct RunSummary {
+  RunProgress progress;
+  std::array<std::uint64_t, kClassCount> pointsPerClass{};
+};
+
+// Throws trellis::Error on any write failure; files already complete stay valid for --resume.
+RunSummary runDataset(const DatasetOptions& options, const CloudMaker& maker,
+                      const std::function<void(const RunProgress&)>& onProgress);
+
+// Problems found in a dataset folder (missing or corrupt files, bad manifest lines); empty = fine.
+std::vector<std::string> verifyDataset(const std::filesystem::path& folder);
+
+// Joins shard folders into `out`, whose manifest then equals a one-process run's.
+void mergeDatasets(const std::vector<std::filesystem::path>& shards, const std::filesystem::path& out);
+
+std::string cloudStem(std::uint64_t index);  // "000042"
+
+}  // namespace trellis

@@ -1,0 +1,179 @@
+// Dataset runs: manifest, resume, shards and merge, verification, KITTI files.
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <limits>
+#include <fstream>
+#include <sstream>
+
+#include <gtest/gtest.h>
+
+#include "core/Error.hpp"
+#include "dataset/DatasetRun.hpp"
+#include "dataset/PaperCut.hpp"
+
+namespace trellis {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path scratch(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("trellis-dataset-" + name);
+  fs::remove_all(dir);
+  return dir;
+}
+
+std::string slurp(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// A small organized cloud that depends only on its index.
+CloudProduct fakeCloud(std::uint64_t index, std::size_t) {
+  CloudProduct product;
+  product.cloud.width = 8;
+  product.cloud.height = 4;
+  product.cloud.resize(32);
+  for (std::size_t i = 0; i < 32; ++i) {
+    OusterPoint& p = product.cloud[i];
+    const bool hit = (i + index) % 5 != 0;
+    p.x = hit ? static_cast<float>(i) : std::numeric_limits<float>::quiet_NaN();
+    p.y = static_cast<float>(index);
+    p.z = 1.0f;
+    p.label = hit ? 1u + static_cast<std::uint32_t>(i % 2) : 0u;
+    p.instance = hit ? static_cast<std::uint32_t>(i % 3) : 0u;
+    p.reflectivity = 51;
+  }
+  product.cloud.width = 8;
+  product.cloud.height = 4;
+  product.sensorPose.translation() = Vec3(static_cast<double>(index), 0, 1);
+  product.drawsJson = "{\"boxes\": " + std::to_string(index % 3) + "}";
+  return product;
+}
+
+DatasetOptions options(const fs::path& out, std::uint64_t count) {
+  DatasetOptions o;
+  o.out = out;
+  o.count = count;
+  o.workers = 2;
+  o.kitti = true;
+  o.datasetYaml = "seed: 1\n";
+  return o;
+}
+
+TEST(DatasetRun, ManifestListsEveryCloudWithItsHash) {
+  const fs::path out = scratch("manifest");
+  const RunSummary summary = runDataset(options(out, 5), fakeCloud, nullptr);
+  EXPECT_EQ(summary.progress.done, 5u);
+  EXPECT_TRUE(verifyDataset(out).empty());
+  std::ifstream manifest(out / "manifest.jsonl");
+  std::string line;
+  int n = 0;
+  while (std::getline(manifest, line)) {
+    EXPECT_EQ(line.rfind("{\"index\": " + std::to_string(n) + ",", 0), 0u) << line;
+    EXPECT_NE(line.find("\"clouds/00000" + std::to_string(n) + ".pcd\": \""), std::string::npos);
+    EXPECT_NE(line.find("\"sensor_pose\": [1, 0, 0, " + std::to_string(n)), std::string::npos) << line;
+    ++n;
+  }
+  EXPECT_EQ(n, 5);
+  EXPECT_FALSE(fs::exists(out / "records"));
+}
+
+TEST(DatasetRun, KittiFilesHoldTheReturnsAndPackedLabels) {
+  const fs::path out = scratch("kitti");
+  runDataset(options(out, 1), fakeCloud, nullptr);
+  const std::string bin = slurp(out / "velodyne" / "000000.bin");
+  const std::string labels = slurp(out / "labels" / "000000.label");
+  const Cloud cloud = fakeCloud(0, 0).cloud;
+  std::size_t returns = 0;
+  for (const auto& p : cloud.points) returns += std::isfinite(p.x) ? 1 : 0;
+  ASSERT_EQ(bin.size(), returns * 16);
+  ASSERT_EQ(labels.size(), returns * 4);
+  std::size_t k = 0;
+  for (const auto& p : cloud.points) {
+    if (!std::isfinite(p.x)) continue;
+    std::uint32_t packed;
+    float xyzr[4];
+    std::memcpy(&packed, labels.data() + 4 * k, 4);
+    std::memcpy(xyzr, bin.data() + 16 * k, 16);
+    EXPECT_EQ(packed & 0xFFFF, p.label);
+    EXPECT_EQ(packed >> 16, p.instance);
+    EXPECT_EQ(xyzr[0], p.x);
+    EXPECT_FLOAT_EQ(xyzr[3], 0.2f);
+    ++k;
+  }
+}
+
+TEST(DatasetRun, ShardsMergeToTheOneProcessRun) {
+  const fs::path whole = scratch("whole");
+  runDataset(options(whole, 10), fakeCloud, nullptr);
+  std::vector<fs::path> shards;
+  for (std::uint64_t k = 0; k < 4; ++k) {
+    DatasetOptions o = options(scratch("shard" + std::to_string(k)), 10);
+    o.shard = parseShard(std::to_string(k) + "/4", false);
+    runDataset(o, fakeCloud, nullptr);
+    shards.push_back(o.out);
+  }
+  const fs::path merged = scratch("merged");
+  mergeDatasets(shards, merged);
+  EXPECT_EQ(slurp(merged / "manifest.jsonl"), slurp(whole / "manifest.jsonl"));
+  for (const auto& entry : fs::recursive_directory_iterator(whole)) {
+    if (!entry.is_regular_file()) continue;
+    const fs::path relative = fs::relative(entry.path(), whole);
+    EXPECT_EQ(slurp(merged / relative), slurp(entry.path())) << relative;
+  }
+  EXPECT_THROW(mergeDatasets({shards[0], shards[0]}, scratch("twice")), Error);
+}
+
+TEST(DatasetRun, ResumeRemakesOnlyMissingOrCorruptClouds) {
+  const fs::path out = scratch("resume");
+  runDataset(options(out, 6), fakeCloud, nullptr);
+  const std::string manifest = slurp(out / "manifest.jsonl");
+  // Corrupt one cloud, delete another, and drop the manifest as a killed run would have.
+  std::ofstream(out / "clouds" / "000002.pcd", std::ios::app) << "x";
+  fs::remove(out / "clouds" / "000004.pcd");
+  auto problems = verifyDataset(out);
+  ASSERT_EQ(problems.size(), 2u);
+  EXPECT_NE(problems[0].find("000002.pcd: corrupt"), std::string::npos) << problems[0];
+  EXPECT_NE(problems[1].find("000004.pcd: missing"), std::string::npos) << problems[1];
+  std::vector<std::uint64_t> made;
+  DatasetOptions o = options(out, 6);
+  o.resume = true;
+  o.workers = 1;
+  runDataset(o, [&](std::uint64_t i, std::size_t w) { made.push_back(i); return fakeCloud(i, w); }, nullptr);
+  EXPECT_EQ(made, (std::vector<std::uint64_t>{2, 4}));
+  EXPECT_EQ(slurp(out / "manifest.jsonl"), manifest);
+  EXPECT_TRUE(verifyDataset(out).empty());
+}
+
+TEST(DatasetRun, ShardSpecs) {
+  EXPECT_THROW(parseShard("4/4", false), Error);
+  EXPECT_THROW(parseShard("x", false), Error);
+  const ShardSpec contiguous = parseShard("1/3", true);
+  EXPECT_FALSE(contiguous.owns(3, 10));
+  EXPECT_TRUE(contiguous.owns(4, 10));
+  EXPECT_TRUE(contiguous.owns(7, 10));
+  EXPECT_FALSE(contiguous.owns(8, 10));
+}
+
+TEST(PaperCut, DropsGroundOnly) {
+  Cloud cloud;
+  for (int i = 0; i < 100; ++i) {
+    OusterPoint p{};
+    p.x = static_cast<float>(i);
+    p.label = i < 70 ? 1u : 2u;
+    cloud.push_back(p);
+  }
+  const PaperCutResult cut = cutGroundToSize(cloud, 50, 1, 0);
+  ASSERT_EQ(cut.cloud.size(), 50u);
+  EXPECT_EQ(cut.droppedGround, 50u);
+  std::size_t structure = 0;
+  for (const auto& p : cut.cloud.points) structure += p.label == 2;
+  EXPECT_EQ(structure, 30u);
+  EXPECT_FALSE(cutGroundToSize(cloud, 10, 1, 0).reachedTarget);
+}
+
+}  // namespace
+}  // namespace trellis
