@@ -59,6 +59,7 @@ DatasetOptions options(const fs::path& out, std::uint64_t count) {
   o.count = count;
   o.workers = 2;
   o.kitti = true;
+  o.previews = true;
   o.datasetYaml = "seed: 1\n";
   return o;
 }
@@ -79,6 +80,8 @@ TEST(DatasetRun, ManifestListsEveryCloudWithItsHash) {
   }
   EXPECT_EQ(n, 5);
   EXPECT_FALSE(fs::exists(out / "records"));
+  EXPECT_EQ(slurp(out / "previews" / "000000-range.png").substr(1, 3), "PNG");
+  EXPECT_EQ(slurp(out / "previews" / "000003-bev.png").substr(1, 3), "PNG");
 }
 
 TEST(DatasetRun, KittiFilesHoldTheReturnsAndPackedLabels) {

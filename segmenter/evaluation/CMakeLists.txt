@@ -1,6 +1,5 @@
 # The evaluator: metrics over plain structs, the readers of truth/prediction folders, and the
 # writers of per_cloud.csv, summary.json and report.html (with libpng pictures).
-find_package(PNG REQUIRED)
 
 add_library(trellis_evaluation
   Metrics.cpp
@@ -16,4 +15,4 @@ add_library(trellis_evaluation
 # Included as "segmenter/evaluation/X.hpp", which cannot collide with src/'s "core/", "io/", ...
 target_include_directories(trellis_evaluation PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(trellis_evaluation PUBLIC trellis_core trellis_io
-  PRIVATE PNG::PNG TBB::tbb trellis_warnings)
+  PRIVATE TBB::tbb trellis_warnings)

@@ -1,6 +1,7 @@
 #include "segmenter/evaluation/EvaluationInputs.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -13,6 +14,7 @@
 
 #include "core/Error.hpp"
 #include "core/Yaml.hpp"
+#include "segmenter/evaluation/Format.hpp"
 
 namespace fs = std::filesystem;
 
@@ -33,19 +35,18 @@ T readScalar(const std::uint8_t* at) {
   return value;
 }
 
-// Any numeric PCD type, so a prediction written with float or uint8 labels reads too; the contract
-// is 1 = structure, 0 = not, and any other non-zero value also counts as structure.
-std::uint32_t isStructureAt(const std::uint8_t* at, std::uint8_t datatype) {
+// Any numeric PCD type, so a prediction written with float or uint8 labels reads too.
+double labelAt(const std::uint8_t* at, std::uint8_t datatype) {
   switch (datatype) {
-    case pcl::PCLPointField::INT8: return readScalar<std::int8_t>(at) != 0;
-    case pcl::PCLPointField::UINT8: return readScalar<std::uint8_t>(at) != 0;
-    case pcl::PCLPointField::INT16: return readScalar<std::int16_t>(at) != 0;
-    case pcl::PCLPointField::UINT16: return readScalar<std::uint16_t>(at) != 0;
-    case pcl::PCLPointField::INT32: return readScalar<std::int32_t>(at) != 0;
-    case pcl::PCLPointField::UINT32: return readScalar<std::uint32_t>(at) != 0;
-    case pcl::PCLPointField::FLOAT32: return readScalar<float>(at) != 0.0f;
-    case pcl::PCLPointField::FLOAT64: return readScalar<double>(at) != 0.0;
-    default: return 0;
+    case pcl::PCLPointField::INT8: return readScalar<std::int8_t>(at);
+    case pcl::PCLPointField::UINT8: return readScalar<std::uint8_t>(at);
+    case pcl::PCLPointField::INT16: return readScalar<std::int16_t>(at);
+    case pcl::PCLPointField::UINT16: return readScalar<std::uint16_t>(at);
+    case pcl::PCLPointField::INT32: return readScalar<std::int32_t>(at);
+    case pcl::PCLPointField::UINT32: return readScalar<std::uint32_t>(at);
+    case pcl::PCLPointField::FLOAT32: return static_cast<double>(readScalar<float>(at));
+    case pcl::PCLPointField::FLOAT64: return readScalar<double>(at);
+    default: return -1.0;
   }
 }
 
@@ -114,7 +115,14 @@ PredictedLabels readPredictedLabels(const std::string& path) {
   labels.structure.resize(count);
   const std::uint8_t* data = cloud.data.data() + field->offset;
   for (std::size_t i = 0; i < count; ++i) {
-    labels.structure[i] = isStructureAt(data + i * cloud.point_step, field->datatype);
+    const double label = labelAt(data + i * cloud.point_step, field->datatype);
+    // Strict 0/1: a class id here (e.g. 2) almost always means --pred points at a truth folder,
+    // which would otherwise score every ground point as predicted structure without a word.
+    if (label != 0.0 && label != 1.0) {
+      throw Error(path + ": point " + std::to_string(i) + " has label " + formatFixed(label, std::floor(label) == label ? 0 : 3) +
+                  "; a prediction's label must be 0 (not structure) or 1 (structure) - is this a truth cloud?");
+    }
+    labels.structure[i] = label == 1.0 ? 1u : 0u;
   }
   return labels;
 }

@@ -29,7 +29,7 @@ std::vector<CloudPair> matchClouds(const std::string& truthDir, const std::strin
 struct PredictedLabels {
   std::uint32_t width = 0;
   std::uint32_t height = 0;
-  std::vector<std::uint32_t> structure;  // per point: non-zero = predicted structure
+  std::vector<std::uint32_t> structure;  // per point: 1 = predicted structure, 0 = not
 };
 
 // Reads a prediction PCD with PCL; throws "PATH: ..." if unreadable or without a `label` field.

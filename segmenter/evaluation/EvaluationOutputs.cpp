@@ -2,6 +2,8 @@
 
 #include <filesystem>
 #include <fstream>
+#include <regex>
+#include <set>
 
 #include <unistd.h>
 
@@ -60,6 +62,19 @@ void writeOutputFiles(const std::string& outDir, const std::vector<OutputFile>& 
   } catch (...) {
     removeTemporaries();
     throw;
+  }
+}
+
+void writeEvaluationOutputs(const EvaluationResult& result, const std::string& outDir) {
+  const std::vector<OutputFile> files = renderEvaluationOutputs(result);
+  writeOutputFiles(outDir, files);
+  std::set<fs::path> written;
+  for (const OutputFile& file : files) written.insert(fs::path(outDir) / file.relativePath);
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(fs::path(outDir) / "pictures", ec)) {
+    const std::string name = entry.path().filename().string();
+    const bool ours = std::regex_match(name, std::regex(R"(.+_(birdseye|range)\.png)"));
+    if (ours && written.count(entry.path()) == 0) fs::remove(entry.path(), ec);
   }
 }
 

@@ -20,8 +20,8 @@ std::vector<OutputFile> renderEvaluationOutputs(const EvaluationResult& result);
 // removing every temporary it made.
 void writeOutputFiles(const std::string& outDir, const std::vector<OutputFile>& files);
 
-inline void writeEvaluationOutputs(const EvaluationResult& result, const std::string& outDir) {
-  writeOutputFiles(outDir, renderEvaluationOutputs(result));
-}
+// Renders and writes everything, then removes sample pictures (OUT/pictures/*_birdseye.png,
+// *_range.png) left by an earlier run on other samples, so the folder matches this report.
+void writeEvaluationOutputs(const EvaluationResult& result, const std::string& outDir);
 
 }  // namespace trellis::eval

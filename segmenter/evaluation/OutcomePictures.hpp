@@ -8,33 +8,18 @@
 
 #include <Eigen/Core>
 
+#include "io/RgbImage.hpp"
 #include "segmenter/evaluation/Metrics.hpp"
 
 namespace trellis::eval {
 
-struct Rgb {
-  std::uint8_t r = 0, g = 0, b = 0;
-};
-
-struct RgbImage {
-  std::uint32_t width = 0;
-  std::uint32_t height = 0;
-  std::vector<std::uint8_t> pixels;  // row-major RGB, row 0 at the top
-
-  RgbImage(std::uint32_t w, std::uint32_t h, Rgb fill);
-  void set(std::uint32_t x, std::uint32_t y, Rgb c) {
-    const std::size_t at = (static_cast<std::size_t>(y) * width + x) * 3;
-    pixels[at] = c.r, pixels[at + 1] = c.g, pixels[at + 2] = c.b;
-  }
-  Rgb get(std::uint32_t x, std::uint32_t y) const {
-    const std::size_t at = (static_cast<std::size_t>(y) * width + x) * 3;
-    return {pixels[at], pixels[at + 1], pixels[at + 2]};
-  }
-};
+using trellis::encodePng;
+using trellis::cssColour;
+using trellis::Rgb;
+using trellis::RgbImage;
 
 // The palette shared by the pictures and the report's legend.
 Rgb outcomeColour(Outcome o);
-std::string cssColour(Rgb c);
 
 // Top-down view centred on the sensor, +x to the right, +y up, with faint rings every ringStep m.
 // The half-extent covers 99 % of the returns, rounded up to ringStep.
@@ -46,8 +31,5 @@ RgbImage birdsEyeImage(const std::vector<Eigen::Vector3f>& points, const std::ve
 // already twice as tall per degree as it is wide, so 512 columns get no repeat, 2048 get 4).
 RgbImage rangeImage(std::uint32_t width, std::uint32_t height, const std::vector<Outcome>& outcomes,
                     std::uint32_t rowRepeat = 0);
-
-// PNG bytes (libpng, 8-bit RGB). Throws trellis::Error if libpng fails.
-std::vector<std::uint8_t> encodePng(const RgbImage& image);
 
 }  // namespace trellis::eval

@@ -9,6 +9,7 @@
 
 #include "cli/Commands.hpp"
 #include "core/Error.hpp"
+#include "dataset/DatasetRun.hpp"
 #include "dataset/PaperCut.hpp"
 #include "io/PcdFile.hpp"
 
@@ -88,6 +89,35 @@ void addDatasetCommand(CLI::App& app) {
   cmd->add_option("--points", cut->points, "Points per cloud after the cut")->capture_default_str();
   cmd->add_option("--seed", cut->seed, "Seed of the random choice of ground points")->capture_default_str();
   cmd->callback([cut] { runCut(*cut); });
+
+  auto verifyFolder = std::make_shared<std::string>();
+  CLI::App* verify = dataset->add_subcommand(
+      "verify",
+      "Check a dataset folder against its manifest: every file present with the recorded sha256, "
+      "no leftover temporary files. Exits non-zero when anything is wrong.\n\nExample:\n"
+      "  trellis dataset verify out/train");
+  verify->add_option("folder", *verifyFolder, "Dataset folder")->required();
+  verify->callback([verifyFolder] {
+    const auto problems = verifyDataset(*verifyFolder);
+    for (const auto& problem : problems) std::cout << problem << "\n";
+    if (!problems.empty())
+      throw Error(*verifyFolder + ": " + std::to_string(problems.size()) + " problem(s); remake with generate --resume");
+    std::cout << *verifyFolder << ": ok\n";
+  });
+
+  auto merge = std::make_shared<std::pair<std::vector<std::string>, std::string>>();
+  CLI::App* mergeCmd = dataset->add_subcommand(
+      "merge",
+      "Join the shard folders of one run (generate --shard K/N) into one dataset whose manifest "
+      "equals a one-process run's.\n\nExample:\n  trellis dataset merge --out out/train out/shard-0 "
+      "out/shard-1 out/shard-2 out/shard-3");
+  mergeCmd->add_option("shards", merge->first, "Shard folders")->required();
+  mergeCmd->add_option("--out", merge->second, "Merged dataset folder")->required();
+  mergeCmd->callback([merge] {
+    std::vector<fs::path> shards(merge->first.begin(), merge->first.end());
+    mergeDatasets(shards, merge->second);
+    std::cout << "merged " << shards.size() << " shards -> " << merge->second << "\n";
+  });
 }
 
 }  // namespace trellis::cli

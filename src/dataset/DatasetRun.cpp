@@ -13,6 +13,7 @@
 #include "dataset/AtomicFile.hpp"
 #include "dataset/KittiFiles.hpp"
 #include "dataset/Manifest.hpp"
+#include "dataset/Previews.hpp"
 #include "dataset/Sha256.hpp"
 
 namespace trellis {
@@ -114,6 +115,7 @@ RunSummary runDataset(const DatasetOptions& options, const CloudMaker& maker,
     createFolder(out / "velodyne");
     createFolder(out / "labels");
   }
+  if (options.previews) createFolder(out / "previews");
   removeTemporaries(out);
   writeFileAtomically((out / "dataset.yaml").string(), options.datasetYaml);
 
@@ -157,6 +159,16 @@ RunSummary runDataset(const DatasetOptions& options, const CloudMaker& maker,
           writeKittiFiles((out / bin).string(), (out / label).string(), product.cloud);
           record.files.emplace_back(bin, sha256OfFile((out / bin).string()));
           record.files.emplace_back(label, sha256OfFile((out / label).string()));
+        }
+        if (options.previews) {
+          std::vector<std::pair<std::string, RgbImage>> pictures;
+          if (product.cloud.height > 1) pictures.emplace_back("previews/" + stem + "-range.png", classRangeImage(product.cloud));
+          pictures.emplace_back("previews/" + stem + "-bev.png", classBirdsEyeImage(product.cloud));
+          for (const auto& [file, image] : pictures) {
+            const std::vector<std::uint8_t> png = encodePng(image);
+            writeFileAtomically((out / file).string(), png.data(), png.size());
+            record.files.emplace_back(file, sha256OfFile((out / file).string()));
+          }
         }
         // The record is written last: a cloud counts as made only once all its files are whole.
         const std::string line = toJsonLine(record);

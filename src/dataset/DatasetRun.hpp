@@ -39,7 +39,8 @@ struct DatasetOptions {
   ShardSpec shard;
   bool resume = false;  // keep clouds whose files match their manifest record
   PcdEncoding encoding = PcdEncoding::kBinary;
-  bool kitti = false;   // also write velodyne/*.bin and labels/*.label
+  bool kitti = false;     // also write velodyne/*.bin and labels/*.label
+  bool previews = false;  // also write previews/*-range.png and *-bev.png, coloured by class
   std::size_t workers = 1;
   std::string datasetYaml;  // written to OUT/dataset.yaml
 };

@@ -248,3 +248,25 @@ TEST(EvaluationRun, PositiveClassesComeFromDatasetYamlUnlessGiven) {
   std::ofstream(d.truth / "dataset.yaml") << "positive_classes: [structure, trees]\n";
   expectErrorNaming(configFor(d), (d.truth / "dataset.yaml").string() + ":1: positive classes: 'trees'");
 }
+
+TEST(EvaluationRun, RerunReplacesOutputsAndDropsStalePictures) {
+  const td::CraftedDataset d = td::writeDataset("rerun", 2, 8, 32);
+  const fs::path out = d.root / "out";
+  fs::create_directories(out / "pictures");
+  std::ofstream(out / "pictures" / "999999_birdseye.png") << "old";
+  std::ofstream(out / "pictures" / "notes.txt") << "the user's own file";
+  std::ofstream(out / "summary.json") << "old";
+  writeEvaluationOutputs(evaluateDataset(configFor(d)), out.string());
+  EXPECT_FALSE(fs::exists(out / "pictures" / "999999_birdseye.png"));
+  EXPECT_TRUE(fs::exists(out / "pictures" / "notes.txt"));
+  EXPECT_TRUE(fs::exists(out / "pictures" / "000000_birdseye.png"));
+  EXPECT_NE(slurp(out / "summary.json"), "old");
+}
+
+TEST(EvaluationRun, TruthFolderPassedAsPredictionsIsCaught) {
+  const td::CraftedDataset d = td::writeDataset("swapped", 1, 8, 32);
+  EvaluationConfig config = configFor(d);
+  config.predictionDir = d.truth.string();  // labels are class ids 0-4, not 0/1
+  expectErrorNaming(config, "is this a truth cloud?");
+  expectErrorNaming(config, "has label 2;");
+}
