@@ -1,0 +1,204 @@
+#include "cli/GenerateRun.hpp"
+
+#include <unistd.h>
+
+#include <array>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <mutex>
+#include <thread>
+
+#include <tbb/global_control.h>
+
+#include "core/Error.hpp"
+#include "dataset/CloudFactory.hpp"
+#include "scene/SceneFile.hpp"
+#include "sensor/SensorFile.hpp"
+
+namespace trellis::cli {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+template <typename Enum, std::size_t N>
+Enum choose(const std::string& option, const std::string& value,
+            const std::array<std::pair<const char*, Enum>, N>& choices) {
+  std::string names;
+  for (const auto& [name, e] : choices) {
+    if (value == name) return e;
+    names += (names.empty() ? "" : ", ") + std::string(name);
+  }
+  throw Error(option + ": unknown value '" + value + "' (" + names + ")");
+}
+
+std::string fileText(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+std::string indented(const std::string& text) {
+  std::string out = "  ";
+  for (const char c : text) {
+    out += c;
+    if (c == '\n') out += "  ";
+  }
+  return out;
+}
+
+// Everything a cloud depends on, and nothing a run or shard differs in (no threads, no paths of
+// the output), so that shards merge into exactly a one-process run.
+std::string datasetYaml(const GenerateArgs& args, const SensorSpec& sensor, const SceneTemplate& scene) {
+  std::ostringstream y;
+  y << "# Written by trellis generate. Cloud i is a pure function of (scene, sensor, seed, i).\n"
+    << "tool: trellis " << TRELLIS_VERSION << "\n"
+    << "scene: " << args.scene << "\n"
+    << "scene_name: \"" << scene.name << "\"\n"
+    << "sensor: " << args.sensor << "\n"
+    << "sensor_name: \"" << sensor.name << "\"\n"
+    << "seed: " << args.seed << "\n"
+    << "count: " << args.count << "\n"
+    << "frame: " << args.frame << "\n"
+    << "layout: " << args.layout << "\n"
+    << "column_order: " << args.order << "\n"
+    << "encoding: " << args.encoding << "\n"
+    << "kitti: " << (args.kitti ? "true" : "false") << "\n"
+    << "previews: " << (args.previews ? "true" : "false") << "\n"
+    << "classes:\n";
+  for (int c = 0; c < kClassCount; ++c) y << "  " << c << ": " << className(static_cast<SemanticClass>(c)) << "\n";
+  y << "positive_classes: [structure]\n"
+    << "# The scene and sensor files as they were read:\n"
+    << "scene_file: |\n" << indented(fileText(args.scene)) << "\n"
+    << "sensor_file: |\n" << indented(fileText(args.sensor)) << "\n";
+  return y.str();
+}
+
+// Fails early, before any cloud is made, when the output folder cannot take files.
+void prepareOutputFolder(const fs::path& out) {
+  std::error_code error;
+  fs::create_directories(out / "clouds", error);
+  if (error) throw Error(out.string() + ": cannot create the output folder: " + error.message());
+  const auto probe = out / "clouds" / ".trellis-write-test";
+  std::ofstream test(probe);
+  if (!test) throw Error(out.string() + ": the output folder is not writable");
+  test.close();
+  fs::remove(probe, error);
+}
+
+// A live line on a terminal; on a pipe or file, a plain line every 10 % so logs stay short.
+class ProgressPrinter {
+ public:
+  explicit ProgressPrinter(bool perCloud) : terminal_(isatty(STDERR_FILENO) == 1), perCloud_(perCloud) {}
+  void operator()(const RunProgress& p) {
+    if (perCloud_) return;
+    const double made = static_cast<double>(p.done - p.skipped);
+    const double rate = p.seconds > 0 ? made / p.seconds : 0;
+    const double eta = rate > 0 ? static_cast<double>(p.total - p.done) / rate : 0;
+    std::ostringstream line;
+    line << p.done << "/" << p.total << " clouds  " << std::fixed << std::setprecision(1) << rate
+         << " clouds/s  ETA " << std::setprecision(0) << eta << " s";
+    if (terminal_) {
+      std::cerr << "\r" << line.str() << "   " << std::flush;
+    } else if (p.done * 10 / p.total != lastTenth_ || p.done == p.total) {
+      lastTenth_ = p.done * 10 / p.total;
+      std::cerr << line.str() << "\n";
+    }
+  }
+  void finish() const {
+    if (terminal_ && !perCloud_) std::cerr << "\n";
+  }
+
+ private:
+  bool terminal_;
+  bool perCloud_;
+  std::uint64_t lastTenth_ = 0;
+};
+
+}  // namespace
+
+void runGenerate(const GenerateArgs& args) {
+  if (args.count < 1) throw Error("--count must be at least 1 (got " + std::to_string(args.count) + ")");
+  if (args.threads < 0) throw Error("--threads must be >= 0 (0 = all cores)");
+  ScanOptions scan;
+  scan.frame = choose<PointFrame, 2>("--frame", args.frame, {{{"sensor", PointFrame::kSensor}, {"lidar", PointFrame::kLidar}}});
+  scan.layout = choose<CloudLayoutKind, 2>(
+      "--layout", args.layout, {{{"organized", CloudLayoutKind::kOrganized}, {"dense", CloudLayoutKind::kDense}}});
+  scan.order = choose<ColumnOrder, 2>(
+      "--order", args.order, {{{"destaggered", ColumnOrder::kDestaggered}, {"staggered", ColumnOrder::kStaggered}}});
+  DatasetOptions options;
+  if (!parsePcdEncoding(args.encoding, options.encoding))
+    throw Error("--encoding: unknown value '" + args.encoding + "' (binary, binary_compressed, ascii)");
+  if (!args.shard.empty()) options.shard = parseShard(args.shard, args.contiguous);
+
+  // Read and check every input before touching the output folder.
+  const SensorSpec sensor = loadSensorFile(args.sensor);
+  const SceneTemplate scene = loadSceneTemplate(args.scene);
+  prepareOutputFolder(args.out);
+
+  const std::size_t cores = std::max(1u, std::thread::hardware_concurrency());
+  const std::size_t threads = args.threads > 0 ? static_cast<std::size_t>(args.threads) : cores;
+  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+  options.out = args.out;
+  options.count = static_cast<std::uint64_t>(args.count);
+  options.resume = args.resume;
+  options.kitti = args.kitti;
+  options.previews = args.previews;
+  options.workers = threads;
+  options.datasetYaml = datasetYaml(args, sensor, scene);
+
+  const Scanner scanner(sensor);
+  CloudFactory factory(scene, scanner, scan, args.seed, options.workers);
+  // Small runs list every cloud (the demo); large ones show progress instead.
+  const bool perCloud = args.count <= 50;
+  ProgressPrinter progress(perCloud);
+  std::mutex printing;
+  const RunSummary summary = runDataset(
+      options,
+      [&](std::uint64_t index, std::size_t worker) {
+        CloudProduct product = factory.make(index, worker);
+        if (perCloud) {
+          std::array<std::size_t, kClassCount> perClass{};
+          std::size_t returns = 0;
+          for (const auto& p : product.cloud.points) {
+            if (!std::isfinite(p.x)) continue;
+            ++returns;
+            if (p.label < kClassCount) ++perClass[p.label];
+          }
+          std::ostringstream line;
+          line << cloudStem(index) << ".pcd  " << returns << " points";
+          for (int c = 1; c < kClassCount; ++c)
+            if (perClass[static_cast<std::size_t>(c)] > 0)
+              line << "  " << className(static_cast<SemanticClass>(c)) << " " << perClass[static_cast<std::size_t>(c)];
+          line << "  -> " << (fs::path(args.out) / "clouds" / (cloudStem(index) + ".pcd")).string() << "\n";
+          std::lock_guard<std::mutex> lock(printing);
+          std::cout << line.str() << std::flush;
+        }
+        return product;
+      },
+      [&](const RunProgress& p) { progress(p); });
+  progress.finish();
+
+  const RunProgress& p = summary.progress;
+  std::uint64_t points = 0;
+  for (auto n : summary.pointsPerClass) points += n;
+  std::cout << std::fixed << std::setprecision(2) << "made " << (p.done - p.skipped) << " clouds";
+  if (p.skipped) std::cout << " (" << p.skipped << " already complete)";
+  std::cout << " in " << p.seconds << " s, "
+            << (p.seconds > 0 ? static_cast<double>(p.done - p.skipped) / p.seconds : 0.0)
+            << " clouds/s; class balance of the returns:";
+  for (int c = 1; c < kClassCount; ++c) {
+    const auto n = summary.pointsPerClass[static_cast<std::size_t>(c)];
+    if (n > 0) std::cout << " " << className(static_cast<SemanticClass>(c)) << " " << std::setprecision(1)
+                         << 100.0 * static_cast<double>(n) / static_cast<double>(points) << "%";
+  }
+  std::cout << "\n";
+}
+
+}  // namespace trellis::cli
