@@ -23,7 +23,7 @@ struct SampleRng {
 
 struct Score {
   int inliers = 0;
-  long long value = -1;  // what hypotheses are ranked by
+  double value = -1e300;  // what hypotheses are ranked by
 };
 
 }  // namespace
@@ -45,17 +45,44 @@ Eigen::Vector4f refinePlane(const std::vector<Eigen::Vector3f>& points, const st
           static_cast<float>(normal.z()), static_cast<float>(-normal.dot(mean))};
 }
 
+double pixelSolidAngle(std::uint32_t columns) {
+  const double cols = columns > 1 ? columns : 512;
+  return (2.0 * M_PI / cols) * (45.0 / 128.0 * M_PI / 180.0);
+}
+
+float nearGroundBand(const std::vector<Eigen::Vector3f>& points, const Eigen::Vector4f& plane,
+                     const CoarseConfig& config) {
+  const float wide = static_cast<float>(config.distance);
+  if (!config.adaptiveBand) return wide;
+  std::vector<float> residuals;
+  residuals.reserve(points.size());
+  for (const auto& p : points) {
+    const float s = std::fabs(plane.head<3>().dot(p) + plane[3]);
+    if (s <= wide) residuals.push_back(s);  // NaN (no return) fails the test
+  }
+  if (residuals.size() < 10) return wide;
+  // |residual| median is the MAD of a zero-centred ground; 1.4826 x MAD estimates sigma robustly
+  // even with bar feet and clutter inside the wide band (a high quantile would count them).
+  const auto mid = residuals.begin() + static_cast<std::ptrdiff_t>(residuals.size() / 2);
+  std::nth_element(residuals.begin(), mid, residuals.end());
+  const double sigma = 1.4826 * *mid;
+  return static_cast<float>(std::clamp(config.bandSigmas * sigma, config.minBand, config.distance));
+}
+
 PlaneFit fitGroundPlane(const std::vector<Eigen::Vector3f>& points, const CoarseConfig& config,
-                        std::uint64_t seed) {
+                        double pixelSolidAngle, std::uint64_t seed) {
   PlaneFit fit;
   const int n = static_cast<int>(points.size());
   if (n < 3) return fit;
   // Structure of arrays so the inlier count vectorises.
-  std::vector<float> xs(points.size()), ys(points.size()), zs(points.size());
+  std::vector<float> xs(points.size()), ys(points.size()), zs(points.size()), area(points.size(), 1.0f);
+  const float leafArea = static_cast<float>(config.voxelLeaf * config.voxelLeaf);
   for (std::size_t i = 0; i < points.size(); ++i) {
     xs[i] = points[i].x();
     ys[i] = points[i].y();
     zs[i] = points[i].z();
+    if (config.areaWeighted)
+      area[i] = std::max(leafArea, static_cast<float>(points[i].squaredNorm() * pixelSolidAngle));
   }
   const float band = static_cast<float>(config.oneSidedScore && config.scoreDistance > 0
                                             ? config.scoreDistance
@@ -81,29 +108,38 @@ PlaneFit fitGroundPlane(const std::vector<Eigen::Vector3f>& points, const Coarse
     normal /= norm;
     const float nx = normal.x(), ny = normal.y(), nz = normal.z();
     const float d = -normal.dot(points[static_cast<std::size_t>(a)]);
-    int inliers = 0, above = 0, below = 0;
-    for (std::size_t i = 0; i < points.size(); ++i) {
-      const float s = nx * xs[i] + ny * ys[i] + nz * zs[i] + d;
-      inliers += std::fabs(s) <= band;
-      above += s > band;
-      below += s < -band;
+    int inliers = 0;
+    double score = 0;
+    if (!config.areaWeighted && !config.oneSidedScore) {  // the paper: count inliers
+      for (std::size_t i = 0; i < points.size(); ++i)
+        inliers += std::fabs(nx * xs[i] + ny * ys[i] + nz * zs[i] + d) <= band;
+      score = inliers;
+    } else {
+      // Float sums in a branch-free loop (vectorises); areas are ~1e-3..1 m^2, ~1e5 of them.
+      float in = 0, above = 0, below = 0;
+      for (std::size_t i = 0; i < points.size(); ++i) {
+        const float s = nx * xs[i] + ny * ys[i] + nz * zs[i] + d;
+        const bool isIn = std::fabs(s) <= band;
+        inliers += isIn;
+        in += isIn ? area[i] : 0.0f;
+        above += s > band ? area[i] : 0.0f;
+        below += s < -band ? area[i] : 0.0f;
+      }
+      // One-sided: the ground has (almost) the whole scene on one side; a layer of beams has the
+      // ground under it, so its minority side is large and its score collapses.
+      score = static_cast<double>(in) - (config.oneSidedScore ? std::min(above, below) : 0.0f);
     }
-    Score score;
-    score.inliers = inliers;
-    // One-sided: the ground has (almost) the whole scene on one side; a layer of beams has the
-    // ground under it, so its minority side is large and its score collapses.
-    score.value = config.oneSidedScore ? static_cast<long long>(inliers) - std::min(above, below)
-                                       : inliers;
     ++iteration;
-    if (score.value > best.value) {
-      best = score;
+    if (score > best.value) {
+      best.value = score;
+      best.inliers = inliers;
       bestPlane = {nx, ny, nz, d};
       const double w = static_cast<double>(inliers) / n;
       const double pNoOutliers = std::clamp(1.0 - w * w * w, 1e-12, 1.0 - 1e-12);
       needed = logProbability / std::log(pNoOutliers);
     }
   }
-  if (best.value < 0) return fit;
+  if (best.value == -1e300) return fit;
   fit.found = true;
   fit.iterations = iteration;
   fit.plane = bestPlane;

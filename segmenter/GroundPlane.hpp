@@ -20,8 +20,16 @@ struct PlaneFit {
 
 // Fits the ground plane to `points` (NaN-free). The normal is oriented so that most points lie
 // on its positive side (above the ground). Deterministic for a given seed.
+// With config.areaWeighted, `pixelSolidAngle` (sr) converts range to the area a sample covers.
 PlaneFit fitGroundPlane(const std::vector<Eigen::Vector3f>& points, const CoarseConfig& config,
-                        std::uint64_t seed = 12345);
+                        double pixelSolidAngle = 0.0, std::uint64_t seed = 12345);
+
+// Solid angle of one pixel: 360 deg / columns by the OS1-128's 45 deg / 128 rows (nominal).
+double pixelSolidAngle(std::uint32_t columns);
+
+// The near-ground half band for `plane` over all returns (see CoarseConfig::adaptiveBand).
+float nearGroundBand(const std::vector<Eigen::Vector3f>& points, const Eigen::Vector4f& plane,
+                     const CoarseConfig& config);
 
 // Least-squares plane through points[indices] (smallest PCA axis), PCL's optimizeModelCoefficients.
 Eigen::Vector4f refinePlane(const std::vector<Eigen::Vector3f>& points, const std::vector<int>& indices);

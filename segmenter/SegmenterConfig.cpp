@@ -68,8 +68,12 @@ void readCoarse(YamlMap& m, CoarseConfig& c) {
   c.distance = positive(m, "distance", c.distance);
   c.iterations = positiveInt(m, "iterations", c.iterations);
   c.optimizeCoefficients = m.boolean("optimize_coefficients", c.optimizeCoefficients);
+  c.areaWeighted = m.boolean("area_weighted", c.areaWeighted);
   c.oneSidedScore = m.boolean("one_sided_score", c.oneSidedScore);
   c.scoreDistance = nonNegative(m, "score_distance", c.scoreDistance);
+  c.adaptiveBand = m.boolean("adaptive_band", c.adaptiveBand);
+  c.bandSigmas = positive(m, "band_sigmas", c.bandSigmas);
+  c.minBand = positive(m, "min_band", c.minBand);
 }
 
 void readFine(YamlMap& m, FineConfig& c) {
@@ -100,6 +104,16 @@ void readShape(YamlMap& m, ShapeConfig& c) {
   c.neighbours = positiveInt(m, "neighbours", c.neighbours);
   if (c.neighbours < 3) m.fail(m.child("neighbours"), "'neighbours' must be >= 3");
   c.maxScatter = positive(m, "max_scatter", c.maxScatter);
+  c.maxScatteredFraction = positive(m, "max_scattered_fraction", c.maxScatteredFraction);
+}
+
+void readFlood(YamlMap& m, FloodConfig& c) {
+  c.enabled = m.boolean("enabled", c.enabled);
+  c.maxSlopeDeg = positive(m, "max_slope_deg", c.maxSlopeDeg);
+  c.smoothnessDeg = positive(m, "smoothness_deg", c.smoothnessDeg);
+  c.neighbours = positiveInt(m, "neighbours", c.neighbours);
+  c.normalsK = positiveInt(m, "normals_k", c.normalsK);
+  if (c.normalsK < 3) m.fail(m.child("normals_k"), "'normals_k' must be >= 3");
 }
 
 void readDensity(YamlMap& m, DensityConfig& c) {
@@ -121,6 +135,7 @@ void readFast(YamlMap& m, FastConfig& c) {
   c.radiusHalfDeg = positive(m, "radius_window_deg", c.radiusHalfDeg);
   c.distanceColumns = positive(m, "distance_columns", c.distanceColumns);
   c.minDistance = positive(m, "min_distance", c.minDistance);
+  c.exactNeighbours = m.boolean("exact_neighbours", c.exactNeighbours);
 }
 
 }  // namespace
@@ -142,6 +157,7 @@ SegmenterConfig loadSegmenterConfig(const std::string& path) {
   section(top, "coarse", [&](YamlMap& m) { readCoarse(m, config.coarse); });
   section(top, "fine", [&](YamlMap& m) { readFine(m, config.fine); });
   section(top, "shape", [&](YamlMap& m) { readShape(m, config.shape); });
+  section(top, "flood", [&](YamlMap& m) { readFlood(m, config.flood); });
   section(top, "density", [&](YamlMap& m) { readDensity(m, config.density); });
   section(top, "fast", [&](YamlMap& m) { readFast(m, config.fast); });
   top.finish();
@@ -160,8 +176,12 @@ std::string toYaml(const SegmenterConfig& c) {
       << "  distance: " << c.coarse.distance << "\n"
       << "  iterations: " << c.coarse.iterations << "\n"
       << "  optimize_coefficients: " << b(c.coarse.optimizeCoefficients) << "\n"
+      << "  area_weighted: " << b(c.coarse.areaWeighted) << "\n"
       << "  one_sided_score: " << b(c.coarse.oneSidedScore) << "\n"
       << "  score_distance: " << c.coarse.scoreDistance << "\n"
+      << "  adaptive_band: " << b(c.coarse.adaptiveBand) << "\n"
+      << "  band_sigmas: " << c.coarse.bandSigmas << "\n"
+      << "  min_band: " << c.coarse.minBand << "\n"
       << "fine:\n"
       << "  enabled: " << b(c.fine.enabled) << "\n"
       << "  normals_k: " << c.fine.normalsK << "\n"
@@ -177,6 +197,13 @@ std::string toYaml(const SegmenterConfig& c) {
       << "  enabled: " << b(c.shape.enabled) << "\n"
       << "  neighbours: " << c.shape.neighbours << "\n"
       << "  max_scatter: " << c.shape.maxScatter << "\n"
+      << "  max_scattered_fraction: " << c.shape.maxScatteredFraction << "\n"
+      << "flood:\n"
+      << "  enabled: " << b(c.flood.enabled) << "\n"
+      << "  max_slope_deg: " << c.flood.maxSlopeDeg << "\n"
+      << "  smoothness_deg: " << c.flood.smoothnessDeg << "\n"
+      << "  neighbours: " << c.flood.neighbours << "\n"
+      << "  normals_k: " << c.flood.normalsK << "\n"
       << "density:\n"
       << "  enabled: " << b(c.density.enabled) << "\n"
       << "  radius: " << c.density.radius << "\n"
@@ -188,7 +215,8 @@ std::string toYaml(const SegmenterConfig& c) {
       << "  nearest_window_deg: " << c.fast.nearestHalfDeg << "\n"
       << "  radius_window_deg: " << c.fast.radiusHalfDeg << "\n"
       << "  distance_columns: " << c.fast.distanceColumns << "\n"
-      << "  min_distance: " << c.fast.minDistance << "\n";
+      << "  min_distance: " << c.fast.minDistance << "\n"
+      << "  exact_neighbours: " << b(c.fast.exactNeighbours) << "\n";
   return out.str();
 }
 

@@ -15,10 +15,18 @@ struct CoarseConfig {
   double distance = 0.5;           // m; RANSAC inlier distance and near-ground half band
   int iterations = 1000;           // RANSAC cap (PCL stops earlier at 0.99 confidence)
   bool optimizeCoefficients = true;
-  // Improved plane choice (off = the paper): among RANSAC hypotheses keep the one whose inliers
-  // minus points on its minority side is largest, i.e. a plane with the cloud on one side.
+  // Improved plane choice (all off = the paper). Hypotheses are ranked by the surface AREA that
+  // supports them (each voxel weighs max(leaf^2, range^2 x pixel solid angle)) instead of the
+  // sample count, which the scan's 1/range^2 density biases towards near beams; minus the area on
+  // the plane's minority side, so the winner has the scene on one side; counted in a thinner band.
+  bool areaWeighted = false;
   bool oneSidedScore = false;
   double scoreDistance = 0.0;      // m; inlier band for scoring hypotheses (0 = `distance`)
+  // Near-ground half band from the ground's own roughness: band_sigmas x robust sigma (MAD) of
+  // the residuals within `distance`, clamped to [min_band, distance]. Off = `distance`.
+  bool adaptiveBand = false;
+  double bandSigmas = 4.0;
+  double minBand = 0.05;           // m
 };
 
 enum class ClusterTest { kRatio, kModule, kHybrid };
@@ -37,12 +45,28 @@ struct FineConfig {
   double maxModule = 0.5;  // m; largest extent along the principal axes < this passes
 };
 
-// Structure candidates off the ground band may also be checked point-wise by local shape
-// (improved only): scattered neighbourhoods (tree crowns) are rejected.
+// Improved only: tree crowns are volumetric scatter at every scale, lattice members are flat
+// faces. Judged per connected object, not per point, because a bar's edges and corners are
+// locally non-planar too: the structure candidates are split into connected components of their
+// k-nearest graph and a component is dropped when most of its points are scattered
+// (lambda0 / lambda2 of the k-neighbourhood above max_scatter).
 struct ShapeConfig {
   bool enabled = false;
-  int neighbours = 16;         // k nearest structure candidates used for the local covariance
-  double maxScatter = 0.12;    // lambda0 / lambda2 above this = volumetric scatter, not a member
+  int neighbours = 16;               // k nearest candidates: local covariance and the graph
+  double maxScatter = 0.12;          // lambda0 / lambda2 above this = a scattered point
+  double maxScatteredFraction = 0.5; // components with more scattered points are not structure
+};
+
+// Improved only: the ground is not a plane (rolling terrain leaves the band), but it is smooth and
+// connected to the band. Candidates reached from the near-ground points by a flood over smooth
+// (normals within smoothness_deg of each other), gently sloped (normal within max_slope_deg of
+// the plane's) neighbours are ground. A bar's foot is a 90 deg crease, so the flood stops there.
+struct FloodConfig {
+  bool enabled = false;
+  double maxSlopeDeg = 30.0;
+  double smoothnessDeg = 10.0;
+  int neighbours = 10;  // flood neighbourhood (k nearest returns)
+  int normalsK = 30;    // normals of the flooded points
 };
 
 // Density filter last: radius outlier removal on the structure points.
@@ -63,8 +87,11 @@ struct FastConfig {
   double radiusHalfDeg = 6.0;   // largest half window a radius count may scan
   // 3D distance check of window neighbours: at most max(min_distance, distance_columns x the
   // column spacing at the point's range) away (depth edges are cut, surfaces kept).
-  double distanceColumns = 8.0;
+  double distanceColumns = 3.0;
   double minDistance = 0.1;  // m
+  // Region growing's neighbours: the exact 3D-nearest of the window answer (true) or its first in
+  // angular order (false, faster; agrees with the reference as well on the paper's variants).
+  bool exactNeighbours = false;
 };
 
 struct SegmenterConfig {
@@ -73,6 +100,7 @@ struct SegmenterConfig {
   CoarseConfig coarse;
   FineConfig fine;
   ShapeConfig shape;
+  FloodConfig flood;
   DensityConfig density;
   FastConfig fast;
 };

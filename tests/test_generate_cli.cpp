@@ -148,3 +148,86 @@ TEST(GenerateCli, HelpExplainsEveryOption) {
 }
 
 }  // namespace
+
+namespace {
+
+std::string treeDigest(const fs::path& root) {
+  // Every file's relative path and bytes, in order: equal strings mean byte-identical trees.
+  std::vector<fs::path> files;
+  for (const auto& entry : fs::recursive_directory_iterator(root))
+    if (entry.is_regular_file()) files.push_back(fs::relative(entry.path(), root));
+  std::sort(files.begin(), files.end());
+  std::string digest;
+  for (const auto& f : files) digest += f.string() + "\n" + slurp(root / f);
+  return digest;
+}
+
+const std::string kTrain = "generate --scene scenes/train_parallelepipeds.yaml --count 8 --seed 21 --kitti ";
+
+TEST(DatasetCli, ThreadsAndShardsGiveTheSameBytes) {
+  const fs::path dir = scratch("shards");
+  ASSERT_EQ(trellis(kTrain + "--threads 1 --out " + (dir / "one").string(), dir).exitCode, 0);
+  ASSERT_EQ(trellis(kTrain + "--threads 2 --out " + (dir / "two").string(), dir).exitCode, 0);
+  EXPECT_EQ(treeDigest(dir / "one"), treeDigest(dir / "two"));
+  std::string shards;
+  for (int k = 0; k < 4; ++k) {
+    const std::string shard = (dir / ("s" + std::to_string(k))).string();
+    ASSERT_EQ(trellis(kTrain + "--shard " + std::to_string(k) + "/4 --out " + shard, dir).exitCode, 0);
+    shards += " " + shard;
+  }
+  const CliRun merge = trellis("dataset merge --out " + (dir / "merged").string() + shards, dir);
+  ASSERT_EQ(merge.exitCode, 0) << merge.err;
+  EXPECT_EQ(treeDigest(dir / "merged"), treeDigest(dir / "one"));
+  EXPECT_EQ(trellis("dataset verify " + (dir / "merged").string(), dir).exitCode, 0);
+}
+
+TEST(DatasetCli, ResumeAfterSigkillEqualsAnUninterruptedRun) {
+  const fs::path dir = scratch("sigkill");
+  const std::string args = "generate --scene scenes/eval_reticular.yaml --count 120 --seed 8 --out ";
+  ASSERT_EQ(trellis(args + (dir / "whole").string(), dir).exitCode, 0);
+  // Kill a run as soon as some clouds exist, then resume it.
+  const std::string killed = (dir / "killed").string();
+  const std::string command = "cd '" + kSource + "' && ('" + kTrellis + "' " + args + killed +
+                              " > /dev/null 2>&1 & pid=$!; while [ $(ls '" + killed +
+                              "/clouds' 2> /dev/null | wc -l) -lt 8 ]; do sleep 0.005; done; kill -9 $pid; wait $pid)";
+  std::system(command.c_str());
+  ASSERT_FALSE(fs::exists(dir / "killed" / "manifest.jsonl")) << "the run finished before the kill";
+  EXPECT_NE(trellis("dataset verify " + killed, dir).exitCode, 0);
+  const CliRun resumed = trellis(args + killed + " --resume", dir);
+  ASSERT_EQ(resumed.exitCode, 0) << resumed.err;
+  EXPECT_NE(resumed.out.find("already complete"), std::string::npos) << resumed.out;
+  EXPECT_EQ(treeDigest(dir / "killed"), treeDigest(dir / "whole"));
+}
+
+TEST(DatasetCli, KittiFilesReadBackWithNumpy) {
+  if (std::system("/usr/bin/python3 -c 'import numpy' > /dev/null 2>&1") != 0)
+    GTEST_SKIP() << "python3-numpy is not installed (tools/install-deps.sh installs it)";
+  const fs::path dir = scratch("kitti");
+  ASSERT_EQ(trellis(kTrain + "--out " + (dir / "out").string(), dir).exitCode, 0);
+  const std::string script =
+      "import numpy as np, sys\n"
+      "sys.path.insert(0, '')\n"
+      "root = '" + (dir / "out").string() + "'\n"
+      "for i in range(8):\n"
+      "    scan = np.fromfile(f'{root}/velodyne/{i:06d}.bin', dtype=np.float32).reshape(-1, 4)\n"
+      "    label = np.fromfile(f'{root}/labels/{i:06d}.label', dtype=np.uint32)\n"
+      "    assert len(scan) == len(label) > 1000, (len(scan), len(label))\n"
+      "    assert set(np.unique(label & 0xFFFF)) <= {1, 3, 4}, np.unique(label & 0xFFFF)\n"
+      "    assert np.isfinite(scan).all() and (scan[:, 3] >= 0).all() and (scan[:, 3] <= 1).all()\n"
+      "print('ok')\n";
+  std::ofstream(dir / "check.py") << script;
+  ASSERT_EQ(std::system(("/usr/bin/python3 '" + (dir / "check.py").string() + "' > '" + (dir / "py.txt").string() + "' 2>&1").c_str()), 0)
+      << slurp(dir / "py.txt");
+  // The KITTI counts equal the PCD's returns, cloud by cloud.
+  for (int i = 0; i < 8; ++i) {
+    trellis::Cloud cloud;
+    char stem[16];
+    std::snprintf(stem, sizeof stem, "%06d", i);
+    ASSERT_EQ(pcl::io::loadPCDFile((dir / "out" / "clouds" / (std::string(stem) + ".pcd")).string(), cloud), 0);
+    std::size_t returns = 0;
+    for (const auto& p : cloud.points) returns += std::isfinite(p.x) ? 1 : 0;
+    EXPECT_EQ(fs::file_size(dir / "out" / "labels" / (std::string(stem) + ".label")), 4 * returns);
+  }
+}
+
+}  // namespace

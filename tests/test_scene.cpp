@@ -137,7 +137,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadScene{"region_order", "ground: {z: 0}\nsensor: {region: {min: [0, 0, 3], max: [1, 1, 2]}}\n",
                  "'max' must be >= 'min'"},
         BadScene{"rotation", "ground: {z: 0}\nsensor: {region: {min: [0,0,1], max: [1,1,2]}, rotation: random}\n",
-                 "'rotation' must be uniform, upright or fixed"},
+                 "'rotation' must be uniform, upright, tilted or fixed"},
         BadScene{"object_type", "objects:\n  - type: latice\n", ":2: unknown object type 'latice' (did you mean 'lattice'?)"},
         BadScene{"class", "objects:\n  - type: box\n    size: [1, 1, 1]\n    class: strucure\n",
                  ":4: unknown class 'strucure' (did you mean 'structure'?)"},
@@ -151,8 +151,71 @@ INSTANTIATE_TEST_SUITE_P(
                  ":3: 'section' must be [width, depth]"},
         BadScene{"reflectivity", "ground: {z: 0, reflectivity: 1.5}\n", "'reflectivity' must be within 0..1"},
         BadScene{"empty", "sensor: {region: {min: [0,0,1], max: [1,1,2]}}\n", "no ground and no objects"},
-        BadScene{"not_map", "- a\n- b\n", "must be a mapping"}),
+        BadScene{"not_map", "- a\n- b\n", "must be a mapping"},
+        BadScene{"uniform_order", "objects:\n  - type: parallelepipeds\n    count: 3\n    size: [{uniform: [2, 1]}, 1, 1]\n    position: [0, 0, 0]\n",
+                 ":4: 'size': uniform range [2, 1] has lo > hi; write [1, 2]"},
+        BadScene{"distribution_typo", "objects:\n  - type: parallelepipeds\n    count: {unifrom: [1, 3]}\n    size: [1, 1, 1]\n    position: [0, 0, 0]\n",
+                 ":3: 'count': unknown distribution 'unifrom' (did you mean 'uniform'?)"},
+        BadScene{"normal_sd", "objects:\n  - type: box\n    size: [{normal: [1, -0.1]}, 1, 1]\n", ":3: 'size': normal sd must be >= 0"},
+        BadScene{"normal_reaches_zero", "objects:\n  - type: box\n    size: [{normal: [0.3, 0.2]}, 1, 1]\n",
+                 ":3: 'size' must be positive (> 0) over its whole range (its draws reach -0.3); normal draws span mean +- 3 sd"},
+        BadScene{"uniform_arity", "objects:\n  - type: box\n    size: [{uniform: [1]}, 1, 1]\n", ":3: 'size': uniform takes two numbers, e.g. {uniform: [0.5, 2.0]}"},
+        BadScene{"negative_count", "objects:\n  - type: parallelepipeds\n    count: -2\n    size: [1, 1, 1]\n    position: [0, 0, 0]\n",
+                 ":3: 'count' must be >= 0"},
+        BadScene{"wall_without_hollow", "objects:\n  - type: parallelepipeds\n    count: 2\n    size: [1, 1, 1]\n    position: [0, 0, 0]\n    wall: 0.01\n",
+                 ":6: 'wall' needs 'hollow: true'"},
+        BadScene{"missing_mesh", "objects:\n  - type: mesh\n    file: no-such-mesh.obj\n", "no-such-mesh.obj: mesh file not found; paths are relative to the scene file's folder"},
+        BadScene{"profile_typo", "objects:\n  - type: lattice\n    profile: l_angel\n    members:\n      - {from: [0,0,0], to: [1,0,0]}\n",
+                 ":3: unknown profile 'l_angel' (did you mean 'l_angle'?)"},
+        BadScene{"thick_wall", "objects:\n  - type: lattice\n    profile: {type: hollow_box, size: [0.1, 0.1], thickness: 0.06}\n    members:\n      - {from: [0,0,0], to: [1,0,0]}\n",
+                 ":3: 'thickness' must be > 0 and at most half the smaller side"},
+        BadScene{"node_typo", "objects:\n  - type: lattice\n    nodes: {foot: [0, 0, 0], top: [0, 0, 3]}\n    members:\n      - {from: foot, to: topp}\n",
+                 ":5: unknown node 'topp' (did you mean 'top'?)"},
+        BadScene{"node_without_nodes", "objects:\n  - type: lattice\n    members:\n      - {from: foot, to: [0, 0, 1]}\n",
+                 ":4: 'from' must be [x, y, z], or a node name declared under the lattice's 'nodes'"},
+        BadScene{"truss_width", "objects:\n  - type: truss\n    node_length: 1.0\n    bar_width: 1.5\n",
+                 ":4: 'bar_width' must stay below 'node_length'"},
+        BadScene{"truss_style", "objects:\n  - type: truss\n    style: crosed\n", ":3: 'style': unknown value 'crosed' (did you mean 'crossed'?)"},
+        BadScene{"truss_cells", "objects:\n  - type: truss\n    cells: [2, 0, 3]\n", ":3: 'cells' must each be 1..100"},
+        BadScene{"species", "objects:\n  - type: trees\n    species: {choice: [oak, pin]}\n",
+                 ":3: 'species': unknown value 'pin' (did you mean 'pine'?)"},
+        BadScene{"placement", "ground: {z: 0}\nsensor:\n  placement: on_structur\n",
+                 ":3: unknown placement 'on_structur' (did you mean 'on_structure'?)"},
+        BadScene{"stance_region", "ground: {z: 0}\nsensor:\n  placement: on_structure\n  region: {min: [0,0,1], max: [1,1,2]}\n",
+                 ":4: unknown key 'region' in 'sensor'"},
+        BadScene{"terrain_key", "ground:\n  type: terrain\n  yaw_dg: 30\n", ":3: unknown key 'yaw_dg' in 'ground' (did you mean 'yaw_deg'?)"},
+        BadScene{"ground_type", "ground: {type: terain}\n", ":1: unknown ground type 'terain' (did you mean 'terrain'?)"},
+        BadScene{"ground_mesh", "ground:\n  type: mesh\n  file: hills.obj\n",
+                 "hills.obj: mesh file not found; paths are relative to the scene file's folder"},
+        BadScene{"bump_radius", "ground:\n  type: terrain\n  bumps:\n    - {at: [0, 0], height: 1, radius: 0}\n",
+                 ":4: 'radius' must be > 0 metres"},
+        BadScene{"tilt_without_mode", "ground: {z: 0}\nsensor:\n  region: {min: [0,0,1], max: [1,1,2]}\n  max_tilt_deg: 10\n",
+                 ":4: 'max_tilt_deg' needs 'rotation: tilted'"}),
     CaseName);
+
+// URDF mounts: the file, the links and the joints named in the scene must exist and fit.
+TEST(SceneFile, BadUrdfMountsNameFileLineAndFix) {
+  const std::string urdf = kSource + "/meshes/climber.urdf";
+  const std::string head = "objects:\n  - type: truss\nsensor:\n  placement: on_structure\n  urdf:\n";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"    file: /no/such.urdf\n", ":6: URDF file '/no/such.urdf' not found"},
+      {"    file: " + urdf + "\n    lidar_link: lidar\n", ":7: unknown link 'lidar'"},
+      {"    file: " + urdf + "\n    joints: {pann: 0.1}\n", ":7: unknown movable joint 'pann' (did you mean 'pan'?)"},
+      {"    file: " + urdf + "\n    joints: {tilt: {uniform: [0, 1.0]}}\n", ":7: joint 'tilt' must stay within its URDF limits"},
+  };
+  int i = 0;
+  for (const auto& [tail, expected] : cases) {
+    const std::string path = writeTemp("urdf" + std::to_string(i++) + ".yaml", head + tail);
+    try {
+      loadSceneTemplate(path);
+      ADD_FAILURE() << "expected an error for " << tail;
+    } catch (const Error& e) {
+      const std::string message = e.what();
+      EXPECT_EQ(message.rfind(path + ":", 0), 0u) << message;
+      EXPECT_NE(message.find(expected), std::string::npos) << message;
+    }
+  }
+}
 
 TEST(SceneFile, MissingFileNamesIt) {
   const std::string path = (std::filesystem::temp_directory_path() / "no-such-scene.yaml").string();

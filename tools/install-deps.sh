@@ -9,6 +9,8 @@ packages=(
   libgtest-dev libtbb-dev libcli11-dev libpng-dev libssl-dev
   # Checks and viewers: Open3D reads our PCDs in a test, Chromium renders the HTML report.
   python3 python3-numpy python3-open3d pcl-tools chromium
+  # The Slurm self-test runs a one-node cluster.
+  slurm-wlm munge
 )
 
 missing=()

@@ -6,10 +6,14 @@
 #   full  - the full OS1-128 scans (Trellis's default)
 #   paper - each cloud cut to 25,000 points by dropping ground points only, as the authors did.
 # Usage: tools/table1.sh [--count N] [--seed S] [--threads T] [--out DIR] [--protocol full|paper|both]
+#                        [--scene FILE] [--variants "ratio module ..."] [--reuse]
+# --reuse keeps an existing generated set in --out (to rerun some variants); TRELLIS=path picks
+# the binary (default build/src/trellis).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-count=904 seed=2023 threads=0 out=out/table1 protocol=both
+count=904 seed=2023 threads=0 out=out/table1 protocol=both scene=scenes/eval_reticular.yaml reuse=0
+variants="ratio module hybrid without_coarse without_fine improved"
 while [ $# -gt 0 ]; do
   case "$1" in
     --count) count="$2"; shift 2 ;;
@@ -17,17 +21,22 @@ while [ $# -gt 0 ]; do
     --threads) threads="$2"; shift 2 ;;
     --out) out="$2"; shift 2 ;;
     --protocol) protocol="$2"; shift 2 ;;
+    --scene) scene="$2"; shift 2 ;;
+    --variants) variants="$2"; shift 2 ;;
+    --reuse) reuse=1; shift ;;
     *) echo "table1.sh: unknown option $1 (see the header of $0)" >&2; exit 2 ;;
   esac
 done
-[ -x build/src/trellis ] || { tools/install-deps.sh; tools/build.sh; }
-trellis=build/src/trellis
+trellis="${TRELLIS:-build/src/trellis}"
+[ -x "$trellis" ] || { tools/install-deps.sh; tools/build.sh; }
 
-rm -rf "$out"
-mkdir -p "$out"
 start=$(date +%s)
-"$trellis" generate --scene scenes/eval_reticular.yaml --count "$count" --seed "$seed" --out "$out/full/data" > /dev/null
-echo "generated $count clouds in $(( $(date +%s) - start )) s -> $out/full/data"
+if [ "$reuse" = 0 ] || [ ! -f "$out/full/data/manifest.jsonl" ]; then
+  rm -rf "$out"
+  mkdir -p "$out"
+  "$trellis" generate --scene "$scene" --count "$count" --seed "$seed" --out "$out/full/data" > /dev/null
+  echo "generated $count clouds of $scene in $(( $(date +%s) - start )) s -> $out/full/data"
+fi
 protocols=()
 case "$protocol" in
   full) protocols=(full) ;;
@@ -35,13 +44,12 @@ case "$protocol" in
   both) protocols=(full paper) ;;
   *) echo "table1.sh: --protocol must be full, paper or both" >&2; exit 2 ;;
 esac
-if [[ " ${protocols[*]} " == *" paper "* ]]; then
+if [[ " ${protocols[*]} " == *" paper "* ]] && [ ! -d "$out/paper/data" ]; then
   "$trellis" dataset cut --in "$out/full/data" --out "$out/paper/data" --points 25000 --seed "$seed"
 fi
 
-variants=(ratio module hybrid without_coarse without_fine)
 for p in "${protocols[@]}"; do
-  for v in "${variants[@]}" improved; do
+  for v in $variants; do
     impl=reference
     [ "$v" = improved ] && impl=fast
     "$trellis" segment --config "segmenter/configs/$v.yaml" --implementation "$impl" \
@@ -50,18 +58,20 @@ for p in "${protocols[@]}"; do
   done
 done
 
-python3 - "$out" "$count" "${protocols[@]}" <<'PY'
-import json, sys
-out, count, protocols = sys.argv[1], sys.argv[2], sys.argv[3:]
+python3 - "$out" "$count" "$scene" "${protocols[@]}" <<'PY'
+import json, os, sys
+out, count, scene, protocols = sys.argv[1], sys.argv[2], sys.argv[3], sys.argv[4:]
 paper = {  # ICINCO 2023 Table 1: P, R, F1, ms (904 clouds of 25,000 points, i7-10700)
     "ratio": (0.6972, 0.9658, 0.7961, 62), "module": (0.9920, 0.9645, 0.9775, 72),
     "hybrid": (0.9922, 0.9643, 0.9775, 72), "without_coarse": (0.9952, 0.4422, 0.6123, 89),
     "without_fine": (0.9935, 0.9575, 0.9744, 31), "improved": None}
 for p in protocols:
     title = "full OS1-128 scans" if p == "full" else "paper protocol (25,000 points, ground dropped)"
-    print(f"\nTable 1 - {count} clouds of eval_reticular, {title}; micro figures, ms = segmenter p50 per cloud")
+    print(f"\nTable 1 - {count} clouds of {os.path.basename(scene)}, {title}; micro figures, ms = segmenter p50 per cloud")
     print(f"{'method':<15} {'impl':<9} {'P':>6} {'R':>6} {'F1':>6} {'TP':>9} {'FP':>8} {'TN':>9} {'FN':>8} {'ms':>7}   | paper  P      R      F1     ms")
     for v, ref in paper.items():
+        if not os.path.exists(f"{out}/{p}/eval-{v}/summary.json"):
+            continue
         s = json.load(open(f"{out}/{p}/eval-{v}/summary.json"))
         m, t = s["micro"], s["timing"]["stages"]["total"]
         fmt = lambda x: f"{x:6.4f}" if isinstance(x, (int, float)) else f"{'-':>6}"

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 #include "segmenter/ClusterTest.hpp"
@@ -42,25 +43,48 @@ void normalsStage(const LabelledCloud& cloud, const FineConfig& config, Neighbou
   }
 }
 
+namespace {
+// The near-ground points by ascending curvature: an LSD radix sort (3 x 11 bits) of the float
+// bit patterns, which order like the values for non-negative floats (+inf last). Linear time,
+// stable, where std::sort of pairs was a tenth of the fast path.
+std::vector<int> orderByCurvature(const Workspace& w) {
+  const std::size_t n = w.nearIds.size();
+  std::vector<std::uint32_t> keys(n), keysOut(n);
+  std::vector<int> ids(w.nearIds), idsOut(n);
+  for (std::size_t m = 0; m < n; ++m) {
+    const float c = std::max(0.0f, w.curvature[static_cast<std::size_t>(ids[m])]);
+    std::memcpy(&keys[m], &c, 4);
+  }
+  for (int shift = 0; shift < 32; shift += 11) {
+    std::size_t count[2049] = {};
+    for (std::size_t m = 0; m < n; ++m) ++count[((keys[m] >> shift) & 0x7FF) + 1];
+    for (std::size_t b = 1; b < 2049; ++b) count[b] += count[b - 1];
+    for (std::size_t m = 0; m < n; ++m) {
+      const std::size_t slot = count[(keys[m] >> shift) & 0x7FF]++;
+      keysOut[slot] = keys[m];
+      idsOut[slot] = ids[m];
+    }
+    keys.swap(keysOut);
+    ids.swap(idsOut);
+  }
+  return ids;
+}
+}  // namespace
+
 // pcl::RegionGrowing's algorithm exactly: seeds in order of curvature, breadth-first growth over
 // each point's neighbour list, a neighbour joins if its normal is within the smoothness angle of
 // the current point's and grows further if its curvature is under the threshold. Returns the
 // cluster id per point (-1 = none) and the cluster count.
 int regionGrowingStage(const FineConfig& config, Workspace& w, std::vector<int>& labels,
                        std::vector<int>& sizes) {
-  std::vector<std::pair<float, int>> order;
-  order.reserve(w.nearIds.size());
-  for (int i : w.nearIds) order.emplace_back(w.curvature[static_cast<std::size_t>(i)], i);
-  std::sort(order.begin(), order.end(),
-            [](const auto& a, const auto& b) { return a.first < b.first; });
+  const std::vector<int> order = orderByCurvature(w);
   labels.assign(w.curvature.size(), -1);
   sizes.clear();
   const float cosine = static_cast<float>(std::cos(config.smoothnessDeg * M_PI / 180.0));
   const float curvatureLimit = static_cast<float>(config.curvatureThreshold);
   std::vector<int> queue(w.nearIds.size());
   int region = 0;
-  for (const auto& entry : order) {
-    const int seed = entry.second;
+  for (const int seed : order) {
     if (labels[static_cast<std::size_t>(seed)] != -1) continue;
     std::size_t head = 0, tail = 0;
     queue[tail++] = seed;
@@ -109,17 +133,43 @@ void clusterTestStage(const LabelledCloud& cloud, const FineConfig& config, cons
 
 void shapeStage(const LabelledCloud& cloud, const ShapeConfig& config, NeighbourSearch& search,
                 Workspace& w) {
-  std::vector<int> ids(static_cast<std::size_t>(config.neighbours));
-  std::vector<int> rejected;
-  for (int i : w.validIds) {
-    if (!w.structure[static_cast<std::size_t>(i)]) continue;
-    const int n = search.nearest(i, w.structure.data(), config.neighbours, ids.data(), 0);
-    if (n < 3) continue;
-    float lambda[3];
-    localEigenvalues(cloud.points, ids.data(), n, lambda);
-    if (lambda[2] > 0 && lambda[0] / lambda[2] > config.maxScatter) rejected.push_back(i);
-  }
-  for (int i : rejected) w.structure[static_cast<std::size_t>(i)] = 0;
+  const auto k = static_cast<std::size_t>(config.neighbours);
+  std::vector<int> ids;
+  for (int i : w.validIds)
+    if (w.structure[static_cast<std::size_t>(i)]) ids.push_back(i);
+  std::vector<int> lists(ids.size() * k), counts(ids.size());
+  for (std::size_t c = 0; c < ids.size(); ++c)
+    counts[c] = search.nearest(ids[c], w.structure.data(), config.neighbours, lists.data() + c * k, 0);
+  const std::vector<std::uint8_t> reject =
+      scatteredComponents(cloud.points, ids, lists, counts, config.neighbours, config);
+  for (std::size_t c = 0; c < ids.size(); ++c)
+    if (reject[c]) w.structure[static_cast<std::size_t>(ids[c])] = 0;
+}
+
+void floodStage(const LabelledCloud& cloud, const FloodConfig& config, const Eigen::Vector3f& groundNormal,
+                NeighbourSearch& search, Workspace& w) {
+  std::vector<int> seeds;
+  for (int i : w.nearIds)
+    if (!w.structure[static_cast<std::size_t>(i)]) seeds.push_back(i);
+  // Normals over all returns, computed once per point on first use.
+  std::vector<Eigen::Vector3f> normals(cloud.points.size());
+  std::vector<std::uint8_t> known(cloud.points.size(), 0);
+  std::vector<int> ids(static_cast<std::size_t>(config.normalsK));
+  const auto normalOf = [&](int i) {
+    const auto u = static_cast<std::size_t>(i);
+    if (!known[u]) {
+      known[u] = 1;
+      normals[u].setZero();
+      const int n = search.nearest(i, w.valid.data(), config.normalsK, ids.data(), 0);
+      float curvature = 0;
+      if (n >= 3) localNormal(cloud.points, ids.data(), n, normals[u], curvature);
+    }
+    return normals[u];
+  };
+  const auto neighboursOf = [&](int i, int* out) {
+    return search.nearest(i, w.valid.data(), config.neighbours, out, 0);
+  };
+  floodGround(seeds, groundNormal, config, w.structure, neighboursOf, normalOf);
 }
 
 void densityStage(const LabelledCloud& cloud, const DensityConfig& config, NeighbourSearch& search,
@@ -137,7 +187,10 @@ void densityStage(const LabelledCloud& cloud, const DensityConfig& config, Neigh
 
 void initWorkspace(const LabelledCloud& cloud, Workspace& w) {
   const std::size_t n = cloud.points.size();
-  w = Workspace();
+  // assign/clear keep the vectors' capacity, so a reused workspace allocates nothing.
+  w.nearIds.clear();
+  w.validIds.clear();
+  w.stride = 0;
   w.valid.assign(n, 0);
   w.structure.assign(n, 0);
   w.validIds.reserve(n);
@@ -156,7 +209,8 @@ SegmentResult FastSegmenter::segment(const LabelledCloud& cloud) const {
   SegmentResult result;
   StageClock clock(result);
   const std::size_t n = cloud.points.size();
-  Workspace w;
+  // One workspace per thread, reused across clouds: no allocation (and no page faults) per cloud.
+  thread_local Workspace w;
   initWorkspace(cloud, w);
   const bool organized = cloud.organized() && static_cast<std::size_t>(cloud.width) * cloud.height == n;
   std::unique_ptr<NeighbourSearch> search =
@@ -172,12 +226,13 @@ SegmentResult FastSegmenter::segment(const LabelledCloud& cloud) const {
       for (int i : w.validIds) voxels.push_back(cloud.points[static_cast<std::size_t>(i)]);
     }
     clock.mark("voxel");
-    const PlaneFit fit = fitGroundPlane(voxels, config_.coarse);
+    const PlaneFit fit =
+        fitGroundPlane(voxels, config_.coarse, pixelSolidAngle(organized ? cloud.width : 512));
     clock.mark("ransac");
     result.groundFound = fit.found;
     result.ground = fit.plane;
     w.nearGround.assign(n, 0);
-    const float band = static_cast<float>(config_.coarse.distance);
+    const float band = fit.found ? nearGroundBand(cloud.points, fit.plane, config_.coarse) : 0.0f;
     for (int i : w.validIds) {
       const float s = fit.plane.head<3>().dot(cloud.points[static_cast<std::size_t>(i)]) + fit.plane[3];
       if (fit.found && std::fabs(s) <= band) {
@@ -203,6 +258,10 @@ SegmentResult FastSegmenter::segment(const LabelledCloud& cloud) const {
     clusterTestStage(cloud, config_.fine, labels, sizes, w);
     clock.mark("cluster_test");
   }
+  if (config_.flood.enabled && result.groundFound) {
+    floodStage(cloud, config_.flood, result.ground.head<3>(), *search, w);
+    clock.mark("flood");
+  }
   if (config_.shape.enabled) {
     shapeStage(cloud, config_.shape, *search, w);
     clock.mark("shape");
@@ -211,7 +270,7 @@ SegmentResult FastSegmenter::segment(const LabelledCloud& cloud) const {
     densityStage(cloud, config_.density, *search, w);
     clock.mark("density");
   }
-  result.structure = std::move(w.structure);
+  result.structure = w.structure;  // a copy: the workspace keeps its buffers for the next cloud
   clock.finish();
   return result;
 }

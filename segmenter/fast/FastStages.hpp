@@ -39,6 +39,9 @@ void clusterTestStage(const LabelledCloud& cloud, const FineConfig& config,
 // Improved: clears w.structure where the k-neighbourhood is volumetric scatter.
 void shapeStage(const LabelledCloud& cloud, const ShapeConfig& config, NeighbourSearch& search,
                 Workspace& w);
+// Improved: clears w.structure where candidates are smoothly connected ground (FloodConfig).
+void floodStage(const LabelledCloud& cloud, const FloodConfig& config, const Eigen::Vector3f& groundNormal,
+                NeighbourSearch& search, Workspace& w);
 // Radius outlier removal on w.structure (validIds order; all points judged on the same input).
 void densityStage(const LabelledCloud& cloud, const DensityConfig& config, NeighbourSearch& search,
                   Workspace& w);

@@ -31,6 +31,7 @@ class RangeImageNeighbours final : public NeighbourSearch {
     // A neighbour may be this many column spacings (at the point's range) away in 3D.
     distanceFactor_ = static_cast<float>(window.distanceColumns * colDeg * kDeg);
     minDistance_ = static_cast<float>(window.minDistance);
+    exact_ = window.exactNeighbours;
     radius_ = offsets(window.radiusHalfDeg, colDeg, kMinRowSpacingDeg, true);
     ranges_.resize(points_.size());
     xs_.resize(points_.size());
@@ -42,6 +43,7 @@ class RangeImageNeighbours final : public NeighbourSearch {
       ys_[i] = points_[i].y();
       zs_[i] = points_[i].z();
     }
+    dist2_.resize(nearest_.size());
     for (const Offset& o : nearest_) {
       nearestRows_ = std::max(nearestRows_, std::abs(o.dr));
       nearestCols_ = std::max(nearestCols_, std::abs(o.dc));
@@ -50,10 +52,11 @@ class RangeImageNeighbours final : public NeighbourSearch {
   }
 
   // The first k masked pixels in order of angle from pixel i (a fixed spiral over the window)
-  // that pass the 3D distance check: no selection, no sort. On a surface the angular order is
-  // close to the 3D order; the distance check drops pixels across depth edges, which a kNN
-  // search never picks while nearer points exist.
-  int nearest(int i, const std::uint8_t* mask, int k, int* out, int /*sorted*/) override {
+  // that pass the 3D distance check, no full selection: on a surface the angular order is close
+  // to the 3D order, and the distance check drops pixels across depth edges, which a kNN search
+  // never picks while nearer points exist. With exact_neighbours the `sorted` nearest of them
+  // are then put first by 3D distance (closer to PCL, ~5 ms more per cloud); else spiral order.
+  int nearest(int i, const std::uint8_t* mask, int k, int* out, int sorted) override {
     const int r = i / width_, c = i % width_;
     const float px = xs_[static_cast<std::size_t>(i)], py = ys_[static_cast<std::size_t>(i)],
                 pz = zs_[static_cast<std::size_t>(i)];
@@ -65,6 +68,7 @@ class RangeImageNeighbours final : public NeighbourSearch {
       const float dx = xs_[static_cast<std::size_t>(j)] - px, dy = ys_[static_cast<std::size_t>(j)] - py,
                   dz = zs_[static_cast<std::size_t>(j)] - pz;
       if (dx * dx + dy * dy + dz * dz > limit2) return false;
+      dist2_[static_cast<std::size_t>(n)] = dx * dx + dy * dy + dz * dz;
       out[n++] = j;
       return n >= k;
     };
@@ -80,7 +84,31 @@ class RangeImageNeighbours final : public NeighbourSearch {
         if (consider(rr * width_ + cc)) break;
       }
     }
+    if (exact_) moveNearestFirst(out, n, std::min(sorted, n));
     return n;
+  }
+
+  // Puts the `head` nearest (by 3D distance) of out[0..n) first, in order: an insertion pass,
+  // since head (region growing's 10) and n (normals' 30) are small.
+  void moveNearestFirst(int* out, int n, int head) {
+    if (head <= 0) return;
+    float* d = dist2_.data();
+    for (int a = 1; a < n; ++a) {
+      if (a >= head && !(d[a] < d[head - 1])) continue;  // not among the nearest so far
+      const float key = d[a];
+      const int id = out[a];
+      if (a >= head) {  // the displaced last of the head takes slot a: the set of ids is kept
+        d[a] = d[head - 1];
+        out[a] = out[head - 1];
+      }
+      int b = std::min(a, head - 1);
+      for (; b > 0 && d[b - 1] > key; --b) {
+        d[b] = d[b - 1];
+        out[b] = out[b - 1];
+      }
+      d[b] = key;
+      out[b] = id;
+    }
   }
 
   int countWithin(int i, const std::uint8_t* mask, float radius, int enough) override {
@@ -129,6 +157,8 @@ class RangeImageNeighbours final : public NeighbourSearch {
   std::vector<Offset> nearest_, radius_;
   std::vector<float> ranges_, xs_, ys_, zs_;  // structure of arrays for the hot loops
   float distanceFactor_ = 0, minDistance_ = 0;
+  std::vector<float> dist2_;  // squared distances of the current nearest() answer
+  bool exact_ = false;
   std::vector<int> nearestDelta_;
   int nearestRows_ = 0, nearestCols_ = 0;
 };

@@ -6,15 +6,19 @@
 namespace trellis::segmenter {
 
 namespace {
-struct Cell {
+struct Cell {  // 24 bytes: float sums are ample for a RANSAC input
   std::uint64_t key = ~0ull;  // ~0 = empty
-  double x = 0, y = 0, z = 0;
+  float x = 0, y = 0, z = 0;
   int count = 0;
 };
 
+// MurmurHash3's fmix64: every key bit reaches the low bits used as the slot (a single multiply
+// left the slot blind to the z cell and clustered terrain scans into long probe chains).
 std::uint64_t mix(std::uint64_t k) {
   k ^= k >> 33;
   k *= 0xff51afd7ed558ccdull;
+  k ^= k >> 33;
+  k *= 0xc4ceb9fe1a85ec53ull;
   k ^= k >> 33;
   return k;
 }
@@ -26,7 +30,10 @@ void voxelCentroids(const std::vector<Eigen::Vector3f>& points, const std::vecto
   if (ids.empty()) return;
   std::size_t capacity = 16;
   while (capacity < 2 * ids.size()) capacity <<= 1;
-  std::vector<Cell> table(capacity);
+  // Reused per thread: a fresh multi-megabyte table per cloud costs more in page faults than
+  // the whole pass (measured ~9 ms on terrain scans in a VM).
+  thread_local std::vector<Cell> table;
+  table.assign(capacity, Cell{});
   const std::size_t maskBits = capacity - 1;
   const float inverse = 1.0f / leaf;
   for (int id : ids) {
@@ -49,8 +56,8 @@ void voxelCentroids(const std::vector<Eigen::Vector3f>& points, const std::vecto
   centroids.reserve(ids.size());
   for (const Cell& c : table)
     if (c.count > 0)
-      centroids.emplace_back(static_cast<float>(c.x / c.count), static_cast<float>(c.y / c.count),
-                             static_cast<float>(c.z / c.count));
+      centroids.emplace_back(c.x / static_cast<float>(c.count), c.y / static_cast<float>(c.count),
+                             c.z / static_cast<float>(c.count));
 }
 
 }  // namespace trellis::segmenter

@@ -36,8 +36,9 @@ std::vector<Eigen::Vector3f> asVectors(const XyzCloud& cloud) {
 }  // namespace
 
 // RANSAC on the voxel cloud; the paper's plane, or the improved one-sided choice (not in PCL).
-PlaneFit groundPlane(const XyzCloud& voxels, const CoarseConfig& config) {
-  if (config.oneSidedScore) return fitGroundPlane(asVectors(voxels), config);
+PlaneFit groundPlane(const XyzCloud& voxels, const CoarseConfig& config, double pixelSolidAngle) {
+  if (config.oneSidedScore || config.areaWeighted)
+    return fitGroundPlane(asVectors(voxels), config, pixelSolidAngle);
   PlaneFit fit;
   if (voxels.size() < 3) return fit;
   pcl::SACSegmentation<pcl::PointXYZ> sac;
@@ -95,23 +96,66 @@ void fineStage(const XyzCloud& cloud, const std::vector<int>& nearGround, const 
   clock.mark("cluster_test");
 }
 
-// Improved only: drop candidates whose k-neighbourhood is volumetric scatter (tree crowns).
+// Improved only: drop candidate objects that are mostly volumetric scatter (tree crowns).
 std::vector<int> shapeStage(const XyzCloud& cloud, const std::vector<int>& candidates,
                             const ShapeConfig& config) {
   if (candidates.size() < static_cast<std::size_t>(config.neighbours)) return candidates;
   const XyzCloud::Ptr points = subset(cloud, candidates);
   pcl::KdTreeFLANN<pcl::PointXYZ> tree;
   tree.setInputCloud(points);
-  const std::vector<Eigen::Vector3f> local = asVectors(*points);
-  std::vector<int> kept, ids;
+  const auto k = static_cast<std::size_t>(config.neighbours);
+  std::vector<int> ids(points->size()), lists(points->size() * k), counts(points->size());
+  std::vector<int> found;
   std::vector<float> d2;
   for (std::size_t i = 0; i < points->size(); ++i) {
-    const int found = tree.nearestKSearch(static_cast<int>(i), config.neighbours, ids, d2);
-    float lambda[3];
-    localEigenvalues(local, ids.data(), found, lambda);
-    if (lambda[2] > 0 && lambda[0] / lambda[2] > config.maxScatter) continue;
-    kept.push_back(candidates[i]);
+    ids[i] = static_cast<int>(i);
+    counts[i] = tree.nearestKSearch(static_cast<int>(i), config.neighbours, found, d2);
+    std::copy(found.begin(), found.begin() + counts[i], lists.begin() + static_cast<std::ptrdiff_t>(i * k));
   }
+  const std::vector<std::uint8_t> reject =
+      scatteredComponents(asVectors(*points), ids, lists, counts, config.neighbours, config);
+  std::vector<int> kept;
+  for (std::size_t i = 0; i < points->size(); ++i)
+    if (!reject[i]) kept.push_back(candidates[i]);
+  return kept;
+}
+
+std::vector<int> floodStage(const XyzCloud& cloud, const std::vector<int>& nearGround,
+                            const std::vector<int>& candidates, const Eigen::Vector3f& groundNormal,
+                            const FloodConfig& config) {
+  if (cloud.size() < static_cast<std::size_t>(config.normalsK)) return candidates;
+  std::vector<std::uint8_t> structure(cloud.size(), 0);
+  for (int i : candidates) structure[static_cast<std::size_t>(i)] = 1;
+  std::vector<int> seeds;
+  for (int i : nearGround)
+    if (!structure[static_cast<std::size_t>(i)]) seeds.push_back(i);
+  pcl::KdTreeFLANN<pcl::PointXYZ> tree;  // one tree over all returns, as the flood crosses subsets
+  tree.setInputCloud(std::make_shared<XyzCloud>(cloud));
+  const std::vector<Eigen::Vector3f> points = asVectors(cloud);
+  std::vector<Eigen::Vector3f> normals(cloud.size());
+  std::vector<std::uint8_t> known(cloud.size(), 0);
+  std::vector<int> ids;
+  std::vector<float> d2;
+  const auto normalOf = [&](int i) {
+    const auto u = static_cast<std::size_t>(i);
+    if (!known[u]) {
+      known[u] = 1;
+      normals[u].setZero();
+      const int n = tree.nearestKSearch(i, config.normalsK, ids, d2);
+      float curvature = 0;
+      if (n >= 3) localNormal(points, ids.data(), n, normals[u], curvature);
+    }
+    return normals[u];
+  };
+  const auto neighboursOf = [&](int i, int* out) {
+    const int n = tree.nearestKSearch(i, config.neighbours, ids, d2);
+    std::copy(ids.begin(), ids.begin() + n, out);
+    return n;
+  };
+  floodGround(seeds, groundNormal, config, structure, neighboursOf, normalOf);
+  std::vector<int> kept;
+  for (int i : candidates)
+    if (structure[static_cast<std::size_t>(i)]) kept.push_back(i);
   return kept;
 }
 
@@ -176,13 +220,15 @@ SegmentResult ReferenceSegmenter::segment(const LabelledCloud& in) const {
       *voxels = cloud;
     }
     clock.mark("voxel");
-    const PlaneFit fit = groundPlane(*voxels, config_.coarse);
+    const PlaneFit fit =
+        groundPlane(*voxels, config_.coarse, pixelSolidAngle(in.organized() ? in.width : 512));
     clock.mark("ransac");
     result.groundFound = fit.found;
     result.ground = fit.plane;
+    const float band = fit.found ? nearGroundBand(in.points, fit.plane, config_.coarse) : 0.0f;
     for (std::size_t i = 0; i < cloud.size(); ++i) {
       const float s = fit.plane.head<3>().dot(cloud[i].getVector3fMap()) + fit.plane[3];
-      (fit.found && std::fabs(s) <= config_.coarse.distance ? nearGround : structure)
+      (fit.found && std::fabs(s) <= band ? nearGround : structure)
           .push_back(static_cast<int>(i));
     }
     clock.mark("split");
@@ -191,6 +237,10 @@ SegmentResult ReferenceSegmenter::segment(const LabelledCloud& in) const {
     for (std::size_t i = 0; i < cloud.size(); ++i) nearGround[i] = static_cast<int>(i);
   }
   if (config_.fine.enabled) fineStage(cloud, nearGround, config_.fine, structure, clock);
+  if (config_.flood.enabled && result.groundFound) {
+    structure = floodStage(cloud, nearGround, structure, result.ground.head<3>(), config_.flood);
+    clock.mark("flood");
+  }
   if (config_.shape.enabled) {
     structure = shapeStage(cloud, structure, config_.shape);
     clock.mark("shape");

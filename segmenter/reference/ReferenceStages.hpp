@@ -15,7 +15,8 @@ namespace trellis::segmenter::reference {
 using XyzCloud = pcl::PointCloud<pcl::PointXYZ>;
 
 // pcl::SACSegmentation (SACMODEL_PLANE, SAC_RANSAC), or the improved one-sided RANSAC.
-PlaneFit groundPlane(const XyzCloud& voxels, const CoarseConfig& config);
+// pixelSolidAngle: see fitGroundPlane (used by the improved, area-weighted score only).
+PlaneFit groundPlane(const XyzCloud& voxels, const CoarseConfig& config, double pixelSolidAngle);
 // pcl::NormalEstimation + pcl::RegionGrowing on cloud[nearGround]; members of clusters passing the
 // PCA test are appended to `structure`. Marks normals, region_growing, cluster_test on the clock.
 void fineStage(const XyzCloud& cloud, const std::vector<int>& nearGround, const FineConfig& config,
@@ -23,6 +24,10 @@ void fineStage(const XyzCloud& cloud, const std::vector<int>& nearGround, const 
 // Improved: candidates whose k-neighbourhood is not volumetric scatter.
 std::vector<int> shapeStage(const XyzCloud& cloud, const std::vector<int>& candidates,
                             const ShapeConfig& config);
+// Improved: candidates that are not ground smoothly connected to the near-ground points.
+std::vector<int> floodStage(const XyzCloud& cloud, const std::vector<int>& nearGround,
+                            const std::vector<int>& candidates, const Eigen::Vector3f& groundNormal,
+                            const FloodConfig& config);
 // pcl::RadiusOutlierRemoval on cloud[candidates] (or its range-adaptive variant): the kept ones.
 std::vector<int> densityStage(const XyzCloud& cloud, const std::vector<int>& candidates,
                               const DensityConfig& config, int columns);

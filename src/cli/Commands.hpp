@@ -9,6 +9,7 @@ void addGenerateCommand(CLI::App& app);
 void addSegmentCommand(CLI::App& app);
 void addEvaluateCommand(CLI::App& app);
 void addBenchCommand(CLI::App& app);
+void addSceneCommands(CLI::App& app);  // validate, scene export, scene bench
 void addDatasetCommand(CLI::App& app);
 
 }  // namespace trellis::cli

@@ -4,6 +4,7 @@
 #include <atomic>
 #include <filesystem>
 #include <iostream>
+#include <malloc.h>
 #include <memory>
 #include <mutex>
 #include <sstream>
@@ -16,6 +17,7 @@
 #include <tbb/task_group.h>
 
 #include "cli/Commands.hpp"
+#include "cli/Paths.hpp"
 #include "core/Error.hpp"
 #include "io/CloudReader.hpp"
 #include "segmenter/LabelledPcdWriter.hpp"
@@ -47,10 +49,21 @@ std::vector<fs::path> listClouds(const std::string& in) {
   return clouds;
 }
 
+// A path, or the name of a shipped config ("hybrid" -> segmenter/configs/hybrid.yaml).
+std::string resolveConfig(const std::string& config) {
+  std::error_code ec;
+  if (config.find('/') != std::string::npos || fs::exists(config, ec)) return bundledFile(config);
+  const std::string shipped = "segmenter/configs/" + config +
+                              (fs::path(config).extension() == ".yaml" ? "" : ".yaml");
+  const std::string found = bundledFile(shipped);
+  return fs::exists(found, ec) ? found : config;
+}
+
 struct CloudOutcome {
   std::vector<seg::StageTime> stages;
   double totalMs = 0;
   std::size_t points = 0, structure = 0;
+  bool written = false;
 };
 
 std::string formatMs(double ms) {
@@ -61,7 +74,7 @@ std::string formatMs(double ms) {
 }
 
 void runSegment(const SegmentOptions& options) {
-  seg::SegmenterConfig config = seg::loadSegmenterConfig(options.config);
+  seg::SegmenterConfig config = seg::loadSegmenterConfig(resolveConfig(options.config));
   if (!options.implementation.empty())
     config.implementation = seg::parseImplementation(options.implementation);
   const std::vector<fs::path> clouds = listClouds(options.in);
@@ -70,6 +83,11 @@ void runSegment(const SegmentOptions& options) {
   fs::create_directories(outClouds, ec);
   if (ec) throw Error(outClouds.string() + ": cannot create folder (" + ec.message() + ")");
 
+  // Keep freed per-cloud buffers in the heap instead of returning them to the OS: each cloud's
+  // few MB would otherwise be page-faulted in afresh, which costs more than the fast path itself
+  // on a VM. Process-wide, so it is set here at the edge and not in the library.
+  mallopt(M_MMAP_THRESHOLD, 256 << 20);
+  mallopt(M_TRIM_THRESHOLD, 512 << 20);
   const std::unique_ptr<seg::Segmenter> segmenter = seg::makeSegmenter(config);
   std::vector<CloudOutcome> outcomes(clouds.size());
   std::mutex errorMutex;
@@ -95,6 +113,7 @@ void runSegment(const SegmentOptions& options) {
               const seg::SegmentResult result = segmenter->segment(cloud);
               seg::writeLabelledPcd((outClouds / clouds[i].filename()).string(), cloud, result.structure);
               CloudOutcome& o = outcomes[i];
+              o.written = true;
               o.stages = result.stages;
               o.totalMs = result.totalMs;
               o.points = cloud.points.size();
@@ -111,7 +130,13 @@ void runSegment(const SegmentOptions& options) {
         },
         context);
   });
-  if (firstFailure < clouds.size()) throw Error(failure);
+  if (firstFailure < clouds.size()) {
+    // All or nothing: a failed run leaves no partial set of clouds behind (each file is whole
+    // anyway, written to a temp name and renamed).
+    for (std::size_t i = 0; i < clouds.size(); ++i)
+      if (outcomes[i].written) fs::remove(outClouds / clouds[i].filename(), ec);
+    throw Error(failure);
+  }
 
   std::ostringstream csv;
   csv << "cloud,stage,ms\n";
@@ -147,8 +172,8 @@ void addSegmentCommand(CLI::App& app) {
       "  trellis segment --config segmenter/configs/hybrid.yaml --in out/eval --out out/pred "
       "--threads 2");
   cmd->add_option("--config", options->config,
-                  "segmenter YAML, e.g. segmenter/configs/hybrid.yaml (ratio, module, hybrid,\n"
-                  "without_coarse, without_fine, improved)")
+                  "segmenter YAML, e.g. segmenter/configs/hybrid.yaml, or the name of a shipped\n"
+                  "config: ratio, module, hybrid, without_coarse, without_fine, improved")
       ->required();
   cmd->add_option("--in", options->in, "folder of input clouds, e.g. out/eval (uses out/eval/clouds/ if present)")
       ->required();

@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   trellis::cli::addSegmentCommand(app);
   trellis::cli::addEvaluateCommand(app);
   trellis::cli::addBenchCommand(app);
+  trellis::cli::addSceneCommands(app);
   trellis::cli::addDatasetCommand(app);
 
   try {

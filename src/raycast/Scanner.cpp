@@ -23,9 +23,10 @@ struct Hit {
   float distance = 0;  // along the ray from the beam origin
   float cosIncidence = 1;
   unsigned geometry = 0;
+  unsigned instance = RTC_INVALID_GEOMETRY_ID;  // rayhit.hit.instID[0]: which placement of a shared mesh
 };
 
-Hit castRay(RTCScene scene, const Eigen::Vector3f& origin, const Eigen::Vector3f& direction,
+Hit castRay(const EmbreeScene& embree, const Eigen::Vector3f& origin, const Eigen::Vector3f& direction,
             float maxDistance) {
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
@@ -44,21 +45,23 @@ Hit castRay(RTCScene scene, const Eigen::Vector3f& origin, const Eigen::Vector3f
   rh.ray.flags = 0;
   rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
   rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
-  rtcIntersect1(scene, &context, &rh);
+  rtcIntersect1(embree.handle(), &context, &rh);
   Hit hit;
   if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return hit;
-  const Eigen::Vector3f normal(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z);
+  const Eigen::Vector3f normal =
+      embree.worldNormal(rh.hit.instID[0], Eigen::Vector3f(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z));
   const float normalLength = normal.norm();
   hit.valid = true;
   hit.distance = rh.ray.tfar;
   hit.cosIncidence = normalLength > 0 ? std::abs(normal.dot(direction)) / normalLength : 1.0f;
   hit.geometry = rh.hit.geomID;
+  hit.instance = rh.hit.instID[0];
   return hit;
 }
 
 // Traces `count` rays sharing one origin as 16-wide packets: a column's beams are coherent, and
 // on AVX-512 hardware this measured ~2x faster than one rtcIntersect1 per ray.
-void castPackets(RTCScene scene, const Eigen::Vector3f& origin, const Eigen::Vector3f* directions,
+void castPackets(const EmbreeScene& embree, const Eigen::Vector3f& origin, const Eigen::Vector3f* directions,
                  int count, float maxDistance, Hit* hits) {
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
@@ -85,18 +88,20 @@ void castPackets(RTCScene scene, const Eigen::Vector3f& origin, const Eigen::Vec
       packet.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
       packet.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
     }
-    rtcIntersect16(valid, scene, &context, &packet);
+    rtcIntersect16(valid, embree.handle(), &context, &packet);
     for (int k = 0; k < 16 && base + k < count; ++k) {
       Hit& hit = hits[base + k];
       hit = Hit{};
       if (packet.hit.geomID[k] == RTC_INVALID_GEOMETRY_ID) continue;
-      const Eigen::Vector3f normal(packet.hit.Ng_x[k], packet.hit.Ng_y[k], packet.hit.Ng_z[k]);
+      const Eigen::Vector3f normal = embree.worldNormal(
+          packet.hit.instID[0][k], Eigen::Vector3f(packet.hit.Ng_x[k], packet.hit.Ng_y[k], packet.hit.Ng_z[k]));
       const float normalLength = normal.norm();
       hit.valid = true;
       hit.distance = packet.ray.tfar[k];
       hit.cosIncidence =
           normalLength > 0 ? std::abs(normal.dot(directions[base + k])) / normalLength : 1.0f;
       hit.geometry = packet.hit.geomID[k];
+      hit.instance = packet.hit.instID[0][k];
     }
   }
 }
@@ -161,7 +166,7 @@ Cloud Scanner::scan(const EmbreeScene& scene, const Pose& sensorPose, std::uint6
       const auto t = static_cast<std::uint32_t>(std::lround(firingNs));
       for (int row = 0; row < rows; ++row)
         worldDirections[static_cast<std::size_t>(row)] = rotation * beams_.direction(row, m);
-      castPackets(scene.handle(), worldOrigin, worldDirections.data(), rows, maxCast, hits.data());
+      castPackets(scene, worldOrigin, worldDirections.data(), rows, maxCast, hits.data());
 
       for (int row = 0; row < rows; ++row) {
         const int column = options.order == ColumnOrder::kDestaggered ? s.destaggeredColumn(row, m) : m;
@@ -187,7 +192,7 @@ Cloud Scanner::scan(const EmbreeScene& scene, const Pose& sensorPose, std::uint6
         Hit hit = hits[static_cast<std::size_t>(row)];
         double signal = 0;
         auto signalOf = [&](const Hit& h) {
-          const float refl = scene.surface(h.geometry).reflectivity;
+          const float refl = scene.surface(h.instance, h.geometry).reflectivity;
           const double distance = std::max(0.1, static_cast<double>(h.distance + beamOffset));
           return std::min(s.intensity.signalMax,
                           s.intensity.signalAt1m * refl * h.cosIncidence / (distance * distance));
@@ -200,7 +205,7 @@ Cloud Scanner::scan(const EmbreeScene& scene, const Pose& sensorPose, std::uint6
           for (int k = 0; k < s.divergenceSamples; ++k) {
             const auto da = static_cast<float>(cone.normal() * sigmaDivergence);
             const auto db = static_cast<float>(cone.normal() * sigmaDivergence);
-            const Hit sub = castRay(scene.handle(), worldOrigin,
+            const Hit sub = castRay(scene, worldOrigin,
                                     (worldDirection + da * a + db * b).normalized(), maxCast);
             if (!sub.valid) continue;
             const double subSignal = signalOf(sub);
@@ -212,7 +217,7 @@ Cloud Scanner::scan(const EmbreeScene& scene, const Pose& sensorPose, std::uint6
         }
         if (!hit.valid) continue;
 
-        const Surface& surface = scene.surface(hit.geometry);
+        const Surface& surface = scene.surface(hit.instance, hit.geometry);
         CounterRng noise(seed, cloudIndex, RngPurpose::kRangeNoise, r, c);
         double range = hit.distance + beamOffset + s.rangeNoiseSigma * noise.normal();
         if (s.rangeResolution > 0) range = std::round(range / s.rangeResolution) * s.rangeResolution;

@@ -65,13 +65,17 @@ double TerrainHeight::operator()(double x, double y) const {
     amplitude *= 0.5;
     wavenumber *= 2;
   }
+  for (const auto& [bx, by, h, radius] : spec_.bumps) {
+    const double r2 = (x - bx) * (x - bx) + (y - by) * (y - by);
+    if (r2 < 25 * radius * radius) height += h * std::exp(-0.5 * r2 / (radius * radius));
+  }
   return height;
 }
 
-void addTerrain(Scene& scene, const TerrainSpec& spec, float reflectivity) {
+TriangleMesh terrainMesh(const TerrainSpec& spec, const Surface& surface) {
   const TerrainHeight height(spec);
   TriangleMesh mesh;
-  mesh.surface = {SemanticClass::kGround, scene.nextInstance++, reflectivity};
+  mesh.surface = surface;
   const int nx = spec.cells.x(), ny = spec.cells.y();
   mesh.vertices.reserve(static_cast<std::size_t>((nx + 1) * (ny + 1)));
   for (int j = 0; j <= ny; ++j)
@@ -87,8 +91,12 @@ void addTerrain(Scene& scene, const TerrainSpec& spec, float reflectivity) {
       mesh.triangles.emplace_back(a, a + 1, a + nx + 2);
       mesh.triangles.emplace_back(a, a + nx + 2, a + nx + 1);
     }
-  scene.meshes.push_back(std::move(mesh));
-  scene.groundHeight = height;
+  return mesh;
+}
+
+void addTerrain(Scene& scene, const TerrainSpec& spec, float reflectivity) {
+  scene.meshes.push_back(terrainMesh(spec, {SemanticClass::kGround, scene.nextInstance++, reflectivity, 0}));
+  scene.groundHeight = TerrainHeight(spec);
 }
 
 std::uint32_t addBox(Scene& scene, const Pose& pose, const Vec3& size, SemanticClass semantic,
@@ -99,13 +107,8 @@ std::uint32_t addBox(Scene& scene, const Pose& pose, const Vec3& size, SemanticC
   return id;
 }
 
-std::uint32_t addBoxMember(Scene& scene, const Vec3& from, const Vec3& to,
-                           const Eigen::Vector2d& section, double rollDeg,
-                           SemanticClass semantic, float reflectivity) {
-  const Vec3 axis = to - from;
-  const double length = axis.norm();
-  if (!(length > 0)) throw Error("a lattice member has the same start and end point");
-  const Vec3 along = axis / length;
+Mat3 memberAxes(const Vec3& from, const Vec3& to, double rollDeg) {
+  const Vec3 along = (to - from).normalized();
   // Horizontal members keep their width horizontal; vertical ones keep it along x.
   Vec3 across = std::abs(along.z()) > 0.999 ? Vec3(Vec3::UnitX() - along.x() * along)
                                             : Vec3(Vec3::UnitZ().cross(along));
@@ -114,10 +117,50 @@ std::uint32_t addBoxMember(Scene& scene, const Vec3& from, const Vec3& to,
   axes.col(0) = along;
   axes.col(1) = across;
   axes.col(2) = along.cross(across);
+  return axes * Eigen::AngleAxisd(rollDeg * M_PI / 180.0, Vec3::UnitX()).matrix();
+}
+
+std::uint32_t addBoxMember(Scene& scene, const Vec3& from, const Vec3& to,
+                           const Eigen::Vector2d& section, double rollDeg,
+                           SemanticClass semantic, float reflectivity) {
+  Profile box;
+  box.width = section.x();
+  box.depth = section.y();
+  return addMember(scene, from, to, box, rollDeg, {semantic, 0, reflectivity, 0});
+}
+
+std::uint32_t addMember(Scene& scene, const Vec3& from, const Vec3& to, const Profile& profile,
+                        double rollDeg, Surface surface) {
+  const double length = (to - from).norm();
+  if (!(length > 0)) throw Error("a lattice member has the same start and end point");
+  Pose frame = Pose::Identity();
+  frame.linear() = memberAxes(from, to, rollDeg);
+  frame.translation() = from;
+  surface.instance = scene.nextInstance++;
+  scene.meshes.push_back(profileMesh(profile, length, frame, surface));
+  Pose centre = frame;
+  centre.translation() = 0.5 * (from + to);
+  const Vec3 half(0.5 * length, 0.5 * profile.width, 0.5 * profile.depth);
+  scene.solids.push_back({centre, half});
+  Member member;
+  member.from = from;
+  member.axes = frame.linear();
+  member.length = length;
+  member.halfSection = {half.y(), half.z()};
+  member.instance = surface.instance;
+  member.part = surface.part;
+  scene.members.push_back(member);
+  return surface.instance;
+}
+
+std::uint32_t addJoint(Scene& scene, const Vec3& centre, double size, const Mat3& axes, Surface surface) {
   Pose pose = Pose::Identity();
-  pose.linear() = axes * Eigen::AngleAxisd(rollDeg * M_PI / 180.0, Vec3::UnitX()).matrix();
-  pose.translation() = 0.5 * (from + to);
-  return addBox(scene, pose, Vec3(length, section.x(), section.y()), semantic, reflectivity);
+  pose.linear() = axes;
+  pose.translation() = centre;
+  surface.instance = scene.nextInstance++;
+  scene.meshes.push_back(boxMesh(pose, Vec3::Constant(size), surface));
+  scene.solids.push_back({pose, Vec3::Constant(0.5 * size)});
+  return surface.instance;
 }
 
 }  // namespace trellis

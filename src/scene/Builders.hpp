@@ -1,7 +1,9 @@
 #pragma once
 #include <array>
+#include <vector>
 
 // Geometry builders. Each appends meshes (and solids) to a Scene and hands out instance ids.
+#include "scene/Profiles.hpp"
 #include "scene/Scene.hpp"
 
 namespace trellis {
@@ -23,6 +25,8 @@ struct TerrainSpec {
   double wavelength = 20.0;         // of the first octave, metres
   int octaves = 3;
   std::uint64_t seed = 0;
+  // Gaussian bumps (negative height: hollows): centre x, y, height at the centre, radius (sigma).
+  std::vector<std::array<double, 4>> bumps;
 };
 
 class TerrainHeight {
@@ -36,6 +40,8 @@ class TerrainHeight {
 };
 
 void addTerrain(Scene& scene, const TerrainSpec& spec, float reflectivity);
+// The terrain's mesh in its own frame (for placing one shared terrain by transform).
+TriangleMesh terrainMesh(const TerrainSpec& spec, const Surface& surface);
 
 // A solid box (parallelepiped) with its own instance id; returns the id.
 std::uint32_t addBox(Scene& scene, const Pose& pose, const Vec3& size, SemanticClass semantic,
@@ -47,5 +53,17 @@ std::uint32_t addBox(Scene& scene, const Pose& pose, const Vec3& size, SemanticC
 std::uint32_t addBoxMember(Scene& scene, const Vec3& from, const Vec3& to,
                            const Eigen::Vector2d& section, double rollDeg,
                            SemanticClass semantic, float reflectivity);
+
+// The frame of a member from `from` to `to`: x along it, y the section width (horizontal, or
+// along x for vertical members), z the depth, turned by rollDeg about x.
+Mat3 memberAxes(const Vec3& from, const Vec3& to, double rollDeg);
+
+// A member of any profile with its own instance id (returned), its envelope as a solid and a
+// Member record (for sensors standing on it). `surface.instance` is ignored.
+std::uint32_t addMember(Scene& scene, const Vec3& from, const Vec3& to, const Profile& profile,
+                        double rollDeg, Surface surface);
+
+// A joint cube of side `size` at `centre` with the axes `axes`, its own instance id (returned).
+std::uint32_t addJoint(Scene& scene, const Vec3& centre, double size, const Mat3& axes, Surface surface);
 
 }  // namespace trellis

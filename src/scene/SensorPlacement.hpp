@@ -9,8 +9,16 @@ namespace trellis {
 // A rotation uniform on SO(3): a unit quaternion from four normal deviates (Shoemake / Marsaglia).
 Mat3 uniformRotation(class CounterRng& rng);
 
-// Draws positions in the placement region and rotations by its policy until the position is at
-// least `clearance` from every solid; throws trellis::Error after many failed draws.
-Pose sampleSensorPose(const Scene& scene, std::uint64_t seed, std::uint64_t cloud);
+// z within maxTiltDeg of up, uniform over that spherical cap, yaw uniform in [0, 2 pi).
+Mat3 tiltedRotation(class CounterRng& rng, double maxTiltDeg);
+
+// Draws poses by the scene's placement until one is at least `clearance` from every solid and
+// above the ground; throws trellis::Error after many failed draws.
+//  - free: position uniform in the region (z above the ground there if `aboveGround`);
+//  - on_structure: a point on a face of a member, raised by the mount height along the face's
+//    outward normal, jittered; the sensor's z axis is that normal, its yaw about it uniform.
+// `attempt` > 0 draws from a further stream, for callers that reject a pose for reasons of
+// their own (a robot's lidar inside a solid).
+Pose sampleSensorPose(const Scene& scene, std::uint64_t seed, std::uint64_t cloud, std::uint64_t attempt = 0);
 
 }  // namespace trellis

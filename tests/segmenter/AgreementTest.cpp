@@ -14,7 +14,9 @@ double f1With(Implementation implementation, const std::string& variant, const t
   const SegmentResult result = makeSegmenter(config)->segment(cloud);
   EXPECT_EQ(result.structure.size(), cloud.points.size());
   for (std::size_t i = 0; i < cloud.points.size(); ++i) {
-    if (!cloud.hasReturn(i)) EXPECT_EQ(result.structure[i], 0);
+    if (!cloud.hasReturn(i)) {
+      EXPECT_EQ(result.structure[i], 0);
+    }
   }
   EXPECT_GT(result.totalMs, 0);
   return trellis::test::structureF1(cloud, result.structure);
@@ -31,4 +33,5 @@ TEST_P(Agreement, FastMatchesReferenceWithinHalfAPercentF1) {
   EXPECT_GT(reference, 0.5) << GetParam();
 }
 
-INSTANTIATE_TEST_SUITE_P(Variants, Agreement, ::testing::Values("hybrid", "without_fine", "improved"));
+INSTANTIATE_TEST_SUITE_P(Variants, Agreement,
+                         ::testing::Values("hybrid", "without_fine", "improved", "improved_range_adaptive"));

@@ -30,7 +30,8 @@ std::string errorOf(const std::string& path) {
 }  // namespace
 
 TEST(SegmenterConfig, EveryShippedConfigLoads) {
-  for (const char* name : {"ratio", "module", "hybrid", "without_coarse", "without_fine", "improved"}) {
+  for (const char* name : {"ratio", "module", "hybrid", "without_coarse", "without_fine", "improved",
+                           "improved_range_adaptive"}) {
     SegmenterConfig c;
     ASSERT_NO_THROW(c = loadSegmenterConfig(configPath(name))) << name;
     EXPECT_EQ(c.name, name);

@@ -69,3 +69,4 @@ TEST(Density, RangeAdaptiveRadiusKeepsSparseFarSurface) {
     }
   }
 }
+

@@ -1,5 +1,6 @@
-// RANSAC ground plane: finds a known plane among outliers; the one-sided score prefers the ground
-// over a denser elevated layer (the failure mode of DESIGN §5).
+// RANSAC ground plane: finds a known plane among outliers; the improved area-weighted, one-sided
+// score prefers the ground over a denser layer of beams above it (the failure mode of DESIGN §5).
+#include <algorithm>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -39,12 +40,12 @@ TEST(GroundPlane, FindsKnownPlaneAmongOutliers) {
 
   reference::XyzCloud cloud;
   for (const auto& p : points) cloud.push_back(pcl::PointXYZ(p.x(), p.y(), p.z()));
-  const PlaneFit pcl = reference::groundPlane(cloud, config);
+  const PlaneFit pcl = reference::groundPlane(cloud, config, 0.0);
   ASSERT_TRUE(pcl.found);
   EXPECT_GT(std::fabs(pcl.plane.head<3>().dot(normal)), std::cos(0.5 * M_PI / 180));
 }
 
-TEST(GroundPlane, OneSidedScorePrefersGroundOverDenserBeamLayer) {
+TEST(GroundPlane, AreaScorePrefersGroundOverDenserBeamLayer) {
   std::mt19937 rng(5);
   std::uniform_real_distribution<float> wide(-15, 15), narrow(-2, 2), thin(-0.1f, 0.1f);
   std::vector<Eigen::Vector3f> points;
@@ -55,9 +56,27 @@ TEST(GroundPlane, OneSidedScorePrefersGroundOverDenserBeamLayer) {
   ASSERT_TRUE(beams.found);
   EXPECT_NEAR(std::fabs(beams.plane[3]), 2.0f, 0.2f);  // the paper's score picks the denser layer
   CoarseConfig improved;
+  improved.areaWeighted = true;
   improved.oneSidedScore = true;
-  const PlaneFit ground = fitGroundPlane(points, improved);
+  improved.scoreDistance = 0.2;
+  const PlaneFit ground = fitGroundPlane(points, improved, pixelSolidAngle(512));
   ASSERT_TRUE(ground.found);
   EXPECT_NEAR(std::fabs(ground.plane[3]), 0.0f, 0.1f);
   EXPECT_GT(std::fabs(ground.plane.z()), 0.99f);
+}
+
+TEST(GroundPlane, AdaptiveBandFollowsGroundRoughness) {
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<float> wide(-15, 15);
+  for (float sigma : {0.01f, 0.1f}) {
+    std::normal_distribution<float> rough(0, sigma);
+    std::vector<Eigen::Vector3f> points;
+    for (int i = 0; i < 5000; ++i) points.emplace_back(wide(rng), wide(rng), rough(rng));
+    CoarseConfig config;
+    config.adaptiveBand = true;
+    const float band = nearGroundBand(points, {0, 0, 1, 0}, config);
+    EXPECT_NEAR(band, std::clamp(4 * sigma, 0.05f, 0.5f), 0.2f * 4 * sigma) << sigma;
+  }
+  CoarseConfig paper;
+  EXPECT_FLOAT_EQ(nearGroundBand({}, {0, 0, 1, 0}, paper), 0.5f);
 }

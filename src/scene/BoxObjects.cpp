@@ -1,0 +1,142 @@
+// `box` (one parallelepiped) and `parallelepipeds` (a randomized set of them, the paper's
+// training clutter: DESIGN §4).
+#include <cmath>
+
+#include "scene/Builders.hpp"
+#include "scene/SceneReading.hpp"
+
+namespace trellis {
+
+namespace {
+
+TriangleMesh parallelepipedMesh(const Pose& pose, const Vec3& size, double wall, const Surface& surface) {
+  if (wall <= 0) {
+    TriangleMesh mesh = boxMesh(pose, size, surface);
+    return mesh;
+  }
+  // A hollow box: a rectangular tube along x, open at both ends, walls `wall` thick.
+  Profile tube;
+  tube.kind = ProfileKind::kHollowBox;
+  tube.width = size.y();
+  tube.depth = size.z();
+  tube.thickness = std::min(wall, 0.45 * std::min(size.y(), size.z()));
+  Pose start = pose;
+  start.translation() = pose * Vec3(-0.5 * size.x(), 0, 0);
+  return profileMesh(tube, size.x(), start, surface);
+}
+
+class BoxObject : public ObjectTemplate {
+ public:
+  PoseParam pose;
+  Vec3Param size;
+  Surface surface;
+  bool random() const override { return pose.random() || size.random(); }
+  void draw(Scene& scene, Drawer& drawer, const DrawState&) const override {
+    const Pose p = pose.draw(drawer);
+    const Vec3 s = drawer(size, "size");
+    Surface own = surface;
+    own.instance = scene.nextInstance++;
+    scene.meshes.push_back(boxMesh(p, s, own));
+    scene.solids.push_back({p, 0.5 * s});
+  }
+};
+
+class Parallelepipeds : public ObjectTemplate {
+ public:
+  Param count;
+  Vec3Param size, position;
+  PoseParam rotation;  // only its rotation part is used
+  bool aboveGround = false;
+  double wall = 0;  // > 0: hollow, walls this thick
+  bool noOverlap = false;
+  double sensorClearance = 0;
+  Surface surface;
+
+  bool random() const override { return count.random() || size.random() || position.random() || rotation.random(); }
+  bool afterSensor() const override { return sensorClearance > 0; }
+
+  void draw(Scene& scene, Drawer& drawer, const DrawState& state) const override {
+    const auto n = static_cast<int>(drawer(count, "count"));
+    std::vector<OrientedBox> placed;
+    for (int j = 0; j < n; ++j) {
+      Drawer box = drawer.copy(static_cast<std::uint64_t>(j), "boxes[" + std::to_string(j) + "]");
+      // Overlapping draws are redrawn from the same stream; after many failures the box is
+      // dropped rather than the scene failing, and the count drawn stays in the record.
+      for (int attempt = 0; attempt < 100; ++attempt) {
+        OrientedBox candidate;
+        const Vec3 s = box(size, "size");
+        candidate.halfExtents = 0.5 * s;
+        candidate.pose.translation() = box(position, "position");
+        if (aboveGround && scene.groundHeight)
+          candidate.pose.translation().z() += scene.groundHeight(candidate.pose.translation().x(),
+                                                                 candidate.pose.translation().y());
+        candidate.pose.linear() = rotation.draw(box).linear();
+        if (state.sensorPose) pushOff(candidate, state.sensorPose->translation());
+        bool clash = false;
+        if (noOverlap)
+          for (const auto& other : placed) clash = clash || candidate.overlaps(other);
+        if (clash) continue;
+        placed.push_back(candidate);
+        Surface own = surface;
+        own.instance = scene.nextInstance++;
+        scene.meshes.push_back(parallelepipedMesh(candidate.pose, s, wall, own));
+        scene.solids.push_back(candidate);
+        break;
+      }
+    }
+  }
+
+ private:
+  // Moves the box straight away from the sensor until its surface is sensorClearance off it.
+  void pushOff(OrientedBox& box, const Vec3& sensor) const {
+    for (int step = 0; step < 50; ++step) {
+      const double gap = box.distance(sensor);
+      if (gap >= sensorClearance) return;
+      Vec3 away = box.pose.translation() - sensor;
+      if (away.norm() < 1e-9) away = Vec3::UnitX();
+      box.pose.translation() += away.normalized() * (sensorClearance - gap + 1e-3);
+    }
+  }
+};
+
+}  // namespace
+
+std::unique_ptr<ObjectTemplate> readBoxObject(YamlMap& map, const ReadContext&) {
+  auto box = std::make_unique<BoxObject>();
+  map.expectOnly({"type", "size", "position", "rotation_deg", "rotation", "class", "reflectivity"});
+  box->pose = readPose(map);
+  box->size = readVec3Param(map, map.requireChild("size"), "size");
+  requireAtLeast(map, "size", box->size, 0.0, true);
+  box->surface = {readClass(map, SemanticClass::kParallelepiped), 0, readReflectivity(map, 0.5), 0};
+  map.finish({"type"});
+  return box;
+}
+
+std::unique_ptr<ObjectTemplate> readParallelepipeds(YamlMap& map, const ReadContext&) {
+  auto set = std::make_unique<Parallelepipeds>();
+  map.expectOnly({"type", "count", "size", "position", "rotation", "rotation_deg", "above_ground", "hollow",
+                  "wall", "no_overlap", "sensor_clearance", "class", "reflectivity"});
+  set->count = requireParam(map, "count", true);
+  requireAtLeast(map, "count", set->count, 0, false);
+  requireAtMost(map, "count", set->count, 100000);
+  set->size = readVec3Param(map, map.requireChild("size"), "size");
+  requireAtLeast(map, "size", set->size, 0.0, true);
+  set->position = readVec3Param(map, map.requireChild("position"), "position");
+  set->rotation = readPose(map, "uniform");
+  set->aboveGround = map.boolean("above_ground", false);
+  const bool hollow = map.boolean("hollow", false);
+  set->wall = map.number("wall", 0.02);
+  if (set->wall <= 0) map.fail(map.child("wall"), "'wall' must be > 0 metres");
+  if (!hollow) {
+    if (map.has("wall")) map.fail(map.child("wall"), "'wall' needs 'hollow: true'");
+    set->wall = 0;
+  }
+  set->noOverlap = map.boolean("no_overlap", false);
+  set->sensorClearance = map.number("sensor_clearance", 0.0);
+  if (set->sensorClearance < 0) map.fail(map.child("sensor_clearance"), "'sensor_clearance' must be >= 0 metres");
+  set->surface = {readClass(map, SemanticClass::kParallelepiped), 0, readReflectivity(map, 0.5), 0};
+  map.finish({"type"});
+  return set;
+}
+
+}  // namespace trellis

@@ -1,0 +1,11 @@
+#pragma once
+// Part ids of lattice members by direction (Scene.hpp's Part), shared by lattices and trusses.
+#include "core/Types.hpp"
+
+namespace trellis {
+
+// kVertical for members within ~2.6 deg of vertical, kHorizontal within ~0.06 deg of level,
+// else kDiagonal.
+std::uint32_t partOf(const Vec3& from, const Vec3& to);
+
+}  // namespace trellis

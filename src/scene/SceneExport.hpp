@@ -1,0 +1,14 @@
+#pragma once
+// A built scene as one mesh file with per-face labels, to look at in CloudCompare or Blender:
+// binary little-endian PLY, vertex x y z (float), face vertex_indices plus uint label (class),
+// instance and part.
+#include <string>
+
+#include "scene/Scene.hpp"
+
+namespace trellis {
+
+// Throws trellis::Error "PATH: cannot write ..." on failure.
+void writeScenePly(const std::string& path, const Scene& scene);
+
+}  // namespace trellis

@@ -1,0 +1,53 @@
+#!/usr/bin/env bash
+# Segmenter speed, single thread: ms per 128 x 512 cloud (median and p90 of the `total` rows of
+# timings.csv; segmenter only, no I/O, warm-up excluded) for the reference (PCL) and the fast
+# implementation in the same run, and their ratio.
+#
+# Usage: tools/bench-segment.sh [CONFIG] [CLOUD_DIR]
+#   CONFIG     segmenter config (default segmenter/configs/hybrid.yaml)
+#   CLOUD_DIR  folder of >= 50 clouds; default: generated once into $BENCH_DIR/eval
+#              (trellis generate --scene scenes/eval_reticular.yaml --count 50 --seed 7)
+# Environment: BUILD_DIR (default build; configured and built if trellis is missing),
+#              BENCH_DIR (default $BUILD_DIR/bench-segment).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+BUILD_DIR=${BUILD_DIR:-build}
+BENCH_DIR=${BENCH_DIR:-$BUILD_DIR/bench-segment}
+CONFIG=${1:-segmenter/configs/hybrid.yaml}
+TRELLIS="$BUILD_DIR/src/trellis"
+
+if [[ ! -x "$TRELLIS" ]]; then
+  cmake -S . -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=Release >/dev/null
+  cmake --build "$BUILD_DIR" -j"$(nproc)" --target trellis >/dev/null
+fi
+
+CLOUDS=${2:-}
+if [[ -z "$CLOUDS" ]]; then
+  CLOUDS="$BENCH_DIR/eval"
+  if [[ $(ls "$CLOUDS/clouds"/*.pcd 2>/dev/null | wc -l) -lt 50 ]]; then
+    "$TRELLIS" generate --scene scenes/eval_reticular.yaml --count 50 --seed 7 --out "$CLOUDS" >/dev/null
+  fi
+fi
+
+# median and p90 (nearest rank) of the `total` rows of a timings.csv
+stats() {
+  awk -F, '$2 == "total" { print $3 }' "$1" | sort -g | awk '
+    { v[NR] = $1 }
+    END {
+      if (NR == 0) { print "nan nan 0"; exit }
+      m = (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2
+      p = int(0.9 * NR + 0.999999); if (p < 1) p = 1
+      printf "%.3f %.3f %d\n", m, v[p], NR
+    }'
+}
+
+declare -A MEDIAN
+printf "%-10s %10s %10s %7s   (%s, 1 thread)\n" implementation "median ms" "p90 ms" clouds "$CONFIG"
+for impl in reference fast; do
+  out="$BENCH_DIR/pred-$impl"
+  "$TRELLIS" segment --config "$CONFIG" --in "$CLOUDS" --out "$out" --threads 1 --implementation "$impl" >/dev/null
+  read -r median p90 count < <(stats "$out/timings.csv")
+  MEDIAN[$impl]=$median
+  printf "%-10s %10s %10s %7s\n" "$impl" "$median" "$p90" "$count"
+done
+awk -v r="${MEDIAN[reference]}" -v f="${MEDIAN[fast]}" 'BEGIN { printf "speed-up (median reference / median fast): %.1fx\n", r / f }'
