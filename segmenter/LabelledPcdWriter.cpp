@@ -9,48 +9,10 @@
 #include <thread>
 
 #include "core/Error.hpp"
+#include "io/AtomicFile.hpp"
 
 namespace trellis::segmenter {
 
-namespace {
-
-// A temp name unique per thread, in the target's folder so the rename never crosses devices.
-std::string tempPath(const std::string& path) {
-  std::ostringstream name;
-  name << path << ".tmp." << std::hash<std::thread::id>{}(std::this_thread::get_id());
-  return name.str();
-}
-
-void commit(const std::string& temp, const std::string& path) {
-  std::error_code ec;
-  std::filesystem::rename(temp, path, ec);
-  if (ec) {
-    std::filesystem::remove(temp, ec);
-    throw Error(path + ": cannot write (" + ec.message() + ")");
-  }
-}
-
-void writeBytes(const std::string& path, const char* data, std::size_t size) {
-  const std::string temp = tempPath(path);
-  {
-    std::ofstream out(temp, std::ios::binary | std::ios::trunc);
-    if (out) out.write(data, static_cast<std::streamsize>(size));
-    if (out) out.flush();
-    if (!out) {
-      const std::string reason = std::strerror(errno);
-      std::error_code ec;
-      std::filesystem::remove(temp, ec);
-      throw Error(path + ": cannot write (" + reason + ")");
-    }
-  }
-  commit(temp, path);
-}
-
-}  // namespace
-
-void writeFileAtomically(const std::string& path, const std::string& text) {
-  writeBytes(path, text.data(), text.size());
-}
 
 void writeLabelledPcd(const std::string& path, const LabelledCloud& cloud,
                       const std::vector<std::uint8_t>& labels) {
@@ -72,7 +34,7 @@ void writeLabelledPcd(const std::string& path, const LabelledCloud& cloud,
     std::memcpy(out, cloud.points[i].data(), 12);
     std::memcpy(out + 12, &label, 4);
   }
-  writeBytes(path, bytes.data(), bytes.size());
+  trellis::writeFileAtomically(path, bytes.data(), bytes.size());
 }
 
 }  // namespace trellis::segmenter

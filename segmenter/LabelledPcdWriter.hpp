@@ -13,7 +13,4 @@ namespace trellis::segmenter {
 void writeLabelledPcd(const std::string& path, const LabelledCloud& cloud,
                       const std::vector<std::uint8_t>& labels);
 
-// Writes `text` to `path` atomically. Throws trellis::Error.
-void writeFileAtomically(const std::string& path, const std::string& text);
-
 }  // namespace trellis::segmenter

@@ -48,6 +48,7 @@ target_link_libraries(trellis_raycast PUBLIC trellis_scene trellis_sensor embree
 
 add_library(trellis_io
   io/PcdFile.cpp
+  io/AtomicFile.cpp
   io/CloudReader.cpp
   io/RgbImage.cpp)
 find_package(PNG REQUIRED)
@@ -55,7 +56,6 @@ target_link_libraries(trellis_io PUBLIC trellis_core ${PCL_IO_LIBRARIES} PRIVATE
 
 find_package(OpenSSL REQUIRED)
 add_library(trellis_dataset
-  dataset/AtomicFile.cpp
   dataset/CloudFactory.cpp
   dataset/DatasetRun.cpp
   dataset/KittiFiles.cpp

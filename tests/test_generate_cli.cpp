@@ -7,6 +7,8 @@
 #include <sstream>
 
 #include <gtest/gtest.h>
+
+#include "CliRunner.hpp"
 #include <pcl/io/pcd_io.h>
 #include <pcl/point_types.h>
 
@@ -14,40 +16,11 @@
 
 namespace {
 
-namespace fs = std::filesystem;
-const std::string kSource = TRELLIS_SOURCE_DIR;
-const std::string kTrellis = TRELLIS_BINARY;
-
-struct CliRun {
-  int exitCode;
-  std::string out;
-  std::string err;
-};
-
-std::string slurp(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return buffer.str();
-}
-
-fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("trellis-cli-" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
-CliRun trellis(const std::string& args, const fs::path& dir) {
-  const std::string command = "cd '" + kSource + "' && '" + kTrellis + "' " + args + " > '" +
-                              (dir / "stdout").string() + "' 2> '" + (dir / "stderr").string() + "'";
-  const int status = std::system(command.c_str());
-  return {WEXITSTATUS(status), slurp(dir / "stdout"), slurp(dir / "stderr")};
-}
+using namespace trellis::test;
 
 TEST(GenerateCli, WritesPcdsThatPclReadsWithLabels) {
   const fs::path dir = scratch("pcl");
-  const CliRun run = trellis("generate --scene scenes/eval_reticular.yaml --count 2 --seed 3 --out " +
+  const CliRun run = runTrellis("generate --scene scenes/eval_reticular.yaml --count 2 --seed 3 --out " +
                               (dir / "out").string(), dir);
   ASSERT_EQ(run.exitCode, 0) << run.err;
   EXPECT_NE(run.out.find("000001.pcd"), std::string::npos);
@@ -76,9 +49,9 @@ TEST(GenerateCli, WritesPcdsThatPclReadsWithLabels) {
 TEST(GenerateCli, SameSeedSameBytesAnyThreadCount) {
   const fs::path dir = scratch("seed");
   const std::string base = "generate --scene scenes/eval_reticular.yaml --count 3 --seed 11 ";
-  ASSERT_EQ(trellis(base + "--threads 1 --out " + (dir / "a").string(), dir).exitCode, 0);
-  ASSERT_EQ(trellis(base + "--threads 2 --out " + (dir / "b").string(), dir).exitCode, 0);
-  ASSERT_EQ(trellis("generate --scene scenes/eval_reticular.yaml --count 1 --seed 12 --out " +
+  ASSERT_EQ(runTrellis(base + "--threads 1 --out " + (dir / "a").string(), dir).exitCode, 0);
+  ASSERT_EQ(runTrellis(base + "--threads 2 --out " + (dir / "b").string(), dir).exitCode, 0);
+  ASSERT_EQ(runTrellis("generate --scene scenes/eval_reticular.yaml --count 1 --seed 12 --out " +
                         (dir / "c").string(), dir).exitCode, 0);
   for (const char* name : {"000000.pcd", "000001.pcd", "000002.pcd"})
     EXPECT_EQ(slurp(dir / "a" / "clouds" / name), slurp(dir / "b" / "clouds" / name)) << name;
@@ -89,7 +62,7 @@ TEST(GenerateCli, Open3DKeepsTheLabelField) {
   if (std::system("/usr/bin/python3 -c 'import open3d' > /dev/null 2>&1") != 0)
     GTEST_SKIP() << "python3-open3d is not installed (tools/install-deps.sh installs it)";
   const fs::path dir = scratch("open3d");
-  ASSERT_EQ(trellis("generate --scene scenes/eval_reticular.yaml --count 1 --seed 4 --out " +
+  ASSERT_EQ(runTrellis("generate --scene scenes/eval_reticular.yaml --count 1 --seed 4 --out " +
                         (dir / "out").string(), dir).exitCode, 0);
   const std::string script =
       "import open3d as o3d, numpy as np\n"
@@ -107,7 +80,7 @@ TEST(GenerateCli, Open3DKeepsTheLabelField) {
 void expectCleanFailure(const std::string& name, const std::string& args, const std::string& mention) {
   SCOPED_TRACE(name);
   const fs::path dir = scratch("bad-" + name);
-  const CliRun run = trellis(args + " --out " + (dir / "out").string(), dir);
+  const CliRun run = runTrellis(args + " --out " + (dir / "out").string(), dir);
   EXPECT_NE(run.exitCode, 0);
   EXPECT_NE(run.err.find(mention), std::string::npos) << run.err;
   EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << run.err;
@@ -132,7 +105,7 @@ TEST(GenerateCli, BadInputFailsCleanly) {
   expectCleanFailure("negative", "generate --count -3" + scene, "--count must be at least 1");
   expectCleanFailure("sensor", "generate --sensor /nonexistent/s.yaml" + scene, "/nonexistent/s.yaml: cannot open file");
   // An output folder that cannot exist: its parent is a regular file.
-  const CliRun run = trellis("generate" + scene + " --out " + (dir / "file" / "out").string(), dir);
+  const CliRun run = runTrellis("generate" + scene + " --out " + (dir / "file" / "out").string(), dir);
   EXPECT_NE(run.exitCode, 0);
   EXPECT_NE(run.err.find((dir / "file" / "out").string()), std::string::npos) << run.err;
   EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << run.err;
@@ -140,7 +113,7 @@ TEST(GenerateCli, BadInputFailsCleanly) {
 
 TEST(GenerateCli, HelpExplainsEveryOption) {
   const fs::path dir = scratch("help");
-  const CliRun run = trellis("generate --help", dir);
+  const CliRun run = runTrellis("generate --help", dir);
   EXPECT_EQ(run.exitCode, 0);
   for (const char* option : {"--scene", "--sensor", "--count", "--seed", "--out", "--threads",
                              "--frame", "--layout", "--order", "--encoding", "Example"})
@@ -166,25 +139,25 @@ const std::string kTrain = "generate --scene scenes/train_parallelepipeds.yaml -
 
 TEST(DatasetCli, ThreadsAndShardsGiveTheSameBytes) {
   const fs::path dir = scratch("shards");
-  ASSERT_EQ(trellis(kTrain + "--threads 1 --out " + (dir / "one").string(), dir).exitCode, 0);
-  ASSERT_EQ(trellis(kTrain + "--threads 2 --out " + (dir / "two").string(), dir).exitCode, 0);
+  ASSERT_EQ(runTrellis(kTrain + "--threads 1 --out " + (dir / "one").string(), dir).exitCode, 0);
+  ASSERT_EQ(runTrellis(kTrain + "--threads 2 --out " + (dir / "two").string(), dir).exitCode, 0);
   EXPECT_EQ(treeDigest(dir / "one"), treeDigest(dir / "two"));
   std::string shards;
   for (int k = 0; k < 4; ++k) {
     const std::string shard = (dir / ("s" + std::to_string(k))).string();
-    ASSERT_EQ(trellis(kTrain + "--shard " + std::to_string(k) + "/4 --out " + shard, dir).exitCode, 0);
+    ASSERT_EQ(runTrellis(kTrain + "--shard " + std::to_string(k) + "/4 --out " + shard, dir).exitCode, 0);
     shards += " " + shard;
   }
-  const CliRun merge = trellis("dataset merge --out " + (dir / "merged").string() + shards, dir);
+  const CliRun merge = runTrellis("dataset merge --out " + (dir / "merged").string() + shards, dir);
   ASSERT_EQ(merge.exitCode, 0) << merge.err;
   EXPECT_EQ(treeDigest(dir / "merged"), treeDigest(dir / "one"));
-  EXPECT_EQ(trellis("dataset verify " + (dir / "merged").string(), dir).exitCode, 0);
+  EXPECT_EQ(runTrellis("dataset verify " + (dir / "merged").string(), dir).exitCode, 0);
 }
 
 TEST(DatasetCli, ResumeAfterSigkillEqualsAnUninterruptedRun) {
   const fs::path dir = scratch("sigkill");
   const std::string args = "generate --scene scenes/eval_reticular.yaml --count 120 --seed 8 --out ";
-  ASSERT_EQ(trellis(args + (dir / "whole").string(), dir).exitCode, 0);
+  ASSERT_EQ(runTrellis(args + (dir / "whole").string(), dir).exitCode, 0);
   // Kill a run as soon as some clouds exist, then resume it.
   const std::string killed = (dir / "killed").string();
   const std::string command = "cd '" + kSource + "' && ('" + kTrellis + "' " + args + killed +
@@ -192,8 +165,8 @@ TEST(DatasetCli, ResumeAfterSigkillEqualsAnUninterruptedRun) {
                               "/clouds' 2> /dev/null | wc -l) -lt 8 ]; do sleep 0.005; done; kill -9 $pid; wait $pid)";
   std::system(command.c_str());
   ASSERT_FALSE(fs::exists(dir / "killed" / "manifest.jsonl")) << "the run finished before the kill";
-  EXPECT_NE(trellis("dataset verify " + killed, dir).exitCode, 0);
-  const CliRun resumed = trellis(args + killed + " --resume", dir);
+  EXPECT_NE(runTrellis("dataset verify " + killed, dir).exitCode, 0);
+  const CliRun resumed = runTrellis(args + killed + " --resume", dir);
   ASSERT_EQ(resumed.exitCode, 0) << resumed.err;
   EXPECT_NE(resumed.out.find("already complete"), std::string::npos) << resumed.out;
   EXPECT_EQ(treeDigest(dir / "killed"), treeDigest(dir / "whole"));
@@ -203,7 +176,7 @@ TEST(DatasetCli, KittiFilesReadBackWithNumpy) {
   if (std::system("/usr/bin/python3 -c 'import numpy' > /dev/null 2>&1") != 0)
     GTEST_SKIP() << "python3-numpy is not installed (tools/install-deps.sh installs it)";
   const fs::path dir = scratch("kitti");
-  ASSERT_EQ(trellis(kTrain + "--out " + (dir / "out").string(), dir).exitCode, 0);
+  ASSERT_EQ(runTrellis(kTrain + "--out " + (dir / "out").string(), dir).exitCode, 0);
   const std::string script =
       "import numpy as np, sys\n"
       "sys.path.insert(0, '')\n"

@@ -7,54 +7,29 @@
 
 #include <gtest/gtest.h>
 
+#include "CliRunner.hpp"
+
 namespace {
 
-namespace fs = std::filesystem;
-const std::string kSource = TRELLIS_SOURCE_DIR;
-const std::string kTrellis = TRELLIS_BINARY;
+using namespace trellis::test;
 
-struct CliRun {
-  int exitCode;
-  std::string out;
-  std::string err;
-};
-
-std::string slurp(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return buffer.str();
-}
-
-fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("trellis-scene-cli-" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
-CliRun trellis(const std::string& args, const fs::path& dir) {
-  const std::string command = "cd '" + kSource + "' && '" + kTrellis + "' " + args + " > '" +
-                              (dir / "stdout").string() + "' 2> '" + (dir / "stderr").string() + "'";
-  const int status = std::system(command.c_str());
-  return {WEXITSTATUS(status), slurp(dir / "stdout"), slurp(dir / "stderr")};
-}
+fs::path sceneScratch(const std::string& name) { return scratch("scene-" + name); }
 
 TEST(ValidateCli, EveryShippedSceneValidates) {
-  const fs::path dir = scratch("validate");
+  const fs::path dir = sceneScratch("validate");
   for (const auto& entry : fs::directory_iterator(kSource + "/scenes")) {
     if (entry.path().extension() != ".yaml") continue;
     const std::string relative = "scenes/" + entry.path().filename().string();
-    const CliRun run = trellis("validate " + relative, dir);
+    const CliRun run = runTrellis("validate " + relative, dir);
     EXPECT_EQ(run.exitCode, 0) << relative << ": " << run.err;
     EXPECT_EQ(run.out.rfind(relative + ": ok", 0), 0u) << run.out;
   }
 }
 
 TEST(ValidateCli, BadSceneIsOneLineWithFileAndLine) {
-  const fs::path dir = scratch("validate-bad");
+  const fs::path dir = sceneScratch("validate-bad");
   std::ofstream(dir / "bad.yaml") << "objects:\n  - type: truss\n    style: crosed\nsensor: {placement: on_structure}\n";
-  const CliRun run = trellis("validate " + (dir / "bad.yaml").string(), dir);
+  const CliRun run = runTrellis("validate " + (dir / "bad.yaml").string(), dir);
   EXPECT_EQ(run.exitCode, 1);
   EXPECT_NE(run.err.find((dir / "bad.yaml").string() + ":3: 'style': unknown value 'crosed' (did you mean 'crossed'?)"),
             std::string::npos) << run.err;
@@ -62,8 +37,8 @@ TEST(ValidateCli, BadSceneIsOneLineWithFileAndLine) {
 }
 
 TEST(SceneExportCli, WritesALabelledPly) {
-  const fs::path dir = scratch("export");
-  const CliRun run = trellis("scene export scenes/truss_crossed.yaml --seed 1 --cloud 2 --values --out " +
+  const fs::path dir = sceneScratch("export");
+  const CliRun run = runTrellis("scene export scenes/truss_crossed.yaml --seed 1 --cloud 2 --values --out " +
                                  (dir / "scene.ply").string(), dir);
   ASSERT_EQ(run.exitCode, 0) << run.err;
   EXPECT_NE(run.out.find("\"objects[0].variant\""), std::string::npos) << run.out;
@@ -73,19 +48,23 @@ TEST(SceneExportCli, WritesALabelledPly) {
 }
 
 TEST(GenerateCli, RandomScenesAreDrawnPerCloudAndReproducible) {
-  const fs::path dir = scratch("draws");
+  const fs::path dir = sceneScratch("draws");
   const std::string base = "generate --scene scenes/train_parallelepipeds.yaml --count 3 --seed 5 ";
-  ASSERT_EQ(trellis(base + "--threads 1 --out " + (dir / "a").string(), dir).exitCode, 0);
-  ASSERT_EQ(trellis(base + "--threads 2 --out " + (dir / "b").string(), dir).exitCode, 0);
-  for (const char* name : {"000000", "000001", "000002"}) {
+  ASSERT_EQ(runTrellis(base + "--threads 1 --out " + (dir / "a").string(), dir).exitCode, 0);
+  ASSERT_EQ(runTrellis(base + "--threads 2 --out " + (dir / "b").string(), dir).exitCode, 0);
+  for (const char* name : {"000000", "000001", "000002"})
     EXPECT_EQ(slurp(dir / "a" / "clouds" / (std::string(name) + ".pcd")),
               slurp(dir / "b" / "clouds" / (std::string(name) + ".pcd"))) << name;
-    EXPECT_EQ(slurp(dir / "a" / "draws" / (std::string(name) + ".yaml")),
-              slurp(dir / "b" / "draws" / (std::string(name) + ".yaml"))) << name;
-  }
-  const std::string first = slurp(dir / "a" / "draws" / "000000.yaml");
-  EXPECT_NE(first, slurp(dir / "a" / "draws" / "000001.yaml")) << "a fresh scene per cloud";
-  EXPECT_NE(first.find("\"objects[0].boxes[19].size.x\""), std::string::npos) << first;
+  // The manifest records what each cloud's scene drew, one JSON line per cloud.
+  const std::string manifest = slurp(dir / "a" / "manifest.jsonl");
+  EXPECT_EQ(manifest, slurp(dir / "b" / "manifest.jsonl"));
+  std::istringstream lines(manifest);
+  std::string first, second;
+  std::getline(lines, first);
+  std::getline(lines, second);
+  const auto draws = [](const std::string& line) { return line.substr(line.find("\"draws\"")); };
+  EXPECT_NE(draws(first), draws(second)) << "a fresh scene per cloud";
+  EXPECT_NE(first.find("\"objects[0].boxes[19].size.x\": "), std::string::npos) << first;
 }
 
 }  // namespace

@@ -19,6 +19,7 @@
 #include "cli/Commands.hpp"
 #include "cli/Paths.hpp"
 #include "core/Error.hpp"
+#include "io/AtomicFile.hpp"
 #include "io/CloudReader.hpp"
 #include "segmenter/LabelledPcdWriter.hpp"
 #include "segmenter/Segmenter.hpp"
@@ -147,8 +148,8 @@ void runSegment(const SegmentOptions& options) {
     csv << name << ",total," << formatMs(outcomes[i].totalMs) << "\n";
     totals.push_back(outcomes[i].totalMs);
   }
-  seg::writeFileAtomically((fs::path(options.out) / "timings.csv").string(), csv.str());
-  seg::writeFileAtomically((fs::path(options.out) / "segment.yaml").string(),
+  trellis::writeFileAtomically((fs::path(options.out) / "timings.csv").string(), csv.str());
+  trellis::writeFileAtomically((fs::path(options.out) / "segment.yaml").string(),
                            "# Resolved segmenter config of this run (trellis segment).\n" + seg::toYaml(config));
   std::sort(totals.begin(), totals.end());
   std::cout << "segmented " << clouds.size() << " clouds with '" << config.name << "' ("

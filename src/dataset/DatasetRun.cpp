@@ -10,7 +10,7 @@
 #include <thread>
 
 #include "core/Error.hpp"
-#include "dataset/AtomicFile.hpp"
+#include "io/AtomicFile.hpp"
 #include "dataset/KittiFiles.hpp"
 #include "dataset/Manifest.hpp"
 #include "dataset/Previews.hpp"

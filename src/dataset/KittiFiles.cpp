@@ -3,7 +3,7 @@
 #include <cmath>
 #include <vector>
 
-#include "dataset/AtomicFile.hpp"
+#include "io/AtomicFile.hpp"
 
 namespace trellis {
 

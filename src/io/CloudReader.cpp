@@ -48,6 +48,16 @@ LabelledCloud readLabelledCloud(const std::string& path) {
   Eigen::Quaternionf orientation;
   int version = 0;
   pcl::PCDReader reader;
+  // PCL's reader can crash on arbitrary bytes; a header that parses and fits the file comes first.
+  pcl::PCLPointCloud2 header;
+  int dataType = 0;
+  unsigned int dataOffset = 0;
+  if (reader.readHeader(path, header, origin, orientation, version, dataType, dataOffset) < 0 ||
+      header.fields.empty() || header.point_step == 0 ||
+      (dataType == 1 && static_cast<std::uintmax_t>(dataOffset) +
+                                static_cast<std::uintmax_t>(header.width) * header.height * header.point_step >
+                            std::filesystem::file_size(path)))
+    throw Error(path + ": not a readable PCD file (bad or truncated header)");
   if (reader.read(path, raw, origin, orientation, version) < 0)
     throw Error(path + ": not a readable PCD file");
 

@@ -1,4 +1,4 @@
-#include "dataset/AtomicFile.hpp"
+#include "io/AtomicFile.hpp"
 
 #include <cerrno>
 #include <cstdio>

@@ -1,0 +1,47 @@
+#pragma once
+// Runs the built `trellis` binary from the source tree and captures its exit code and output,
+// for the CLI tests.
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <sys/wait.h>
+
+namespace trellis::test {
+
+namespace fs = std::filesystem;
+inline const std::string kSource = TRELLIS_SOURCE_DIR;
+inline const std::string kTrellis = TRELLIS_BINARY;
+
+struct CliRun {
+  int exitCode;
+  std::string out;
+  std::string err;
+};
+
+inline std::string slurp(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  return buffer.str();
+}
+
+// A fresh, empty folder under the temp directory.
+inline fs::path scratch(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("trellis-cli-" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+// `trellis ARGS` run from the source tree; stdout and stderr land in `dir`.
+inline CliRun runTrellis(const std::string& args, const fs::path& dir) {
+  const std::string command = "cd '" + kSource + "' && '" + kTrellis + "' " + args + " > '" +
+                              (dir / "stdout").string() + "' 2> '" + (dir / "stderr").string() + "'";
+  const int status = std::system(command.c_str());
+  return {WEXITSTATUS(status), slurp(dir / "stdout"), slurp(dir / "stderr")};
+}
+
+}  // namespace trellis::test
