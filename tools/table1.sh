@@ -31,7 +31,9 @@ trellis="${TRELLIS:-build/src/trellis}"
 [ -x "$trellis" ] || { tools/install-deps.sh; tools/build.sh; }
 
 start=$(date +%s)
-if [ "$reuse" = 0 ] || [ ! -f "$out/full/data/manifest.jsonl" ]; then
+if [ "$reuse" = 1 ] && [ -d "$out/full/data/clouds" ]; then
+  echo "reusing the clouds in $out/full/data"
+else
   rm -rf "$out"
   mkdir -p "$out"
   "$trellis" generate --scene "$scene" --count "$count" --seed "$seed" --out "$out/full/data" > /dev/null
