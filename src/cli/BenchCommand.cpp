@@ -15,6 +15,7 @@
 
 #include <tbb/global_control.h>
 
+#include "cli/BenchClock.hpp"
 #include "cli/Commands.hpp"
 #include "cli/Paths.hpp"
 #include "core/Error.hpp"
@@ -35,16 +36,6 @@ struct BenchScanArgs {
   int repeats = 60;
   int threads = 0;
 };
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
-double millisecondsSince(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-}
 
 void benchScene(const std::string& path, const Scanner& scanner, int repeats) {
   auto start = std::chrono::steady_clock::now();

@@ -17,6 +17,7 @@
 
 #include "core/Error.hpp"
 #include "dataset/CloudFactory.hpp"
+#include "dataset/Manifest.hpp"
 #include "scene/SceneFile.hpp"
 #include "sensor/SensorFile.hpp"
 
@@ -164,18 +165,14 @@ void runGenerate(const GenerateArgs& args) {
       [&](std::uint64_t index, std::size_t worker) {
         CloudProduct product = factory.make(index, worker);
         if (perCloud) {
-          std::array<std::size_t, kClassCount> perClass{};
-          std::size_t returns = 0;
-          for (const auto& p : product.cloud.points) {
-            if (!std::isfinite(p.x)) continue;
-            ++returns;
-            if (p.label < kClassCount) ++perClass[p.label];
-          }
+          CloudRecord counts;
+          countPoints(product.cloud, counts);
           std::ostringstream line;
-          line << cloudStem(index) << ".pcd  " << returns << " points";
+          line << cloudStem(index) << ".pcd  " << counts.returns << " points";
           for (int c = 1; c < kClassCount; ++c)
-            if (perClass[static_cast<std::size_t>(c)] > 0)
-              line << "  " << className(static_cast<SemanticClass>(c)) << " " << perClass[static_cast<std::size_t>(c)];
+            if (counts.pointsPerClass[static_cast<std::size_t>(c)] > 0)
+              line << "  " << className(static_cast<SemanticClass>(c)) << " "
+                   << counts.pointsPerClass[static_cast<std::size_t>(c)];
           line << "  -> " << (fs::path(args.out) / "clouds" / (cloudStem(index) + ".pcd")).string() << "\n";
           std::lock_guard<std::mutex> lock(printing);
           std::cout << line.str() << std::flush;

@@ -7,6 +7,7 @@
 #include <iostream>
 #include <memory>
 
+#include "cli/BenchClock.hpp"
 #include "cli/Commands.hpp"
 #include "core/Error.hpp"
 #include "raycast/EmbreeScene.hpp"
@@ -64,33 +65,23 @@ void runExport(const SceneArgs& args) {
   if (args.values) std::cout << formatDrawnValues(d.values);
 }
 
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
-double msSince(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-}
-
 void runBench(const SceneArgs& args) {
   if (args.repeats < 1) throw Error("--repeats must be at least 1");
   auto start = std::chrono::steady_clock::now();
   const SceneTemplate t = loadSceneTemplate(args.scene);
-  const double loadMs = msSince(start);
+  const double loadMs = millisecondsSince(start);
   DrawnScene d = t.draw(args.seed, 0, false);
   EmbreeScene embree(d.scene);
   std::vector<double> drawMs, commitMs, freshMs, rebuildMs;
   for (int i = 1; i <= args.repeats; ++i) {
     start = std::chrono::steady_clock::now();
     d = t.draw(args.seed, static_cast<std::uint64_t>(i), false);
-    const double drawn = msSince(start);
+    const double drawn = millisecondsSince(start);
     const auto commitStart = std::chrono::steady_clock::now();
     embree.update(d.scene);
-    commitMs.push_back(msSince(commitStart));
+    commitMs.push_back(millisecondsSince(commitStart));
     drawMs.push_back(drawn);
-    freshMs.push_back(msSince(start));
+    freshMs.push_back(millisecondsSince(start));
   }
   // A full rebuild: read the file (building every shared mesh), draw, build every BVH anew.
   for (int i = 0; i < std::min(args.repeats, 10); ++i) {
@@ -98,7 +89,7 @@ void runBench(const SceneArgs& args) {
     const SceneTemplate again = loadSceneTemplate(args.scene);
     const DrawnScene fresh = again.draw(args.seed, static_cast<std::uint64_t>(i), false);
     const EmbreeScene rebuilt(fresh.scene);
-    rebuildMs.push_back(msSince(start));
+    rebuildMs.push_back(millisecondsSince(start));
   }
   std::cout << std::fixed << std::setprecision(2) << "scene " << t.name << ": " << d.scene.triangleCount()
             << " triangles, " << d.scene.placed.size() << " shared-mesh placements, " << d.scene.meshes.size()
