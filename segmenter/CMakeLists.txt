@@ -5,6 +5,7 @@ add_library(trellis_segmenter
   ClusterTest.cpp
   GroundPlane.cpp
   LocalShape.cpp
+  ObjectTest.cpp
   LabelledPcdWriter.cpp
   reference/ReferenceSegmenter.cpp
   fast/NeighbourSearch.cpp

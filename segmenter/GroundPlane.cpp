@@ -74,15 +74,28 @@ PlaneFit fitGroundPlane(const std::vector<Eigen::Vector3f>& points, const Coarse
   PlaneFit fit;
   const int n = static_cast<int>(points.size());
   if (n < 3) return fit;
+  // The points hypotheses are scored on: all, or (improved) a fixed random subset, since an area
+  // sum over a few thousand voxels already ranks the ground against a beam layer by a wide margin.
+  std::vector<int> scored;
+  const bool improvedScore = config.areaWeighted || config.oneSidedScore;
+  if (improvedScore && config.scoreSamples > 0 && n > config.scoreSamples) {
+    SampleRng pick{seed ^ 0x5EED5EEDull};
+    scored.resize(static_cast<std::size_t>(config.scoreSamples));
+    for (int& i : scored) i = pick.below(n);
+  } else {
+    scored.resize(points.size());
+    for (std::size_t i = 0; i < points.size(); ++i) scored[i] = static_cast<int>(i);
+  }
   // Structure of arrays so the inlier count vectorises.
-  std::vector<float> xs(points.size()), ys(points.size()), zs(points.size()), area(points.size(), 1.0f);
+  const std::size_t m = scored.size();
+  std::vector<float> xs(m), ys(m), zs(m), area(m, 1.0f);
   const float leafArea = static_cast<float>(config.voxelLeaf * config.voxelLeaf);
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    xs[i] = points[i].x();
-    ys[i] = points[i].y();
-    zs[i] = points[i].z();
-    if (config.areaWeighted)
-      area[i] = std::max(leafArea, static_cast<float>(points[i].squaredNorm() * pixelSolidAngle));
+  for (std::size_t k = 0; k < m; ++k) {
+    const Eigen::Vector3f& p = points[static_cast<std::size_t>(scored[k])];
+    xs[k] = p.x();
+    ys[k] = p.y();
+    zs[k] = p.z();
+    if (config.areaWeighted) area[k] = std::max(leafArea, static_cast<float>(p.squaredNorm() * pixelSolidAngle));
   }
   const float band = static_cast<float>(config.oneSidedScore && config.scoreDistance > 0
                                             ? config.scoreDistance
@@ -111,13 +124,13 @@ PlaneFit fitGroundPlane(const std::vector<Eigen::Vector3f>& points, const Coarse
     int inliers = 0;
     double score = 0;
     if (!config.areaWeighted && !config.oneSidedScore) {  // the paper: count inliers
-      for (std::size_t i = 0; i < points.size(); ++i)
+      for (std::size_t i = 0; i < m; ++i)
         inliers += std::fabs(nx * xs[i] + ny * ys[i] + nz * zs[i] + d) <= band;
       score = inliers;
     } else {
       // Float sums in a branch-free loop (vectorises); areas are ~1e-3..1 m^2, ~1e5 of them.
       float in = 0, above = 0, below = 0;
-      for (std::size_t i = 0; i < points.size(); ++i) {
+      for (std::size_t i = 0; i < m; ++i) {
         const float s = nx * xs[i] + ny * ys[i] + nz * zs[i] + d;
         const bool isIn = std::fabs(s) <= band;
         inliers += isIn;
@@ -134,7 +147,7 @@ PlaneFit fitGroundPlane(const std::vector<Eigen::Vector3f>& points, const Coarse
       best.value = score;
       best.inliers = inliers;
       bestPlane = {nx, ny, nz, d};
-      const double w = static_cast<double>(inliers) / n;
+      const double w = static_cast<double>(inliers) / static_cast<double>(m);
       const double pNoOutliers = std::clamp(1.0 - w * w * w, 1e-12, 1.0 - 1e-12);
       needed = logProbability / std::log(pNoOutliers);
     }

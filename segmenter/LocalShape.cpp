@@ -43,50 +43,6 @@ void localEigenvalues(const std::vector<Eigen::Vector3f>& points, const int* ids
   for (int i = 0; i < 3; ++i) lambda[i] = std::max(0.0f, roots[i] * scale);
 }
 
-std::vector<std::uint8_t> scatteredComponents(const std::vector<Eigen::Vector3f>& points,
-                                              const std::vector<int>& ids, const std::vector<int>& lists,
-                                              const std::vector<int>& counts, int stride,
-                                              const ShapeConfig& config) {
-  const std::size_t m = ids.size();
-  std::vector<int> slot(points.size(), -1);  // point index -> candidate index
-  for (std::size_t c = 0; c < m; ++c) slot[static_cast<std::size_t>(ids[c])] = static_cast<int>(c);
-  std::vector<int> parent(m);
-  for (std::size_t c = 0; c < m; ++c) parent[c] = static_cast<int>(c);
-  const auto root = [&parent](int a) {
-    while (parent[static_cast<std::size_t>(a)] != a)
-      a = parent[static_cast<std::size_t>(a)] = parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(a)])];
-    return a;
-  };
-  std::vector<std::uint8_t> scattered(m, 0);
-  for (std::size_t c = 0; c < m; ++c) {
-    const int* list = lists.data() + static_cast<std::ptrdiff_t>(c) * stride;
-    const int count = counts[c];
-    if (count >= 3) {
-      float lambda[3];
-      localEigenvalues(points, list, count, lambda);
-      scattered[c] = lambda[2] > 0 && lambda[0] / lambda[2] > config.maxScatter;
-    }
-    for (int k = 0; k < count; ++k) {
-      const int other = slot[static_cast<std::size_t>(list[k])];
-      if (other < 0) continue;
-      const int a = root(static_cast<int>(c)), b = root(other);
-      if (a != b) parent[static_cast<std::size_t>(std::max(a, b))] = std::min(a, b);
-    }
-  }
-  std::vector<int> size(m, 0), scatteredCount(m, 0);
-  for (std::size_t c = 0; c < m; ++c) {
-    const auto r = static_cast<std::size_t>(root(static_cast<int>(c)));
-    ++size[r];
-    scatteredCount[r] += scattered[c];
-  }
-  std::vector<std::uint8_t> reject(m, 0);
-  for (std::size_t c = 0; c < m; ++c) {
-    const auto r = static_cast<std::size_t>(root(static_cast<int>(c)));
-    reject[c] = scatteredCount[r] > config.maxScatteredFraction * size[r];
-  }
-  return reject;
-}
-
 void localNormal(const std::vector<Eigen::Vector3f>& points, const int* ids, int count,
                  Eigen::Vector3f& normal, float& curvature) {
   const Eigen::Matrix3f c = covariance(points, ids, count);

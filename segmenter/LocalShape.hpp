@@ -19,43 +19,60 @@ void localEigenvalues(const std::vector<Eigen::Vector3f>& points, const int* ids
 void localNormal(const std::vector<Eigen::Vector3f>& points, const int* ids, int count,
                  Eigen::Vector3f& normal, float& curvature);
 
-// The improved shape test (ShapeConfig) over candidates ids[0..m) whose k-nearest candidate
-// lists are lists[c * stride ..][0..counts[c]) (point indices, self first). Returns, per
-// candidate, 1 when its component is scattered (reject), else 0.
-std::vector<std::uint8_t> scatteredComponents(const std::vector<Eigen::Vector3f>& points,
-                                              const std::vector<int>& ids, const std::vector<int>& lists,
-                                              const std::vector<int>& counts, int stride,
-                                              const ShapeConfig& config);
+// Breadth-first flood shared by the improved floods: from `queue`, over neighboursOf(i, out)
+// (writes up to `neighbours` point indices, returns the count); j is taken, and floods further,
+// when take(i, j) says so (take marks j, so it is not taken twice).
+template <typename NeighboursOf, typename Take>
+void flood(std::vector<int> queue, int neighbours, NeighboursOf neighboursOf, Take take) {
+  std::vector<int> list(static_cast<std::size_t>(neighbours));
+  for (std::size_t head = 0; head < queue.size(); ++head) {
+    const int i = queue[head];
+    const int count = neighboursOf(i, list.data());
+    for (int m = 0; m < count; ++m)
+      if (take(i, list[static_cast<std::size_t>(m)])) queue.push_back(list[static_cast<std::size_t>(m)]);
+  }
+}
 
-// The improved ground flood (FloodConfig), shared by both implementations through two callables:
-// neighboursOf(i, out) writes up to config.neighbours point indices and returns the count;
-// normalOf(i) returns point i's unit normal (zero when undefined). Seeds are the near-ground
-// points that are not structure; flooded candidates get structure[j] = 0.
+// The improved ground flood (FloodConfig), shared by both implementations: normalOf(i) returns
+// point i's unit normal (zero when undefined). Seeds are the near-ground points that are not
+// structure; flooded candidates get structure[j] = 0.
 template <typename NeighboursOf, typename NormalOf>
 void floodGround(const std::vector<int>& seeds, const Eigen::Vector3f& groundNormal,
                  const FloodConfig& config, std::vector<std::uint8_t>& structure,
                  NeighboursOf neighboursOf, NormalOf normalOf) {
   const float slope = static_cast<float>(std::cos(config.maxSlopeDeg * M_PI / 180.0));
   const float smooth = static_cast<float>(std::cos(config.smoothnessDeg * M_PI / 180.0));
-  std::vector<int> queue(seeds), list(static_cast<std::size_t>(config.neighbours));
-  for (std::size_t head = 0; head < queue.size(); ++head) {
-    const int i = queue[head];
-    const int count = neighboursOf(i, list.data());
-    bool normalKnown = false;
-    Eigen::Vector3f ni = Eigen::Vector3f::Zero();
-    for (int m = 0; m < count; ++m) {
-      const int j = list[static_cast<std::size_t>(m)];
-      if (!structure[static_cast<std::size_t>(j)]) continue;  // not a candidate, or flooded
-      if (!normalKnown) {
-        ni = normalOf(i);
-        normalKnown = true;
-      }
-      const Eigen::Vector3f nj = normalOf(j);
-      if (std::fabs(nj.dot(groundNormal)) < slope || std::fabs(nj.dot(ni)) < smooth) continue;
-      structure[static_cast<std::size_t>(j)] = 0;
-      queue.push_back(j);
-    }
-  }
+  flood(seeds, config.neighbours, neighboursOf, [&](int i, int j) {
+    if (!structure[static_cast<std::size_t>(j)]) return false;  // not a candidate, or flooded
+    const Eigen::Vector3f nj = normalOf(j);
+    if (std::fabs(nj.dot(groundNormal)) < slope || std::fabs(nj.dot(normalOf(i))) < smooth) return false;
+    structure[static_cast<std::size_t>(j)] = 0;
+    return true;
+  });
+}
+
+// The improved feet growth (FeetConfig), shared by both implementations: from structure points
+// within `reach` above the band, near-ground points on steep surfaces smoothly connected to them
+// become structure. `height(i)` is the signed distance of point i to the ground plane.
+template <typename NeighboursOf, typename NormalOf, typename Height>
+void growFeet(const std::vector<int>& candidates, float band, const Eigen::Vector3f& groundNormal,
+              const FeetConfig& config, const std::vector<std::uint8_t>& nearGround,
+              std::vector<std::uint8_t>& structure, NeighboursOf neighboursOf, NormalOf normalOf,
+              Height height) {
+  const float steep = static_cast<float>(std::cos(config.minSteepDeg * M_PI / 180.0));
+  const float smooth = static_cast<float>(std::cos(config.smoothnessDeg * M_PI / 180.0));
+  std::vector<int> seeds;
+  for (int i : candidates)
+    if (structure[static_cast<std::size_t>(i)] && std::fabs(height(i)) <= band + config.reach) seeds.push_back(i);
+  flood(seeds, config.neighbours, neighboursOf, [&](int i, int j) {
+    const auto u = static_cast<std::size_t>(j);
+    if (!nearGround[u] || structure[u]) return false;
+    const Eigen::Vector3f nj = normalOf(j);
+    if (nj.isZero() || std::fabs(nj.dot(groundNormal)) > steep || std::fabs(nj.dot(normalOf(i))) < smooth)
+      return false;
+    structure[u] = 1;
+    return true;
+  });
 }
 
 // The density filter's radius at a point: fixed, or (improved) grown with range so that

@@ -36,6 +36,14 @@ int positiveInt(YamlMap& map, const std::string& key, int fallback) {
   return static_cast<int>(v);
 }
 
+int nonNegativeInt(YamlMap& map, const std::string& key, int fallback) {
+  const YAML::Node n = map.child(key);
+  if (!n) return fallback;
+  const long long v = map.asInteger(n, key);
+  if (v < 0 || v > 100000000) map.fail(n, "'" + key + "' must be a whole number >= 0");
+  return static_cast<int>(v);
+}
+
 double nonNegative(YamlMap& map, const std::string& key, double fallback) {
   const YAML::Node n = map.child(key);
   if (!n) return fallback;
@@ -71,6 +79,7 @@ void readCoarse(YamlMap& m, CoarseConfig& c) {
   c.areaWeighted = m.boolean("area_weighted", c.areaWeighted);
   c.oneSidedScore = m.boolean("one_sided_score", c.oneSidedScore);
   c.scoreDistance = nonNegative(m, "score_distance", c.scoreDistance);
+  c.scoreSamples = nonNegativeInt(m, "score_samples", c.scoreSamples);
   c.adaptiveBand = m.boolean("adaptive_band", c.adaptiveBand);
   c.bandSigmas = positive(m, "band_sigmas", c.bandSigmas);
   c.minBand = positive(m, "min_band", c.minBand);
@@ -99,12 +108,29 @@ void readFine(YamlMap& m, FineConfig& c) {
   c.maxModule = positive(m, "max_module", c.maxModule);
 }
 
-void readShape(YamlMap& m, ShapeConfig& c) {
+void readObjects(YamlMap& m, ObjectConfig& c) {
   c.enabled = m.boolean("enabled", c.enabled);
+  c.maxMemberWidth = positive(m, "max_member_width", c.maxMemberWidth);
+  c.minSlenderFraction = positive(m, "min_slender_fraction", c.minSlenderFraction);
+  if (c.minSlenderFraction > 1)
+    m.fail(m.child("min_slender_fraction"), "'min_slender_fraction' must be in (0, 1]");
+  c.linkPixels = positive(m, "link_pixels", c.linkPixels);
+  c.minLink = positive(m, "min_link", c.minLink);
+  c.joinDistance = positive(m, "join_distance", c.joinDistance);
+  c.columns = positiveInt(m, "columns", c.columns);
+  c.rows = positiveInt(m, "rows", c.rows);
+  if (c.rows < 2) m.fail(m.child("rows"), "'rows' must be >= 2");
+  c.verticalFovDeg = positive(m, "vertical_fov_deg", c.verticalFovDeg);
+}
+
+void readFeet(YamlMap& m, FeetConfig& c) {
+  c.enabled = m.boolean("enabled", c.enabled);
+  c.minSteepDeg = positive(m, "min_steep_deg", c.minSteepDeg);
+  c.smoothnessDeg = positive(m, "smoothness_deg", c.smoothnessDeg);
+  c.reach = positive(m, "reach", c.reach);
   c.neighbours = positiveInt(m, "neighbours", c.neighbours);
-  if (c.neighbours < 3) m.fail(m.child("neighbours"), "'neighbours' must be >= 3");
-  c.maxScatter = positive(m, "max_scatter", c.maxScatter);
-  c.maxScatteredFraction = positive(m, "max_scattered_fraction", c.maxScatteredFraction);
+  c.normalsK = positiveInt(m, "normals_k", c.normalsK);
+  if (c.normalsK < 3) m.fail(m.child("normals_k"), "'normals_k' must be >= 3");
 }
 
 void readFlood(YamlMap& m, FloodConfig& c) {
@@ -156,8 +182,9 @@ SegmenterConfig loadSegmenterConfig(const std::string& path) {
   }
   section(top, "coarse", [&](YamlMap& m) { readCoarse(m, config.coarse); });
   section(top, "fine", [&](YamlMap& m) { readFine(m, config.fine); });
-  section(top, "shape", [&](YamlMap& m) { readShape(m, config.shape); });
   section(top, "flood", [&](YamlMap& m) { readFlood(m, config.flood); });
+  section(top, "objects", [&](YamlMap& m) { readObjects(m, config.objects); });
+  section(top, "feet", [&](YamlMap& m) { readFeet(m, config.feet); });
   section(top, "density", [&](YamlMap& m) { readDensity(m, config.density); });
   section(top, "fast", [&](YamlMap& m) { readFast(m, config.fast); });
   top.finish();
@@ -179,6 +206,7 @@ std::string toYaml(const SegmenterConfig& c) {
       << "  area_weighted: " << b(c.coarse.areaWeighted) << "\n"
       << "  one_sided_score: " << b(c.coarse.oneSidedScore) << "\n"
       << "  score_distance: " << c.coarse.scoreDistance << "\n"
+      << "  score_samples: " << c.coarse.scoreSamples << "\n"
       << "  adaptive_band: " << b(c.coarse.adaptiveBand) << "\n"
       << "  band_sigmas: " << c.coarse.bandSigmas << "\n"
       << "  min_band: " << c.coarse.minBand << "\n"
@@ -193,17 +221,29 @@ std::string toYaml(const SegmenterConfig& c) {
       << "  test: " << clusterTestName(c.fine.test) << "\n"
       << "  max_ratio: " << c.fine.maxRatio << "\n"
       << "  max_module: " << c.fine.maxModule << "\n"
-      << "shape:\n"
-      << "  enabled: " << b(c.shape.enabled) << "\n"
-      << "  neighbours: " << c.shape.neighbours << "\n"
-      << "  max_scatter: " << c.shape.maxScatter << "\n"
-      << "  max_scattered_fraction: " << c.shape.maxScatteredFraction << "\n"
       << "flood:\n"
       << "  enabled: " << b(c.flood.enabled) << "\n"
       << "  max_slope_deg: " << c.flood.maxSlopeDeg << "\n"
       << "  smoothness_deg: " << c.flood.smoothnessDeg << "\n"
       << "  neighbours: " << c.flood.neighbours << "\n"
       << "  normals_k: " << c.flood.normalsK << "\n"
+      << "objects:\n"
+      << "  enabled: " << b(c.objects.enabled) << "\n"
+      << "  max_member_width: " << c.objects.maxMemberWidth << "\n"
+      << "  min_slender_fraction: " << c.objects.minSlenderFraction << "\n"
+      << "  link_pixels: " << c.objects.linkPixels << "\n"
+      << "  min_link: " << c.objects.minLink << "\n"
+      << "  join_distance: " << c.objects.joinDistance << "\n"
+      << "  columns: " << c.objects.columns << "\n"
+      << "  rows: " << c.objects.rows << "\n"
+      << "  vertical_fov_deg: " << c.objects.verticalFovDeg << "\n"
+      << "feet:\n"
+      << "  enabled: " << b(c.feet.enabled) << "\n"
+      << "  min_steep_deg: " << c.feet.minSteepDeg << "\n"
+      << "  smoothness_deg: " << c.feet.smoothnessDeg << "\n"
+      << "  reach: " << c.feet.reach << "\n"
+      << "  neighbours: " << c.feet.neighbours << "\n"
+      << "  normals_k: " << c.feet.normalsK << "\n"
       << "density:\n"
       << "  enabled: " << b(c.density.enabled) << "\n"
       << "  radius: " << c.density.radius << "\n"

@@ -22,6 +22,7 @@ struct CoarseConfig {
   bool areaWeighted = false;
   bool oneSidedScore = false;
   double scoreDistance = 0.0;      // m; inlier band for scoring hypotheses (0 = `distance`)
+  int scoreSamples = 0;            // improved scores on this many random voxels (0 = all)
   // Near-ground half band from the ground's own roughness: band_sigmas x robust sigma (MAD) of
   // the residuals within `distance`, clamped to [min_band, distance]. Off = `distance`.
   bool adaptiveBand = false;
@@ -45,16 +46,35 @@ struct FineConfig {
   double maxModule = 0.5;  // m; largest extent along the principal axes < this passes
 };
 
-// Improved only: tree crowns are volumetric scatter at every scale, lattice members are flat
-// faces. Judged per connected object, not per point, because a bar's edges and corners are
-// locally non-planar too: the structure candidates are split into connected components of their
-// k-nearest graph and a component is dropped when most of its points are scattered
-// (lambda0 / lambda2 of the k-neighbourhood above max_scatter).
-struct ShapeConfig {
+// Improved only: keep the structure candidates whose connected object is a lattice, i.e. mostly
+// slender surfaces (segmenter/ObjectTest.hpp): tree crowns, thick trunks and hillsides are not.
+struct ObjectConfig {
   bool enabled = false;
-  int neighbours = 16;               // k nearest candidates: local covariance and the graph
-  double maxScatter = 0.12;          // lambda0 / lambda2 above this = a scattered point
-  double maxScatteredFraction = 0.5; // components with more scattered points are not structure
+  // A point is slender when its surface, followed across the range image in one of four
+  // directions, is at most this wide (or two pixels, if wider at its range). 0.4 m holds the
+  // widest member section seen across its diagonal (0.2 m box: 0.28 m) plus a pixel.
+  double maxMemberWidth = 0.4;        // m
+  double minSlenderFraction = 0.5;    // objects with fewer slender points are not structure
+  // Neighbouring pixels are one surface within max(min_link, link_pixels x pixel footprint).
+  double linkPixels = 3.0;
+  double minLink = 0.1;               // m
+  double joinDistance = 0.3;          // m; pieces of one object split by occlusion joined in 3D
+  // Dense (unorganized) clouds are projected onto the sensor's grid first.
+  int columns = 512;
+  int rows = 128;
+  double verticalFovDeg = 45.0;       // rows spread evenly over +-fov/2
+};
+
+// Improved only: structure reaches down into the near-ground band over steep surfaces (a post's
+// foot, the side of a bar lying on the ground), where the paper's fine stage needed clusters of
+// 50 points narrower than 0.5 m. Grown from structure within `reach` above the band.
+struct FeetConfig {
+  bool enabled = false;
+  double minSteepDeg = 60.0;    // band points on surfaces at least this steep join (terrain <= 30)
+  double smoothnessDeg = 30.0;  // normal within this of the point grown from
+  double reach = 0.3;           // m above the band
+  int neighbours = 10;          // growth neighbourhood (k nearest returns)
+  int normalsK = 10;            // small, so a face's normal 2 cm above the ground is its own
 };
 
 // Improved only: the ground is not a plane (rolling terrain leaves the band), but it is smooth and
@@ -99,8 +119,9 @@ struct SegmenterConfig {
   Implementation implementation = Implementation::kFast;
   CoarseConfig coarse;
   FineConfig fine;
-  ShapeConfig shape;
   FloodConfig flood;
+  ObjectConfig objects;
+  FeetConfig feet;
   DensityConfig density;
   FastConfig fast;
 };

@@ -1,45 +1,53 @@
-# Trellis "improved": the hybrid pipeline with its known failure modes removed by design
-# (segmenter/README.md, "improved"): an area-weighted one-sided RANSAC that cannot prefer a layer
-# of beams over the ground, a near-ground band sized by the ground's own roughness, and a ground
-# flood that takes back terrain rising out of the band. Measured best on all three eval scenes
-# (flat, rolling terrain, trees); improved_range_adaptive.yaml adds the range-adaptive density
-# filter and the crown scatter test.
+# Trellis "improved": the paper's coarse stage with its failure modes removed by design
+# (segmenter/README.md, "improved"):
+#   coarse  - an area-weighted, one-sided RANSAC that cannot prefer a layer of beams over the
+#             ground, and a near-ground band sized by the ground's own roughness;
+#   flood   - terrain rising out of the band, smoothly connected to it, is ground;
+#   objects - only objects built of slender members are structure (tree crowns, thick trunks and
+#             hillsides are not);
+#   feet    - structure reaches down into the band over steep surfaces (post feet, bars lying on
+#             the ground), which replaces the fine stage's 50-point, 0.5 m clusters;
+#   no density filter: at 512 columns its 0.1 m radius is a range gate near 8 m, and what it was
+#             for (isolated clutter) the object test already rejects.
 name: improved
 implementation: fast          # reference (PCL classes) | fast (shared range-image neighbourhood)
 coarse:
   enabled: true
   voxel_leaf: 0.05            # m, RANSAC input only
-  distance: 0.5               # m, RANSAC inlier distance = near-ground half band
+  distance: 0.5               # m, RANSAC inlier distance = widest near-ground half band
   iterations: 1000
   optimize_coefficients: true
   area_weighted: true         # rank planes by supporting surface area, not by sample count
   one_sided_score: true       # minus the area on the plane's minority side
   score_distance: 0.2         # m, scoring band (thinner than the paper's 1 m)
+  score_samples: 2048         # hypotheses scored on this many random voxels; the winner is refined on all
   adaptive_band: true         # near-ground half band = band_sigmas x robust sigma of the ground
   band_sigmas: 4
   min_band: 0.05              # m
 fine:
-  enabled: true
-  normals_k: 30
-  smoothness_deg: 10
-  curvature_threshold: 1.0
-  neighbours: 10
-  min_cluster_size: 50
-  max_cluster_size: 25000
-  test: hybrid                # ratio | module | hybrid
-  max_ratio: 0.4              # lambda1 / lambda2 (bar width 0.2 / band 0.5)
-  max_module: 0.5             # m, largest extent along the principal axes
+  enabled: false              # the feet stage does its job (see above)
 flood:
   enabled: true               # candidates smoothly connected to the ground band are ground
   max_slope_deg: 30           # terrain steeper than this relative to the plane stops the flood
   smoothness_deg: 10          # as region growing
   neighbours: 10
   normals_k: 30
-density:
+objects:
   enabled: true
-  radius: 0.1                 # m
-  min_neighbours: 5
-  # range_adaptive stays off here: it is the right filter (README "improved", b), but the
-  # generator's tree crowns are smooth closed meshes that nothing else rejects yet, and the fixed
-  # radius's range gate is what removes them (trees 8-30 m away). See improved_range_adaptive.yaml.
-  range_adaptive: false
+  max_member_width: 0.4       # m: a 0.2 m box member seen across its diagonal (0.28 m) plus a pixel
+  min_slender_fraction: 0.5   # an object is structure when at least half of its points are slender
+  link_pixels: 3              # neighbouring pixels are one surface within 3 pixel footprints...
+  min_link: 0.1               # m ...or this
+  join_distance: 0.3          # m: pieces of one object split by an occluder are joined in 3D
+  columns: 512                # dense clouds only: the grid they are projected onto (OS1-128)
+  rows: 128
+  vertical_fov_deg: 45
+feet:
+  enabled: true
+  min_steep_deg: 45           # band points on surfaces closer to vertical than to horizontal join
+  smoothness_deg: 30          # normal within this of the point grown from
+  reach: 0.3                  # m: grown from structure up to this far above the band
+  neighbours: 10
+  normals_k: 10               # small, so a face's normal 2 cm above the ground is its own
+density:
+  enabled: false

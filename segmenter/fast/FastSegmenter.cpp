@@ -9,6 +9,7 @@
 #include "segmenter/ClusterTest.hpp"
 #include "segmenter/GroundPlane.hpp"
 #include "segmenter/LocalShape.hpp"
+#include "segmenter/ObjectTest.hpp"
 #include "segmenter/StageClock.hpp"
 #include "segmenter/fast/NeighbourSearch.hpp"
 #include "segmenter/fast/VoxelCentroids.hpp"
@@ -20,8 +21,8 @@ namespace fast {
 
 // Normals from k nearest near-ground points; the first `neighbours` of the same sorted list are
 // kept for region growing (PCL's two kNN searches answered by one).
-void normalsStage(const LabelledCloud& cloud, const FineConfig& config, NeighbourSearch& search,
-                  Workspace& w) {
+void normalsStage(const LabelledCloud& cloud, const FineConfig& config, bool exactNeighbours,
+                  NeighbourSearch& search, Workspace& w) {
   const int k = config.normalsK;
   w.stride = std::min(config.neighbours, k);
   w.normals.assign(cloud.points.size(), Eigen::Vector3f::Zero());
@@ -30,7 +31,7 @@ void normalsStage(const LabelledCloud& cloud, const FineConfig& config, Neighbou
   w.neighbourCount.assign(cloud.points.size(), 0);
   std::vector<int> ids(static_cast<std::size_t>(k));
   for (int i : w.nearIds) {
-    const int n = search.nearest(i, w.nearGround.data(), k, ids.data(), w.stride);
+    const int n = search.nearest(i, w.nearGround.data(), k, ids.data(), exactNeighbours ? w.stride : 0);
     const int kept = std::min(n, w.stride);
     std::copy(ids.begin(), ids.begin() + kept,
               w.neighbours.begin() + static_cast<std::ptrdiff_t>(i) * w.stride);
@@ -131,45 +132,65 @@ void clusterTestStage(const LabelledCloud& cloud, const FineConfig& config, cons
   }
 }
 
-void shapeStage(const LabelledCloud& cloud, const ShapeConfig& config, NeighbourSearch& search,
-                Workspace& w) {
-  const auto k = static_cast<std::size_t>(config.neighbours);
-  std::vector<int> ids;
-  for (int i : w.validIds)
-    if (w.structure[static_cast<std::size_t>(i)]) ids.push_back(i);
-  std::vector<int> lists(ids.size() * k), counts(ids.size());
-  for (std::size_t c = 0; c < ids.size(); ++c)
-    counts[c] = search.nearest(ids[c], w.structure.data(), config.neighbours, lists.data() + c * k, 0);
-  const std::vector<std::uint8_t> reject =
-      scatteredComponents(cloud.points, ids, lists, counts, config.neighbours, config);
-  for (std::size_t c = 0; c < ids.size(); ++c)
-    if (reject[c]) w.structure[static_cast<std::size_t>(ids[c])] = 0;
-}
+namespace {
+// Unit normals of any returns, computed once per point on first use (the improved floods visit a
+// small part of the cloud): from the first k returns of the window's angular order, or with
+// pool > k from the k nearest in 3D of the first `pool` (which keeps a ground point's normal off
+// the bar beside it).
+class LazyNormals {
+ public:
+  LazyNormals(const LabelledCloud& cloud, NeighbourSearch& search, const Workspace& w, int k, int pool)
+      : cloud_(cloud), search_(search), valid_(w.valid.data()), k_(k), pool_(std::max(k, pool)),
+        normals_(cloud.points.size()), known_(cloud.points.size(), 0), ids_(static_cast<std::size_t>(pool_)) {}
+  const Eigen::Vector3f& operator()(int i) {
+    const auto u = static_cast<std::size_t>(i);
+    if (!known_[u]) {
+      known_[u] = 1;
+      normals_[u].setZero();
+      const int n = std::min(k_, search_.nearest(i, valid_, pool_, ids_.data(), pool_ > k_ ? k_ : 0));
+      float curvature = 0;
+      if (n >= 3) localNormal(cloud_.points, ids_.data(), n, normals_[u], curvature);
+    }
+    return normals_[u];
+  }
+
+ private:
+  const LabelledCloud& cloud_;
+  NeighbourSearch& search_;
+  const std::uint8_t* valid_;
+  int k_, pool_;
+  std::vector<Eigen::Vector3f> normals_;
+  std::vector<std::uint8_t> known_;
+  std::vector<int> ids_;
+};
+}  // namespace
 
 void floodStage(const LabelledCloud& cloud, const FloodConfig& config, const Eigen::Vector3f& groundNormal,
                 NeighbourSearch& search, Workspace& w) {
   std::vector<int> seeds;
   for (int i : w.nearIds)
     if (!w.structure[static_cast<std::size_t>(i)]) seeds.push_back(i);
-  // Normals over all returns, computed once per point on first use.
-  std::vector<Eigen::Vector3f> normals(cloud.points.size());
-  std::vector<std::uint8_t> known(cloud.points.size(), 0);
-  std::vector<int> ids(static_cast<std::size_t>(config.normalsK));
-  const auto normalOf = [&](int i) {
-    const auto u = static_cast<std::size_t>(i);
-    if (!known[u]) {
-      known[u] = 1;
-      normals[u].setZero();
-      const int n = search.nearest(i, w.valid.data(), config.normalsK, ids.data(), 0);
-      float curvature = 0;
-      if (n >= 3) localNormal(cloud.points, ids.data(), n, normals[u], curvature);
-    }
-    return normals[u];
-  };
+  LazyNormals normals(cloud, search, w, config.normalsK, config.normalsK);
   const auto neighboursOf = [&](int i, int* out) {
     return search.nearest(i, w.valid.data(), config.neighbours, out, 0);
   };
-  floodGround(seeds, groundNormal, config, w.structure, neighboursOf, normalOf);
+  floodGround(seeds, groundNormal, config, w.structure, neighboursOf, normals);
+}
+
+void objectStage(const LabelledCloud& cloud, const ObjectConfig& config, Workspace& w) {
+  w.structure = latticeObjects(cloud, w.structure, config);
+}
+
+void feetStage(const LabelledCloud& cloud, const FeetConfig& config, const Eigen::Vector4f& ground, float band,
+               NeighbourSearch& search, Workspace& w) {
+  LazyNormals normals(cloud, search, w, config.normalsK, 3 * config.normalsK);
+  const auto neighboursOf = [&](int i, int* out) {
+    return search.nearest(i, w.valid.data(), config.neighbours, out, 0);
+  };
+  const auto height = [&](int i) {
+    return ground.head<3>().dot(cloud.points[static_cast<std::size_t>(i)]) + ground[3];
+  };
+  growFeet(w.validIds, band, ground.head<3>(), config, w.nearGround, w.structure, neighboursOf, normals, height);
 }
 
 void densityStage(const LabelledCloud& cloud, const DensityConfig& config, NeighbourSearch& search,
@@ -217,6 +238,7 @@ SegmentResult FastSegmenter::segment(const LabelledCloud& cloud) const {
       organized ? makeRangeImageNeighbours(cloud, config_.fast) : makeKdTreeNeighbours(cloud);
   clock.mark("prepare");
 
+  float band = 0;  // near-ground half band, m
   if (config_.coarse.enabled) {
     std::vector<Eigen::Vector3f> voxels;
     if (config_.coarse.voxelLeaf > 0) {
@@ -232,7 +254,7 @@ SegmentResult FastSegmenter::segment(const LabelledCloud& cloud) const {
     result.groundFound = fit.found;
     result.ground = fit.plane;
     w.nearGround.assign(n, 0);
-    const float band = fit.found ? nearGroundBand(cloud.points, fit.plane, config_.coarse) : 0.0f;
+    band = fit.found ? nearGroundBand(cloud.points, fit.plane, config_.coarse) : 0.0f;
     for (int i : w.validIds) {
       const float s = fit.plane.head<3>().dot(cloud.points[static_cast<std::size_t>(i)]) + fit.plane[3];
       if (fit.found && std::fabs(s) <= band) {
@@ -250,7 +272,7 @@ SegmentResult FastSegmenter::segment(const LabelledCloud& cloud) const {
 
   if (config_.fine.enabled &&
       w.nearIds.size() >= static_cast<std::size_t>(std::max(config_.fine.normalsK, 3))) {
-    normalsStage(cloud, config_.fine, *search, w);
+    normalsStage(cloud, config_.fine, config_.fast.exactNeighbours, *search, w);
     clock.mark("normals");
     std::vector<int> labels, sizes;
     regionGrowingStage(config_.fine, w, labels, sizes);
@@ -262,9 +284,13 @@ SegmentResult FastSegmenter::segment(const LabelledCloud& cloud) const {
     floodStage(cloud, config_.flood, result.ground.head<3>(), *search, w);
     clock.mark("flood");
   }
-  if (config_.shape.enabled) {
-    shapeStage(cloud, config_.shape, *search, w);
-    clock.mark("shape");
+  if (config_.objects.enabled) {
+    objectStage(cloud, config_.objects, w);
+    clock.mark("objects");
+  }
+  if (config_.feet.enabled && result.groundFound) {
+    feetStage(cloud, config_.feet, result.ground, band, *search, w);
+    clock.mark("feet");
   }
   if (config_.density.enabled) {
     densityStage(cloud, config_.density, *search, w);

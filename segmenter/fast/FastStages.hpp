@@ -28,20 +28,22 @@ void initWorkspace(const LabelledCloud& cloud, Workspace& w);
 
 // Normals (and PCL curvature) of the nearIds points from their k nearest near-ground points; the
 // first `neighbours` entries of each list are kept for region growing.
-void normalsStage(const LabelledCloud& cloud, const FineConfig& config, NeighbourSearch& search,
-                  Workspace& w);
+void normalsStage(const LabelledCloud& cloud, const FineConfig& config, bool exactNeighbours,
+                  NeighbourSearch& search, Workspace& w);
 // pcl::RegionGrowing over the kept lists: cluster id per point (-1 = none), sizes per cluster.
 int regionGrowingStage(const FineConfig& config, Workspace& w, std::vector<int>& labels,
                        std::vector<int>& sizes);
 // PCA test of each cluster within the size limits; passing members set in w.structure.
 void clusterTestStage(const LabelledCloud& cloud, const FineConfig& config,
                       const std::vector<int>& labels, const std::vector<int>& sizes, Workspace& w);
-// Improved: clears w.structure where the k-neighbourhood is volumetric scatter.
-void shapeStage(const LabelledCloud& cloud, const ShapeConfig& config, NeighbourSearch& search,
-                Workspace& w);
 // Improved: clears w.structure where candidates are smoothly connected ground (FloodConfig).
 void floodStage(const LabelledCloud& cloud, const FloodConfig& config, const Eigen::Vector3f& groundNormal,
                 NeighbourSearch& search, Workspace& w);
+// Improved: keeps w.structure only on lattice objects (ObjectTest.hpp).
+void objectStage(const LabelledCloud& cloud, const ObjectConfig& config, Workspace& w);
+// Improved: grows w.structure into the near-ground band over steep surfaces (FeetConfig).
+void feetStage(const LabelledCloud& cloud, const FeetConfig& config, const Eigen::Vector4f& ground, float band,
+               NeighbourSearch& search, Workspace& w);
 // Radius outlier removal on w.structure (validIds order; all points judged on the same input).
 void densityStage(const LabelledCloud& cloud, const DensityConfig& config, NeighbourSearch& search,
                   Workspace& w);

@@ -31,7 +31,6 @@ class RangeImageNeighbours final : public NeighbourSearch {
     // A neighbour may be this many column spacings (at the point's range) away in 3D.
     distanceFactor_ = static_cast<float>(window.distanceColumns * colDeg * kDeg);
     minDistance_ = static_cast<float>(window.minDistance);
-    exact_ = window.exactNeighbours;
     radius_ = offsets(window.radiusHalfDeg, colDeg, kMinRowSpacingDeg, true);
     ranges_.resize(points_.size());
     xs_.resize(points_.size());
@@ -54,8 +53,9 @@ class RangeImageNeighbours final : public NeighbourSearch {
   // The first k masked pixels in order of angle from pixel i (a fixed spiral over the window)
   // that pass the 3D distance check, no full selection: on a surface the angular order is close
   // to the 3D order, and the distance check drops pixels across depth edges, which a kNN search
-  // never picks while nearer points exist. With exact_neighbours the `sorted` nearest of them
-  // are then put first by 3D distance (closer to PCL, ~5 ms more per cloud); else spiral order.
+  // never picks while nearer points exist. The `sorted` nearest of them are then put first by 3D
+  // distance (region growing with exact_neighbours; ~5 ms more per cloud), the rest stay in
+  // spiral order.
   int nearest(int i, const std::uint8_t* mask, int k, int* out, int sorted) override {
     const int r = i / width_, c = i % width_;
     const float px = xs_[static_cast<std::size_t>(i)], py = ys_[static_cast<std::size_t>(i)],
@@ -84,7 +84,7 @@ class RangeImageNeighbours final : public NeighbourSearch {
         if (consider(rr * width_ + cc)) break;
       }
     }
-    if (exact_) moveNearestFirst(out, n, std::min(sorted, n));
+    moveNearestFirst(out, n, std::min(sorted, n));
     return n;
   }
 
@@ -158,7 +158,6 @@ class RangeImageNeighbours final : public NeighbourSearch {
   std::vector<float> ranges_, xs_, ys_, zs_;  // structure of arrays for the hot loops
   float distanceFactor_ = 0, minDistance_ = 0;
   std::vector<float> dist2_;  // squared distances of the current nearest() answer
-  bool exact_ = false;
   std::vector<int> nearestDelta_;
   int nearestRows_ = 0, nearestCols_ = 0;
 };

@@ -14,6 +14,7 @@
 #include "segmenter/ClusterTest.hpp"
 #include "segmenter/GroundPlane.hpp"
 #include "segmenter/LocalShape.hpp"
+#include "segmenter/ObjectTest.hpp"
 #include "segmenter/StageClock.hpp"
 
 namespace trellis::segmenter {
@@ -96,67 +97,95 @@ void fineStage(const XyzCloud& cloud, const std::vector<int>& nearGround, const 
   clock.mark("cluster_test");
 }
 
-// Improved only: drop candidate objects that are mostly volumetric scatter (tree crowns).
-std::vector<int> shapeStage(const XyzCloud& cloud, const std::vector<int>& candidates,
-                            const ShapeConfig& config) {
-  if (candidates.size() < static_cast<std::size_t>(config.neighbours)) return candidates;
-  const XyzCloud::Ptr points = subset(cloud, candidates);
-  pcl::KdTreeFLANN<pcl::PointXYZ> tree;
-  tree.setInputCloud(points);
-  const auto k = static_cast<std::size_t>(config.neighbours);
-  std::vector<int> ids(points->size()), lists(points->size() * k), counts(points->size());
-  std::vector<int> found;
-  std::vector<float> d2;
-  for (std::size_t i = 0; i < points->size(); ++i) {
-    ids[i] = static_cast<int>(i);
-    counts[i] = tree.nearestKSearch(static_cast<int>(i), config.neighbours, found, d2);
-    std::copy(found.begin(), found.begin() + counts[i], lists.begin() + static_cast<std::ptrdiff_t>(i * k));
+namespace {
+// One kd-tree over all returns (the improved floods cross subsets), with unit normals from the
+// k nearest returns computed once per point on first use.
+class ReturnsIndex {
+ public:
+  ReturnsIndex(const XyzCloud& cloud, int normalsK) : points_(asVectors(cloud)), k_(normalsK),
+        normals_(cloud.size()), known_(cloud.size(), 0) {
+    tree_.setInputCloud(std::make_shared<XyzCloud>(cloud));
   }
-  const std::vector<std::uint8_t> reject =
-      scatteredComponents(asVectors(*points), ids, lists, counts, config.neighbours, config);
-  std::vector<int> kept;
-  for (std::size_t i = 0; i < points->size(); ++i)
-    if (!reject[i]) kept.push_back(candidates[i]);
-  return kept;
+  int nearest(int i, int k, int* out) {
+    const int n = tree_.nearestKSearch(i, k, ids_, d2_);
+    std::copy(ids_.begin(), ids_.begin() + n, out);
+    return n;
+  }
+  const Eigen::Vector3f& normal(int i) {
+    const auto u = static_cast<std::size_t>(i);
+    if (!known_[u]) {
+      known_[u] = 1;
+      normals_[u].setZero();
+      const int n = tree_.nearestKSearch(i, k_, ids_, d2_);
+      float curvature = 0;
+      if (n >= 3) localNormal(points_, ids_.data(), n, normals_[u], curvature);
+    }
+    return normals_[u];
+  }
+  const std::vector<Eigen::Vector3f>& points() const { return points_; }
+
+ private:
+  pcl::KdTreeFLANN<pcl::PointXYZ> tree_;
+  std::vector<Eigen::Vector3f> points_;
+  int k_;
+  std::vector<Eigen::Vector3f> normals_;
+  std::vector<std::uint8_t> known_;
+  std::vector<int> ids_;
+  std::vector<float> d2_;
+};
+
+std::vector<std::uint8_t> maskOf(std::size_t size, const std::vector<int>& ids) {
+  std::vector<std::uint8_t> mask(size, 0);
+  for (int i : ids) mask[static_cast<std::size_t>(i)] = 1;
+  return mask;
 }
+
+std::vector<int> idsOf(const std::vector<std::uint8_t>& mask) {
+  std::vector<int> ids;
+  for (std::size_t i = 0; i < mask.size(); ++i)
+    if (mask[i]) ids.push_back(static_cast<int>(i));
+  return ids;
+}
+}  // namespace
 
 std::vector<int> floodStage(const XyzCloud& cloud, const std::vector<int>& nearGround,
                             const std::vector<int>& candidates, const Eigen::Vector3f& groundNormal,
                             const FloodConfig& config) {
   if (cloud.size() < static_cast<std::size_t>(config.normalsK)) return candidates;
-  std::vector<std::uint8_t> structure(cloud.size(), 0);
-  for (int i : candidates) structure[static_cast<std::size_t>(i)] = 1;
+  std::vector<std::uint8_t> structure = maskOf(cloud.size(), candidates);
   std::vector<int> seeds;
   for (int i : nearGround)
     if (!structure[static_cast<std::size_t>(i)]) seeds.push_back(i);
-  pcl::KdTreeFLANN<pcl::PointXYZ> tree;  // one tree over all returns, as the flood crosses subsets
-  tree.setInputCloud(std::make_shared<XyzCloud>(cloud));
-  const std::vector<Eigen::Vector3f> points = asVectors(cloud);
-  std::vector<Eigen::Vector3f> normals(cloud.size());
-  std::vector<std::uint8_t> known(cloud.size(), 0);
-  std::vector<int> ids;
-  std::vector<float> d2;
-  const auto normalOf = [&](int i) {
-    const auto u = static_cast<std::size_t>(i);
-    if (!known[u]) {
-      known[u] = 1;
-      normals[u].setZero();
-      const int n = tree.nearestKSearch(i, config.normalsK, ids, d2);
-      float curvature = 0;
-      if (n >= 3) localNormal(points, ids.data(), n, normals[u], curvature);
-    }
-    return normals[u];
-  };
-  const auto neighboursOf = [&](int i, int* out) {
-    const int n = tree.nearestKSearch(i, config.neighbours, ids, d2);
-    std::copy(ids.begin(), ids.begin() + n, out);
-    return n;
-  };
-  floodGround(seeds, groundNormal, config, structure, neighboursOf, normalOf);
+  ReturnsIndex index(cloud, config.normalsK);
+  floodGround(seeds, groundNormal, config, structure,
+              [&](int i, int* out) { return index.nearest(i, config.neighbours, out); },
+              [&](int i) { return index.normal(i); });
+  return idsOf(structure);
+}
+
+std::vector<int> objectStage(const LabelledCloud& in, const std::vector<int>& origin,
+                             const std::vector<int>& candidates, const ObjectConfig& config) {
+  std::vector<std::uint8_t> candidate(in.points.size(), 0);
+  for (int i : candidates) candidate[static_cast<std::size_t>(origin[static_cast<std::size_t>(i)])] = 1;
+  const std::vector<std::uint8_t> keep = latticeObjects(in, candidate, config);
   std::vector<int> kept;
   for (int i : candidates)
-    if (structure[static_cast<std::size_t>(i)]) kept.push_back(i);
+    if (keep[static_cast<std::size_t>(origin[static_cast<std::size_t>(i)])]) kept.push_back(i);
   return kept;
+}
+
+std::vector<int> feetStage(const XyzCloud& cloud, const std::vector<int>& nearGround,
+                           const std::vector<int>& structureIds, const Eigen::Vector4f& ground, float band,
+                           const FeetConfig& config) {
+  if (cloud.size() < static_cast<std::size_t>(config.normalsK)) return structureIds;
+  std::vector<std::uint8_t> structure = maskOf(cloud.size(), structureIds);
+  const std::vector<std::uint8_t> near = maskOf(cloud.size(), nearGround);
+  ReturnsIndex index(cloud, config.normalsK);
+  growFeet(structureIds, band, ground.head<3>(), config, near, structure,
+           [&](int i, int* out) { return index.nearest(i, config.neighbours, out); },
+           [&](int i) { return index.normal(i); },
+           [&](int i) { return ground.head<3>().dot(cloud[static_cast<std::size_t>(i)].getVector3fMap()) + ground[3]; });
+  return idsOf(structure);
 }
 
 std::vector<int> densityStage(const XyzCloud& cloud, const std::vector<int>& candidates,
@@ -208,6 +237,7 @@ SegmentResult ReferenceSegmenter::segment(const LabelledCloud& in) const {
   clock.mark("prepare");
 
   std::vector<int> nearGround, structure;
+  float band = 0;  // near-ground half band, m
   if (config_.coarse.enabled) {
     auto voxels = std::make_shared<XyzCloud>();
     if (config_.coarse.voxelLeaf > 0) {
@@ -225,7 +255,7 @@ SegmentResult ReferenceSegmenter::segment(const LabelledCloud& in) const {
     clock.mark("ransac");
     result.groundFound = fit.found;
     result.ground = fit.plane;
-    const float band = fit.found ? nearGroundBand(in.points, fit.plane, config_.coarse) : 0.0f;
+    band = fit.found ? nearGroundBand(in.points, fit.plane, config_.coarse) : 0.0f;
     for (std::size_t i = 0; i < cloud.size(); ++i) {
       const float s = fit.plane.head<3>().dot(cloud[i].getVector3fMap()) + fit.plane[3];
       (fit.found && std::fabs(s) <= band ? nearGround : structure)
@@ -241,9 +271,13 @@ SegmentResult ReferenceSegmenter::segment(const LabelledCloud& in) const {
     structure = floodStage(cloud, nearGround, structure, result.ground.head<3>(), config_.flood);
     clock.mark("flood");
   }
-  if (config_.shape.enabled) {
-    structure = shapeStage(cloud, structure, config_.shape);
-    clock.mark("shape");
+  if (config_.objects.enabled) {
+    structure = objectStage(in, origin, structure, config_.objects);
+    clock.mark("objects");
+  }
+  if (config_.feet.enabled && result.groundFound) {
+    structure = feetStage(cloud, nearGround, structure, result.ground, band, config_.feet);
+    clock.mark("feet");
   }
   if (config_.density.enabled) {
     structure = densityStage(cloud, structure, config_.density,

@@ -6,6 +6,7 @@
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 
+#include "io/CloudReader.hpp"
 #include "segmenter/GroundPlane.hpp"
 #include "segmenter/SegmenterConfig.hpp"
 #include "segmenter/StageClock.hpp"
@@ -21,13 +22,17 @@ PlaneFit groundPlane(const XyzCloud& voxels, const CoarseConfig& config, double 
 // PCA test are appended to `structure`. Marks normals, region_growing, cluster_test on the clock.
 void fineStage(const XyzCloud& cloud, const std::vector<int>& nearGround, const FineConfig& config,
                std::vector<int>& structure, StageClock& clock);
-// Improved: candidates whose k-neighbourhood is not volumetric scatter.
-std::vector<int> shapeStage(const XyzCloud& cloud, const std::vector<int>& candidates,
-                            const ShapeConfig& config);
 // Improved: candidates that are not ground smoothly connected to the near-ground points.
 std::vector<int> floodStage(const XyzCloud& cloud, const std::vector<int>& nearGround,
                             const std::vector<int>& candidates, const Eigen::Vector3f& groundNormal,
                             const FloodConfig& config);
+// Improved: the candidates on lattice objects (ObjectTest.hpp); origin maps cloud to input indices.
+std::vector<int> objectStage(const LabelledCloud& in, const std::vector<int>& origin,
+                             const std::vector<int>& candidates, const ObjectConfig& config);
+// Improved: the structure plus near-ground points on steep surfaces grown from it (FeetConfig).
+std::vector<int> feetStage(const XyzCloud& cloud, const std::vector<int>& nearGround,
+                           const std::vector<int>& structure, const Eigen::Vector4f& ground, float band,
+                           const FeetConfig& config);
 // pcl::RadiusOutlierRemoval on cloud[candidates] (or its range-adaptive variant): the kept ones.
 std::vector<int> densityStage(const XyzCloud& cloud, const std::vector<int>& candidates,
                               const DensityConfig& config, int columns);

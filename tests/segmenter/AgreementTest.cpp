@@ -34,4 +34,4 @@ TEST_P(Agreement, FastMatchesReferenceWithinHalfAPercentF1) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Variants, Agreement,
-                         ::testing::Values("hybrid", "without_fine", "improved", "improved_range_adaptive"));
+                         ::testing::Values("hybrid", "without_fine", "improved"));

@@ -30,8 +30,7 @@ std::string errorOf(const std::string& path) {
 }  // namespace
 
 TEST(SegmenterConfig, EveryShippedConfigLoads) {
-  for (const char* name : {"ratio", "module", "hybrid", "without_coarse", "without_fine", "improved",
-                           "improved_range_adaptive"}) {
+  for (const char* name : {"ratio", "module", "hybrid", "without_coarse", "without_fine", "improved"}) {
     SegmenterConfig c;
     ASSERT_NO_THROW(c = loadSegmenterConfig(configPath(name))) << name;
     EXPECT_EQ(c.name, name);

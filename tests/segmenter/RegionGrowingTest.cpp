@@ -50,7 +50,7 @@ TEST(RegionGrowing, SeparatesPlanesAtRightAngle) {
   w.nearGround = w.valid;
   w.nearIds = w.validIds;
   auto search = makeKdTreeNeighbours(cloud);
-  fast::normalsStage(cloud, config, *search, w);
+  fast::normalsStage(cloud, config, false, *search, w);
   std::vector<int> labels, sizes;
   fast::regionGrowingStage(config, w, labels, sizes);
   expectSeparated(labels, floorCount);

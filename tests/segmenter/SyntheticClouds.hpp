@@ -33,16 +33,27 @@ inline float hitBox(const Eigen::Vector3f& d, const Box& b) {
   return t0 <= t1 && t0 > 0 ? t0 : std::numeric_limits<float>::infinity();
 }
 
-// Ground at z = -groundDepth, vertical 0.2 m bars 4 m tall standing on it, a 30 m range limit,
-// 8 mm range noise. Labels: 1 ground, 2 structure, 0 no return.
-inline LabelledCloud scanBarsOnGround(float groundDepth = 1.8f, unsigned seed = 1) {
+struct Ball {
+  Eigen::Vector3f centre;
+  float radius;
+};
+
+// Ray from the origin against a sphere; +inf when missed.
+inline float hitBall(const Eigen::Vector3f& d, const Ball& b) {
+  const float along = d.dot(b.centre);
+  const float miss2 = b.centre.squaredNorm() - along * along;
+  if (miss2 > b.radius * b.radius) return std::numeric_limits<float>::infinity();
+  const float t = along - std::sqrt(b.radius * b.radius - miss2);
+  return t > 0 ? t : std::numeric_limits<float>::infinity();
+}
+
+// An analytic OS1-like scan (128 x 512, +-22.5 deg, 30 m, 8 mm range noise) from the origin of
+// a ground plane at z = -groundDepth with boxes (class 2, structure) and balls (class 4, tree
+// crowns) on it. Labels: 1 ground, 2 structure, 4 tree, 0 no return.
+inline LabelledCloud scanScene(const std::vector<Box>& boxes, const std::vector<Ball>& balls,
+                               float groundDepth, unsigned seed) {
   const std::uint32_t rows = 128, cols = 512;
-  std::vector<Box> bars;
   const float ground = -groundDepth;
-  for (const auto& xy : std::vector<Eigen::Vector2f>{{2.0f, 0.5f}, {-2.0f, 1.5f}, {0.5f, -3.0f},
-                                                     {3.0f, 3.0f}, {-4.0f, -4.0f}, {6.0f, -1.0f}})
-    bars.push_back({{xy.x() - 0.1f, xy.y() - 0.1f, ground}, {xy.x() + 0.1f, xy.y() + 0.1f, ground + 4.0f}});
-  bars.push_back({{-2.0f, 1.4f, ground + 2.0f}, {2.0f, 1.6f, ground + 2.2f}});  // a beam
   std::mt19937 rng(seed);
   std::normal_distribution<float> noise(0.0f, 0.008f);
   LabelledCloud cloud;
@@ -60,11 +71,18 @@ inline LabelledCloud scanBarsOnGround(float groundDepth = 1.8f, unsigned seed = 
                               std::sin(azimuth) * std::cos(elevation), std::sin(elevation));
       float t = d.z() < 0 ? ground / d.z() : std::numeric_limits<float>::infinity();
       std::uint32_t label = 1;
-      for (const Box& b : bars) {
+      for (const Box& b : boxes) {
         const float tb = hitBox(d, b);
         if (tb < t) {
           t = tb;
           label = 2;
+        }
+      }
+      for (const Ball& b : balls) {
+        const float tb = hitBall(d, b);
+        if (tb < t) {
+          t = tb;
+          label = 4;
         }
       }
       if (!(t < 30.0f)) continue;
@@ -74,6 +92,31 @@ inline LabelledCloud scanBarsOnGround(float groundDepth = 1.8f, unsigned seed = 
     }
   }
   return cloud;
+}
+
+// Ground at z = -groundDepth, vertical 0.2 m bars 4 m tall standing on it and a beam across two.
+inline LabelledCloud scanBarsOnGround(float groundDepth = 1.8f, unsigned seed = 1) {
+  std::vector<Box> bars;
+  const float ground = -groundDepth;
+  for (const auto& xy : std::vector<Eigen::Vector2f>{{2.0f, 0.5f}, {-2.0f, 1.5f}, {0.5f, -3.0f},
+                                                     {3.0f, 3.0f}, {-4.0f, -4.0f}, {6.0f, -1.0f}})
+    bars.push_back({{xy.x() - 0.1f, xy.y() - 0.1f, ground}, {xy.x() + 0.1f, xy.y() + 0.1f, ground + 4.0f}});
+  bars.push_back({{-2.0f, 1.4f, ground + 2.0f}, {2.0f, 1.6f, ground + 2.2f}});  // a beam
+  return scanScene(bars, {}, groundDepth, seed);
+}
+
+// scanBarsOnGround plus two tree crowns (balls of 1.5 and 2 m radius, 8 and 12 m away, clear of
+// the ground) and a 0.15 m bar lying on the ground.
+inline LabelledCloud scanBarsAndCrowns(unsigned seed = 1) {
+  const float depth = 1.8f, ground = -depth;
+  std::vector<Box> bars;
+  for (const auto& xy : std::vector<Eigen::Vector2f>{{2.0f, 0.5f}, {-2.0f, 1.5f}, {0.5f, -3.0f},
+                                                     {3.0f, 3.0f}, {-4.0f, -4.0f}, {6.0f, -1.0f}})
+    bars.push_back({{xy.x() - 0.1f, xy.y() - 0.1f, ground}, {xy.x() + 0.1f, xy.y() + 0.1f, ground + 4.0f}});
+  bars.push_back({{-2.0f, 1.4f, ground + 2.0f}, {2.0f, 1.6f, ground + 2.2f}});
+  bars.push_back({{-1.0f, -2.0f, ground}, {2.0f, -1.85f, ground + 0.15f}});  // lying on the ground
+  const std::vector<Ball> crowns = {{{-6.0f, 5.0f, ground + 4.5f}, 1.5f}, {{9.0f, -8.0f, ground + 5.0f}, 2.0f}};
+  return scanScene(bars, crowns, depth, seed);
 }
 
 // A dense (height 1) cloud from a list of points, labelled 0.

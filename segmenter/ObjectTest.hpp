@@ -1,0 +1,22 @@
+#pragma once
+// Improved only: the lattice test per object. A lattice is built of slender members, so nearly
+// every point of it lies on a surface that is at most a member wide in some direction across the
+// scan (a post is narrow across, a beam narrow along the post, a joint narrow along a diagonal);
+// a tree crown, a trunk's thick base, a wall or a hillside is wide in every direction. Judged per
+// connected object rather than per point, so a crown's rim or a lattice joint does not decide
+// alone. Works on the scan as a range image: organized clouds as they are, dense ones (e.g. the
+// authors' 25k-point files) projected onto the sensor's rows and columns first.
+#include <cstdint>
+#include <vector>
+
+#include "io/CloudReader.hpp"
+#include "segmenter/SegmenterConfig.hpp"
+
+namespace trellis::segmenter {
+
+// For each point of `cloud`: 1 where candidate[i] is set and i's connected object is mostly
+// slender (ObjectConfig), else 0. `candidate` has one entry per point.
+std::vector<std::uint8_t> latticeObjects(const LabelledCloud& cloud, const std::vector<std::uint8_t>& candidate,
+                                         const ObjectConfig& config);
+
+}  // namespace trellis::segmenter

@@ -1,0 +1,170 @@
+// The improved object test and feet growth on an analytic scan of bars, a beam, a bar lying on the
+// ground and two tree crowns: lattice objects stay, crowns go; the lattice reaches into the
+// near-ground band, the ground does not; organized and dense (projected) clouds agree.
+#include <algorithm>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "SyntheticClouds.hpp"
+#include "segmenter/ObjectTest.hpp"
+#include "segmenter/Segmenter.hpp"
+#include "segmenter/fast/FastStages.hpp"
+#include "segmenter/reference/ReferenceStages.hpp"
+
+using namespace trellis::segmenter;
+
+namespace {
+constexpr std::uint32_t kGround = 1, kStructure = 2, kTree = 4;
+
+struct Kept {
+  double structure = 0, tree = 0;  // fractions of the class's candidates kept
+};
+
+Kept keptFractions(const trellis::LabelledCloud& cloud, const std::vector<std::uint8_t>& candidate,
+                   const std::vector<std::uint8_t>& keep) {
+  double s = 0, sKept = 0, t = 0, tKept = 0;
+  for (std::size_t i = 0; i < cloud.points.size(); ++i) {
+    if (!candidate[i]) continue;
+    if (cloud.classes[i] == kStructure) {
+      ++s;
+      sKept += keep[i];
+    } else if (cloud.classes[i] == kTree) {
+      ++t;
+      tKept += keep[i];
+    }
+  }
+  return {sKept / s, tKept / t};
+}
+
+std::vector<std::uint8_t> offTheGround(const trellis::LabelledCloud& cloud) {
+  std::vector<std::uint8_t> candidate(cloud.points.size(), 0);
+  for (std::size_t i = 0; i < cloud.points.size(); ++i)
+    candidate[i] = cloud.hasReturn(i) && cloud.classes[i] != kGround;
+  return candidate;
+}
+}  // namespace
+
+TEST(LatticeObjects, KeepsBarsDropsCrowns) {
+  const trellis::LabelledCloud cloud = trellis::test::scanBarsAndCrowns();
+  const std::vector<std::uint8_t> candidate = offTheGround(cloud);
+  const Kept kept = keptFractions(cloud, candidate, latticeObjects(cloud, candidate, ObjectConfig{}));
+  EXPECT_GT(kept.structure, 0.98);
+  EXPECT_LT(kept.tree, 0.02);
+}
+
+TEST(LatticeObjects, WideObjectsFailWhateverTheirRange) {
+  // With a 10 m "member" width crowns pass as lattice; with 5 cm the 0.2 m bars fail.
+  const trellis::LabelledCloud cloud = trellis::test::scanBarsAndCrowns();
+  const std::vector<std::uint8_t> candidate = offTheGround(cloud);
+  ObjectConfig wide;
+  wide.maxMemberWidth = 10.0;
+  EXPECT_GT(keptFractions(cloud, candidate, latticeObjects(cloud, candidate, wide)).tree, 0.5);
+  ObjectConfig narrow;
+  narrow.maxMemberWidth = 0.05;
+  EXPECT_LT(keptFractions(cloud, candidate, latticeObjects(cloud, candidate, narrow)).structure, 0.5);
+}
+
+TEST(LatticeObjects, DenseCloudsAreProjectedFirst) {
+  // The same returns in shuffled order as a height-1 cloud (the authors' files) decide the same.
+  const trellis::LabelledCloud organized = trellis::test::scanBarsAndCrowns();
+  trellis::LabelledCloud dense;
+  dense.layout = organized.layout;
+  for (std::size_t i = 0; i < organized.points.size(); ++i) {
+    if (!organized.hasReturn(i)) continue;
+    dense.points.push_back(organized.points[i]);
+    dense.classes.push_back(organized.classes[i]);
+  }
+  std::vector<std::size_t> order(dense.points.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::shuffle(order.begin(), order.end(), std::mt19937(5));
+  trellis::LabelledCloud shuffled = dense;
+  for (std::size_t i = 0; i < order.size(); ++i) {
+    shuffled.points[i] = dense.points[order[i]];
+    shuffled.classes[i] = dense.classes[order[i]];
+  }
+  shuffled.width = static_cast<std::uint32_t>(shuffled.points.size());
+  shuffled.height = 1;
+  const std::vector<std::uint8_t> candidate = offTheGround(shuffled);
+  const Kept kept = keptFractions(shuffled, candidate, latticeObjects(shuffled, candidate, ObjectConfig{}));
+  EXPECT_GT(kept.structure, 0.97);
+  EXPECT_LT(kept.tree, 0.03);
+}
+
+TEST(Feet, LatticeReachesIntoTheBandGroundDoesNot) {
+  const trellis::LabelledCloud cloud = trellis::test::scanBarsAndCrowns();
+  const float groundZ = -1.8f, band = 0.3f;  // a rough-terrain band: bar feet are seen from ~4 m on
+  const Eigen::Vector4f plane(0, 0, 1, -groundZ);
+  FeetConfig config;
+  config.enabled = true;
+
+  fast::Workspace w;
+  fast::initWorkspace(cloud, w);
+  w.nearGround.assign(cloud.points.size(), 0);
+  std::vector<int> nearGround, structure;
+  std::size_t barsInBand = 0;
+  for (int i : w.validIds) {
+    const auto u = static_cast<std::size_t>(i);
+    const bool near = cloud.points[u].z() - groundZ <= band;
+    const bool lattice = cloud.classes[u] == kStructure;
+    w.nearGround[u] = near;
+    w.structure[u] = !near && lattice;  // as after the object test
+    (near ? nearGround : structure).push_back(i);
+    if (near) w.nearIds.push_back(i);
+    barsInBand += near && lattice;
+  }
+  structure.erase(std::remove_if(structure.begin(), structure.end(),
+                                 [&](int i) { return cloud.classes[static_cast<std::size_t>(i)] != kStructure; }),
+                  structure.end());
+  ASSERT_GT(barsInBand, 100u);  // the feet and the lying bar
+
+  const auto score = [&](const std::vector<std::uint8_t>& grown, std::size_t& barsGrown, std::size_t& groundGrown) {
+    barsGrown = groundGrown = 0;
+    for (int i : nearGround) {
+      const auto u = static_cast<std::size_t>(i);
+      barsGrown += grown[u] && cloud.classes[u] == kStructure;
+      groundGrown += grown[u] && cloud.classes[u] == kGround;
+    }
+  };
+  FastConfig window;
+  auto search = makeRangeImageNeighbours(cloud, window);
+  fast::feetStage(cloud, config, plane, band, *search, w);
+  std::size_t barsGrown = 0, groundGrown = 0;
+  score(w.structure, barsGrown, groundGrown);
+  EXPECT_GT(static_cast<double>(barsGrown), 0.6 * static_cast<double>(barsInBand));
+  EXPECT_LT(groundGrown, barsGrown / 10);
+
+  reference::XyzCloud xyz;
+  std::vector<int> denseOf(cloud.points.size(), -1), origin;
+  for (int i : w.validIds) {
+    denseOf[static_cast<std::size_t>(i)] = static_cast<int>(xyz.size());
+    origin.push_back(i);
+    const Eigen::Vector3f& p = cloud.points[static_cast<std::size_t>(i)];
+    xyz.push_back(pcl::PointXYZ(p.x(), p.y(), p.z()));
+  }
+  const auto toDense = [&](const std::vector<int>& ids) {
+    std::vector<int> out;
+    for (int i : ids) out.push_back(denseOf[static_cast<std::size_t>(i)]);
+    return out;
+  };
+  const std::vector<int> grown = reference::feetStage(xyz, toDense(nearGround), toDense(structure), plane, band, config);
+  std::vector<std::uint8_t> grownMask(cloud.points.size(), 0);
+  for (int i : grown) grownMask[static_cast<std::size_t>(origin[static_cast<std::size_t>(i)])] = 1;
+  score(grownMask, barsGrown, groundGrown);
+  EXPECT_GT(static_cast<double>(barsGrown), 0.6 * static_cast<double>(barsInBand));
+  EXPECT_LT(groundGrown, barsGrown / 10);
+}
+
+TEST(Improved, SeparatesLatticeFromCrownsInBothImplementations) {
+  const trellis::LabelledCloud cloud = trellis::test::scanBarsAndCrowns();
+  SegmenterConfig config = loadSegmenterConfig(std::string(TRELLIS_SOURCE_DIR) + "/segmenter/configs/improved.yaml");
+  double f1[2] = {0, 0};
+  int k = 0;
+  for (const Implementation implementation : {Implementation::kReference, Implementation::kFast}) {
+    config.implementation = implementation;
+    f1[k++] = trellis::test::structureF1(cloud, makeSegmenter(config)->segment(cloud).structure);
+  }
+  EXPECT_GT(f1[0], 0.98);
+  EXPECT_GT(f1[1], 0.98);
+  EXPECT_NEAR(f1[0], f1[1], 0.005);
+}
