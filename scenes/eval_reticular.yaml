@@ -2,7 +2,9 @@
 # 21 bars 0.2 x 0.2 x 4 m - 9 vertical posts at x in {-1.9, 0, 1.9}, y in {-2.1, 0, 2.1} and 6 beams
 # along x plus 6 along y at z = 0 and 1.9 m in the model frame - with the model origin 0.79 m above
 # flat ground (the posts' lower 1.21 m are buried, as in the authors' world). The sensor stands
-# inside the structure at a seeded random position with a uniformly random orientation.
+# inside the structure at a seeded random position with a uniformly random orientation. Around it
+# the world's 6 oaks and 10 pines, 8-30 m from the structure, drawn afresh per cloud (positions,
+# scale, yaw). eval_reticular_bare.yaml is the same structure without trees.
 name: eval_reticular
 ground:
   type: plane
@@ -42,6 +44,16 @@ objects:
       - {from: [-1.9, -2.0, 1.9], to: [-1.9, 2.0, 1.9]}
       - {from: [0, -2.0, 1.9], to: [0, 2.0, 1.9]}
       - {from: [1.9, -2.0, 1.9], to: [1.9, 2.0, 1.9]}
+  - type: trees
+    species: oak
+    count: 6
+    distance: {uniform: [8, 30]}
+    scale: [{uniform: [0.8, 1.5]}, {uniform: [0.8, 1.5]}, {uniform: [0.8, 2.0]}]
+  - type: trees
+    species: pine
+    count: 10
+    distance: {uniform: [8, 30]}
+    scale: [{uniform: [0.8, 1.5]}, {uniform: [0.8, 1.5]}, {uniform: [0.8, 2.0]}]
 sensor:
   region: {min: [-2.5, -2.5, 0.0], max: [2.5, 2.5, 2.5]}
   rotation: uniform

@@ -33,9 +33,14 @@ void flood(std::vector<int> queue, int neighbours, NeighboursOf neighboursOf, Ta
   }
 }
 
+// The ground flood starts from near-ground points in the outer half of the band (at `height`
+// from the plane): terrain leaves the band through it, and the band's middle, most of the
+// ground, has nothing but more band around it.
+inline bool floodSeed(float height, float band) { return std::fabs(height) > 0.5f * band; }
+
 // The improved ground flood (FloodConfig), shared by both implementations: normalOf(i) returns
-// point i's unit normal (zero when undefined). Seeds are the near-ground points that are not
-// structure; flooded candidates get structure[j] = 0.
+// point i's unit normal (zero when undefined). Seeds are near-ground points that are not
+// structure (floodSeed); flooded candidates get structure[j] = 0.
 template <typename NeighboursOf, typename NormalOf>
 void floodGround(const std::vector<int>& seeds, const Eigen::Vector3f& groundNormal,
                  const FloodConfig& config, std::vector<std::uint8_t>& structure,

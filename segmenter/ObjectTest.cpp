@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <unordered_map>
+#include <cstdint>
 
 namespace trellis::segmenter {
 
@@ -27,15 +27,19 @@ ScanImage imageOf(const LabelledCloud& cloud, const ObjectConfig& config) {
     image.width = static_cast<int>(cloud.width);
     image.height = static_cast<int>(cloud.height);
     image.point.assign(n, -1);
+    for (std::size_t i = 0; i < n; ++i)
+      if (cloud.hasReturn(i)) image.point[i] = image.owner[i] = static_cast<int>(i);
+    // The sensor's own row spacing, from the elevations its rows span (one return per row).
     float lo = 10, hi = -10;
-    for (std::size_t i = 0; i < n; ++i) {
-      if (!cloud.hasReturn(i)) continue;
-      image.point[i] = image.owner[i] = static_cast<int>(i);
-      const float e = elevationOf(cloud.points[i]);
-      lo = std::min(lo, e);
-      hi = std::max(hi, e);
-    }
-    // The sensor's own row spacing, from the elevations its returns span.
+    for (int r = 0; r < image.height; ++r)
+      for (int c = 0; c < image.width; ++c) {
+        const std::size_t i = static_cast<std::size_t>(r) * cloud.width + static_cast<std::size_t>(c);
+        if (!cloud.hasReturn(i)) continue;
+        const float e = elevationOf(cloud.points[i]);
+        lo = std::min(lo, e);
+        hi = std::max(hi, e);
+        break;
+      }
     image.rowStep = hi > lo ? static_cast<double>(hi - lo) / (image.height - 1)
                             : config.verticalFovDeg * M_PI / 180.0 / (image.height - 1);
   } else {
@@ -71,6 +75,25 @@ ScanImage imageOf(const LabelledCloud& cloud, const ObjectConfig& config) {
   return image;
 }
 
+// Every stride-th row and column of `full` only (a quick estimate over a quarter of the scan).
+ScanImage subsampled(const ScanImage& full, int stride) {
+  if (stride <= 1) return full;
+  ScanImage image;
+  image.width = full.width / stride;
+  image.height = full.height / stride;
+  image.owner.assign(full.owner.size(), -1);
+  image.point.assign(static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height), -1);
+  for (int r = 0; r < image.height; ++r)
+    for (int c = 0; c < image.width; ++c) {
+      const int i = full.point[static_cast<std::size_t>(r * stride * full.width + c * stride)];
+      image.point[static_cast<std::size_t>(r * image.width + c)] = i;
+      if (i >= 0) image.owner[static_cast<std::size_t>(i)] = i;
+    }
+  image.rowStep = full.rowStep * stride;
+  image.colStep = 2 * M_PI / image.width;
+  return image;
+}
+
 struct Direction {
   int dr, dc;
 };
@@ -83,25 +106,42 @@ constexpr float kGrazingFootprints = 20.0f;
 
 class ObjectTest {
  public:
-  ObjectTest(const LabelledCloud& cloud, const std::vector<std::uint8_t>& candidate, const ObjectConfig& config)
-      : cloud_(cloud), candidate_(candidate), config_(config), image_(imageOf(cloud, config)),
-        range_(cloud.points.size(), 0.0f), slender_(cloud.points.size(), 0), parent_(cloud.points.size()) {
+  ObjectTest(const LabelledCloud& cloud, const std::vector<std::uint8_t>& candidate, const ObjectConfig& config,
+             int stride = 1)
+      : cloud_(cloud), candidate_(candidate), config_(config), image_(subsampled(imageOf(cloud, config), stride)),
+        range_(cloud.points.size(), 0.0f), candidateHere_(cloud.points.size(), 0), slender_(cloud.points.size(), 0),
+        wideDirections_(cloud.points.size(), 0), parent_(cloud.points.size()) {
     for (std::size_t i = 0; i < cloud.points.size(); ++i) {
       if (cloud.hasReturn(i)) range_[i] = cloud.points[i].norm();
+      candidateHere_[i] = candidate[i] && image_.owner[i] == static_cast<int>(i);
       parent_[i] = static_cast<int>(i);
     }
   }
 
   std::vector<std::uint8_t> run() {
-    for (const Direction& d : kDirections) walkLines(d);
+    for (const Direction& d : kDirections) walkLines(d, true);
     joinPiecesInSpace();
     return keepLatticeObjects();
   }
 
- private:
-  bool isCandidate(int i) const {
-    return i >= 0 && candidate_[static_cast<std::size_t>(i)] && image_.owner[static_cast<std::size_t>(i)] == i;
+  // Rows and columns only: enough to tell ground (wide both ways) from members (narrow one way),
+  // at half the cost.
+  double slenderShare() {
+    walkLines(kDirections[0], false);
+    walkLines(kDirections[1], false);
+    std::size_t seen = 0, slender = 0;
+    for (std::size_t i = 0; i < cloud_.points.size(); ++i) {
+      if (!candidateHere_[i]) continue;
+      const bool isSlender = slender_[i] != 0;
+      seen += isSlender || wideDirections_[i] == 2;
+      slender += isSlender;
+    }
+    return seen > 0 ? static_cast<double>(slender) / static_cast<double>(seen) : 0.0;
   }
+
+ private:
+  // A candidate that holds its own pixel (in a projected dense cloud the nearer of two does).
+  bool isCandidate(int i) const { return i >= 0 && candidateHere_[static_cast<std::size_t>(i)]; }
   const Eigen::Vector3f& at(int i) const { return cloud_.points[static_cast<std::size_t>(i)]; }
   float range(int i) const { return range_[static_cast<std::size_t>(i)]; }
   // How far apart two neighbouring pixels along the current direction may be on one surface.
@@ -119,12 +159,13 @@ class ObjectTest {
   // a or the one after b - a surface seen at a grazing angle (up to ~87 deg from the ray, steps of
   // up to 20 pixel footprints) has big but steady steps.
   bool linked(int before, int a, int b, int after, int pixels) const {
-    const float l = limit(a);
-    const float gap = (at(a) - at(b)).norm();
-    if (gap <= l * static_cast<float>(pixels)) return true;
-    if (gap > kGrazingFootprints * footprint_ * range(a) * static_cast<float>(pixels)) return false;
-    if (before >= 0 && (at(b) - 2 * at(a) + at(before)).norm() <= l) return true;
-    return after >= 0 && (at(after) - 2 * at(b) + at(a)).norm() <= l;
+    const float l = limit(a), l2 = l * l, steps = static_cast<float>(pixels * pixels);
+    const float gap2 = (at(a) - at(b)).squaredNorm();
+    if (gap2 <= l2 * steps) return true;
+    const float grazing = kGrazingFootprints * footprint_ * range(a);
+    if (gap2 > grazing * grazing * steps) return false;
+    if (before >= 0 && (at(b) - 2 * at(a) + at(before)).squaredNorm() <= l2) return true;
+    return after >= 0 && (at(after) - 2 * at(b) + at(a)).squaredNorm() <= l2;
   }
   // A run's end at point `end` with `beyond` the next entry is the member's own edge when what
   // lies beyond is sky, background, or the ground it stands or lies on (everything that is not a
@@ -138,20 +179,13 @@ class ObjectTest {
   }
 
   // Splits one line of entries into runs of linked candidates, joins each run into one object,
-  // and marks the points of each run that is bounded at both ends and at most a member wide as slender.
-  // A single empty pixel between two linked candidates (a dropout) is bridged. `cyclic` lines
-  // (rows, 360 deg) start at a non-candidate entry and wrap back to it.
-  void walk(const std::vector<int>& line, bool cyclic) {
-    const int n = static_cast<int>(line.size());
-    const auto entry = [&](int k) {
-      if (k < 0) return cyclic ? line[static_cast<std::size_t>(n - 1)] : kBorder;
-      if (k >= n) return cyclic ? line[0] : kBorder;
-      return line[static_cast<std::size_t>(k)];
-    };
-    const auto candidateAt = [&](int k) {
-      const int e = entry(k);
-      return isCandidate(e) ? e : kEmpty;
-    };
+  // and marks the points of each run that is bounded at both ends and at most a member wide as
+  // slender. A single empty pixel between two linked candidates (a dropout) is bridged. line_
+  // holds the line between two sentinels: what lies before its first and after its last entry
+  // (the image border, or for a cyclic row its wrap-around).
+  void walk() {
+    const int* line = line_.data() + 1;  // line[-1] and line[n] are the sentinels
+    const int n = static_cast<int>(line_.size()) - 2;
     run_.clear();
     int before = kBorder;  // the entry before the open run
     const auto close = [&](int beyond) {
@@ -160,53 +194,69 @@ class ObjectTest {
       const float r = 0.5f * (range(first) + range(last));
       const float width = (at(first) - at(last)).norm() + footprint_ * r;
       const float widest = std::max(static_cast<float>(config_.maxMemberWidth), 2.0f * footprint_ * r);
-      if (width <= widest && bounded(first, before) && bounded(last, beyond))
+      if (width > widest) {  // wide whatever lies beyond its ends
+        for (int i : run_) ++wideDirections_[static_cast<std::size_t>(i)];
+      } else if (bounded(first, before) && bounded(last, beyond)) {
         for (int i : run_) slender_[static_cast<std::size_t>(i)] = 1;
+      }
       run_.clear();
     };
     for (int k = 0; k < n; ++k) {
-      const int e = entry(k);
+      const int e = line[k];
       if (isCandidate(e)) {
         if (!run_.empty()) {
           const int last = run_.back();
-          const int pixels = entry(k - 1) == last ? 1 : 2;
+          const bool adjacent = line[k - 1] == last;
           const int beforeLast = run_.size() > 1 ? run_[run_.size() - 2] : kEmpty;
-          if (linked(beforeLast, last, e, candidateAt(k + 1), pixels)) {
-            unite(last, e);
+          const int after = isCandidate(line[k + 1]) ? line[k + 1] : kEmpty;
+          if (linked(beforeLast, last, e, after, adjacent ? 1 : 2)) {
+            if (joining_) unite(last, e);
             run_.push_back(e);
             continue;
           }
-          close(entry(k - 1) == last ? e : kEmpty);
+          close(adjacent ? e : kEmpty);
         }
-        before = entry(k - 1);
+        before = line[k - 1];
         run_.push_back(e);
         continue;
       }
       if (run_.empty()) continue;
-      const bool dropout = e == kEmpty && entry(k - 1) == run_.back() && isCandidate(entry(k + 1));
+      const bool dropout = e == kEmpty && line[k - 1] == run_.back() && isCandidate(line[k + 1]);
       if (!dropout) close(e);
     }
-    close(entry(n));
+    close(line[n]);
   }
 
-  void walkLines(const Direction& d) {
+  // Walks every line of the image along d; with `join`, linked neighbours join one object.
+  void walkLines(const Direction& d, bool join) {
     footprint_ = static_cast<float>(std::hypot(d.dr * image_.rowStep, d.dc * image_.colStep));
+    joining_ = join;
     const int w = image_.width, h = image_.height;
-    std::vector<int> line;
     if (d.dr == 0) {  // rows wrap around 360 deg: each starts at a pixel that is no candidate
       for (int r = 0; r < h; ++r) {
         int start = 0;
         while (start < w && isCandidate(pixel(r, start))) ++start;
-        line.clear();
-        for (int k = 0; k < w; ++k) line.push_back(pixel(r, start + k));
-        walk(line, start < w);
+        if (start == w) start = 0;  // a full ring of candidates: cut anywhere
+        line_.assign(1, pixel(r, start - 1));
+        bool any = false;
+        for (int k = 0; k < w; ++k) {
+          line_.push_back(pixel(r, start + k));
+          any = any || isCandidate(line_.back());
+        }
+        line_.push_back(pixel(r, start));
+        if (any) walk();
       }
       return;
     }
     for (int c = 0; c < w; ++c) {  // columns and diagonals, from the top row down
-      line.clear();
-      for (int r = 0; r < h; ++r) line.push_back(pixel(r, c + d.dc * r));
-      walk(line, false);
+      line_.assign(1, kBorder);
+      bool any = false;
+      for (int r = 0; r < h; ++r) {
+        line_.push_back(pixel(r, c + d.dc * r));
+        any = any || isCandidate(line_.back());
+      }
+      line_.push_back(kBorder);
+      if (any) walk();
     }
   }
 
@@ -222,50 +272,74 @@ class ObjectTest {
   }
 
   // Pieces of one object split in the image by something in front of them (a post across a
-  // beam) are joined when they come within join_distance in 3D: one voxel grid, 26 neighbours.
+  // beam) are joined when they come within join_distance in 3D: one voxel grid, 26 neighbours,
+  // in an open-addressing table (std::unordered_map's nodes cost more than the whole test).
   void joinPiecesInSpace() {
     const float leaf = static_cast<float>(config_.joinDistance);
-    const auto key = [](long x, long y, long z) {
+    const auto key = [](std::int64_t x, std::int64_t y, std::int64_t z) {
       return (static_cast<std::uint64_t>(x & 0x1FFFFF) << 42) | (static_cast<std::uint64_t>(y & 0x1FFFFF) << 21) |
              static_cast<std::uint64_t>(z & 0x1FFFFF);
     };
-    std::unordered_map<std::uint64_t, int> voxels;
-    std::vector<std::array<long, 3>> cells;
+    std::size_t count = 0;
+    for (std::size_t i = 0; i < cloud_.points.size(); ++i) count += candidateHere_[i];
+    std::size_t slots = 64;
+    while (slots < 2 * count) slots *= 2;
+    constexpr std::uint64_t kFree = ~0ull;
+    std::vector<std::uint64_t> keys(slots, kFree);
+    std::vector<int> holder(slots, -1);
+    const auto slotOf = [&](std::uint64_t k) {
+      std::size_t s = static_cast<std::size_t>((k * 0x9E3779B97F4A7C15ull) >> 20) & (slots - 1);
+      while (keys[s] != kFree && keys[s] != k) s = (s + 1) & (slots - 1);
+      return s;
+    };
+    std::vector<std::array<std::int64_t, 3>> cells;
     for (std::size_t i = 0; i < cloud_.points.size(); ++i) {
-      if (!isCandidate(static_cast<int>(i))) continue;
+      if (!candidateHere_[i]) continue;
       const Eigen::Vector3f& p = cloud_.points[i];
-      const std::array<long, 3> cell = {std::lround(std::floor(p.x() / leaf)), std::lround(std::floor(p.y() / leaf)),
-                                        std::lround(std::floor(p.z() / leaf))};
-      const auto [it, fresh] = voxels.emplace(key(cell[0], cell[1], cell[2]), static_cast<int>(i));
-      if (fresh) cells.push_back(cell);
-      else unite(it->second, static_cast<int>(i));
+      const std::array<std::int64_t, 3> cell = {static_cast<std::int64_t>(std::floor(p.x() / leaf)),
+                                                static_cast<std::int64_t>(std::floor(p.y() / leaf)),
+                                                static_cast<std::int64_t>(std::floor(p.z() / leaf))};
+      const std::uint64_t k = key(cell[0], cell[1], cell[2]);
+      const std::size_t s = slotOf(k);
+      if (keys[s] == kFree) {
+        keys[s] = k;
+        holder[s] = static_cast<int>(i);
+        cells.push_back(cell);
+      } else {
+        unite(holder[s], static_cast<int>(i));
+      }
     }
     for (const auto& cell : cells) {
-      const int here = voxels.at(key(cell[0], cell[1], cell[2]));
-      for (long dx = -1; dx <= 1; ++dx)
-        for (long dy = -1; dy <= 1; ++dy)
-          for (long dz = -1; dz <= 1; ++dz) {
-            const auto it = voxels.find(key(cell[0] + dx, cell[1] + dy, cell[2] + dz));
-            if (it != voxels.end()) unite(here, it->second);
+      const int here = holder[slotOf(key(cell[0], cell[1], cell[2]))];
+      for (std::int64_t dx = -1; dx <= 1; ++dx)
+        for (std::int64_t dy = -1; dy <= 1; ++dy)
+          for (std::int64_t dz = -1; dz <= 1; ++dz) {
+            const std::size_t s = slotOf(key(cell[0] + dx, cell[1] + dy, cell[2] + dz));
+            if (keys[s] != kFree) unite(here, holder[s]);
           }
     }
   }
 
-  // An object stays when enough of it is slender.
+  // An object stays when enough of it is slender, counting only points whose shape was seen:
+  // slender (a member-wide run bounded at both ends in some direction) or wide (wider than a
+  // member in every direction). A bar filling the view next to the sensor, cut by the edge of
+  // the field of view, is neither, so it does not outvote the members seen around it.
   std::vector<std::uint8_t> keepLatticeObjects() {
     const std::size_t n = cloud_.points.size();
-    std::vector<int> size(n, 0), slender(n, 0);
+    std::vector<int> seen(n, 0), slender(n, 0);
     for (std::size_t i = 0; i < n; ++i) {
       if (!isCandidate(static_cast<int>(i))) continue;
       const auto r = static_cast<std::size_t>(root(static_cast<int>(i)));
-      ++size[r];
-      slender[r] += slender_[i];
+      const bool isSlender = slender_[i] != 0, isWide = wideDirections_[i] == 4;
+      seen[r] += isSlender || isWide;
+      slender[r] += isSlender;
     }
     std::vector<std::uint8_t> keep(n, 0);
     for (std::size_t i = 0; i < n; ++i) {
       if (!candidate_[i] || !isCandidate(image_.owner[i])) continue;  // its pixel holds something else
       const auto r = static_cast<std::size_t>(root(image_.owner[i]));
-      keep[i] = slender[r] >= config_.minSlenderFraction * size[r];
+      // An object whose shape was nowhere seen cannot be told from a lattice: kept.
+      keep[i] = slender[r] >= config_.minSlenderFraction * seen[r];
     }
     return keep;
   }
@@ -275,9 +349,12 @@ class ObjectTest {
   const ObjectConfig& config_;
   ScanImage image_;
   std::vector<float> range_;
-  std::vector<std::uint8_t> slender_;
+  std::vector<std::uint8_t> candidateHere_;
+  std::vector<std::uint8_t> slender_;         // per point: some run through it is slender
+  std::vector<std::uint8_t> wideDirections_;  // per point: directions whose run is wider than a member
   std::vector<int> parent_;
-  std::vector<int> run_;
+  std::vector<int> line_, run_;
+  bool joining_ = false;
   float footprint_ = 0;  // pixel footprint per metre of range along the current direction
 };
 
@@ -286,6 +363,10 @@ class ObjectTest {
 std::vector<std::uint8_t> latticeObjects(const LabelledCloud& cloud, const std::vector<std::uint8_t>& candidate,
                                          const ObjectConfig& config) {
   return ObjectTest(cloud, candidate, config).run();
+}
+
+double slenderShare(const LabelledCloud& cloud, const std::vector<std::uint8_t>& mask, const ObjectConfig& config) {
+  return ObjectTest(cloud, mask, config).slenderShare();
 }
 
 }  // namespace trellis::segmenter

@@ -80,6 +80,8 @@ void readCoarse(YamlMap& m, CoarseConfig& c) {
   c.oneSidedScore = m.boolean("one_sided_score", c.oneSidedScore);
   c.scoreDistance = nonNegative(m, "score_distance", c.scoreDistance);
   c.scoreSamples = nonNegativeInt(m, "score_samples", c.scoreSamples);
+  c.rejectLatticePlanes = m.boolean("reject_lattice_planes", c.rejectLatticePlanes);
+  c.planeAttempts = positiveInt(m, "plane_attempts", c.planeAttempts);
   c.adaptiveBand = m.boolean("adaptive_band", c.adaptiveBand);
   c.bandSigmas = positive(m, "band_sigmas", c.bandSigmas);
   c.minBand = positive(m, "min_band", c.minBand);
@@ -210,6 +212,8 @@ std::string toYaml(const SegmenterConfig& c) {
       << "  adaptive_band: " << b(c.coarse.adaptiveBand) << "\n"
       << "  band_sigmas: " << c.coarse.bandSigmas << "\n"
       << "  min_band: " << c.coarse.minBand << "\n"
+      << "  reject_lattice_planes: " << b(c.coarse.rejectLatticePlanes) << "\n"
+      << "  plane_attempts: " << c.coarse.planeAttempts << "\n"
       << "fine:\n"
       << "  enabled: " << b(c.fine.enabled) << "\n"
       << "  normals_k: " << c.fine.normalsK << "\n"

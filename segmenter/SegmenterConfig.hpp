@@ -28,6 +28,9 @@ struct CoarseConfig {
   bool adaptiveBand = false;
   double bandSigmas = 4.0;
   double minBand = 0.05;           // m
+  // Improved: a plane whose band looks like a lattice face is no ground (GroundChoice.hpp).
+  bool rejectLatticePlanes = false;
+  int planeAttempts = 3;
 };
 
 enum class ClusterTest { kRatio, kModule, kHybrid };

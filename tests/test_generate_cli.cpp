@@ -20,7 +20,7 @@ using namespace trellis::test;
 
 TEST(GenerateCli, WritesPcdsThatPclReadsWithLabels) {
   const fs::path dir = scratch("pcl");
-  const CliRun run = runTrellis("generate --scene scenes/eval_reticular.yaml --count 2 --seed 3 --out " +
+  const CliRun run = runTrellis("generate --scene scenes/eval_reticular_bare.yaml --count 2 --seed 3 --out " +
                               (dir / "out").string(), dir);
   ASSERT_EQ(run.exitCode, 0) << run.err;
   EXPECT_NE(run.out.find("000001.pcd"), std::string::npos);
@@ -62,7 +62,7 @@ TEST(GenerateCli, Open3DKeepsTheLabelField) {
   if (std::system("/usr/bin/python3 -c 'import open3d' > /dev/null 2>&1") != 0)
     GTEST_SKIP() << "python3-open3d is not installed (tools/install-deps.sh installs it)";
   const fs::path dir = scratch("open3d");
-  ASSERT_EQ(runTrellis("generate --scene scenes/eval_reticular.yaml --count 1 --seed 4 --out " +
+  ASSERT_EQ(runTrellis("generate --scene scenes/eval_reticular_bare.yaml --count 1 --seed 4 --out " +
                         (dir / "out").string(), dir).exitCode, 0);
   const std::string script =
       "import open3d as o3d, numpy as np\n"

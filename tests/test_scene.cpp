@@ -26,7 +26,7 @@ std::string writeTemp(const std::string& name, const std::string& text) {
 }
 
 TEST(SceneFile, EvaluationStructureHasThePapersBars) {
-  const Scene scene = loadSceneFile(kSource + "/scenes/eval_reticular.yaml");
+  const Scene scene = loadSceneFile(kSource + "/scenes/eval_reticular_bare.yaml");
   ASSERT_TRUE(scene.groundHeight);
   EXPECT_EQ(scene.solids.size(), 21u);
   int posts = 0, beams = 0;
@@ -59,7 +59,7 @@ TEST(SceneFile, EvaluationStructureHasThePapersBars) {
 }
 
 TEST(SensorPlacement, TenThousandPosesNeverInsideASolid) {
-  const Scene scene = loadSceneFile(kSource + "/scenes/eval_reticular.yaml");
+  const Scene scene = loadSceneFile(kSource + "/scenes/eval_reticular_bare.yaml");
   for (std::uint64_t i = 0; i < 10000; ++i) {
     const Pose pose = sampleSensorPose(scene, 5, i);
     const Vec3 p = pose.translation();

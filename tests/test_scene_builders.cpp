@@ -135,7 +135,7 @@ TEST(Trees, SpeciesDifferAndCarryTreeLabels) {
 }
 
 std::vector<std::string> shippedScenes() {
-  return {"eval_reticular", "eval_reticular_trees", "terrain_reticular", "train_parallelepipeds", "train_successor",
+  return {"eval_reticular", "eval_reticular_bare", "terrain_reticular", "train_parallelepipeds", "train_successor",
           "truss_orthogonal", "truss_crossed", "pylon", "climber_urdf"};
 }
 
@@ -164,9 +164,9 @@ TEST(ShippedScenes, EveryTriangleIsLabelled) {
 TEST(ShippedScenes, GenerateCloudsWithTheirClasses) {
   const Scanner scanner(loadSensorFile(kSource + "/sensors/os1-128.yaml"));
   const std::vector<std::pair<std::string, std::set<std::uint32_t>>> expected = {
-      {"eval_reticular", {1, 2}},       {"train_parallelepipeds", {1, 3, 4}}, {"truss_orthogonal", {1, 2, 4}},
+      {"eval_reticular_bare", {1, 2}},  {"train_parallelepipeds", {1, 3, 4}}, {"truss_orthogonal", {1, 2, 4}},
       {"truss_crossed", {1, 2, 4}},     {"pylon", {1, 2, 4}},                 {"climber_urdf", {1, 2, 4, 5}},
-      {"eval_reticular_trees", {1, 2, 4}}, {"train_successor", {1, 3, 4}}};
+      {"eval_reticular", {1, 2, 4}},    {"train_successor", {1, 3, 4}}};
   for (const auto& [name, classes] : expected) {
     const SceneTemplate t = loadSceneTemplate(kSource + "/scenes/" + name + ".yaml");
     DrawnScene d = t.draw(1, 0, false);
@@ -234,7 +234,7 @@ TEST(Params, DistributionsDrawWhatTheySay) {
 }
 
 TEST(SceneTemplate, FixedScenesAreStatic) {
-  EXPECT_TRUE(loadSceneTemplate(kSource + "/scenes/eval_reticular.yaml").isStatic());
+  EXPECT_TRUE(loadSceneTemplate(kSource + "/scenes/eval_reticular_bare.yaml").isStatic());
   EXPECT_TRUE(loadSceneTemplate(kSource + "/scenes/terrain_reticular.yaml").isStatic());
   EXPECT_FALSE(loadSceneTemplate(kSource + "/scenes/truss_crossed.yaml").isStatic());
 }
@@ -352,7 +352,7 @@ TEST(EmbreeInstances, LabelsAndNormalsComeThroughInstances) {
 }
 
 TEST(SceneExport, PlyHeaderNamesTheFaceLabels) {
-  const SceneTemplate t = loadSceneTemplate(kSource + "/scenes/eval_reticular.yaml");
+  const SceneTemplate t = loadSceneTemplate(kSource + "/scenes/eval_reticular_bare.yaml");
   const std::string path = writeTemp("eval.ply", "");
   writeScenePly(path, t.draw(0, 0).scene);
   std::ifstream in(path, std::ios::binary);

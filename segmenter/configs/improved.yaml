@@ -1,7 +1,8 @@
 # Trellis "improved": the paper's coarse stage with its failure modes removed by design
 # (segmenter/README.md, "improved"):
 #   coarse  - an area-weighted, one-sided RANSAC that cannot prefer a layer of beams over the
-#             ground, and a near-ground band sized by the ground's own roughness;
+#             ground, a check that the plane is ground and not a face of the lattice (the ground
+#             may be out of view), and a near-ground band sized by the ground's own roughness;
 #   flood   - terrain rising out of the band, smoothly connected to it, is ground;
 #   objects - only objects built of slender members are structure (tree crowns, thick trunks and
 #             hillsides are not);
@@ -24,6 +25,8 @@ coarse:
   adaptive_band: true         # near-ground half band = band_sigmas x robust sigma of the ground
   band_sigmas: 4
   min_band: 0.05              # m
+  reject_lattice_planes: true # a plane whose band passes as a lattice is a face, not the ground:
+  plane_attempts: 3           #   drop its inliers and fit again, up to 3 planes
 fine:
   enabled: false              # the feet stage does its job (see above)
 flood:

@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "segmenter/ClusterTest.hpp"
+#include "segmenter/GroundChoice.hpp"
 #include "segmenter/GroundPlane.hpp"
 #include "segmenter/LocalShape.hpp"
 #include "segmenter/ObjectTest.hpp"
@@ -165,11 +166,14 @@ class LazyNormals {
 };
 }  // namespace
 
-void floodStage(const LabelledCloud& cloud, const FloodConfig& config, const Eigen::Vector3f& groundNormal,
+void floodStage(const LabelledCloud& cloud, const FloodConfig& config, const Eigen::Vector4f& ground, float band,
                 NeighbourSearch& search, Workspace& w) {
+  const Eigen::Vector3f groundNormal = ground.head<3>();
   std::vector<int> seeds;
   for (int i : w.nearIds)
-    if (!w.structure[static_cast<std::size_t>(i)]) seeds.push_back(i);
+    if (!w.structure[static_cast<std::size_t>(i)] &&
+        floodSeed(ground.head<3>().dot(cloud.points[static_cast<std::size_t>(i)]) + ground[3], band))
+      seeds.push_back(i);
   LazyNormals normals(cloud, search, w, config.normalsK, config.normalsK);
   const auto neighboursOf = [&](int i, int* out) {
     return search.nearest(i, w.valid.data(), config.neighbours, out, 0);
@@ -248,13 +252,16 @@ SegmentResult FastSegmenter::segment(const LabelledCloud& cloud) const {
       for (int i : w.validIds) voxels.push_back(cloud.points[static_cast<std::size_t>(i)]);
     }
     clock.mark("voxel");
-    const PlaneFit fit =
-        fitGroundPlane(voxels, config_.coarse, pixelSolidAngle(organized ? cloud.width : 512));
+    const double solidAngle = pixelSolidAngle(organized ? cloud.width : 512);
+    const GroundChoice ground =
+        chooseGround(cloud, std::move(voxels), config_.coarse, config_.objects,
+                     [&](const std::vector<Eigen::Vector3f>& v) { return fitGroundPlane(v, config_.coarse, solidAngle); });
+    const PlaneFit& fit = ground.fit;
     clock.mark("ransac");
     result.groundFound = fit.found;
     result.ground = fit.plane;
     w.nearGround.assign(n, 0);
-    band = fit.found ? nearGroundBand(cloud.points, fit.plane, config_.coarse) : 0.0f;
+    band = ground.band;
     for (int i : w.validIds) {
       const float s = fit.plane.head<3>().dot(cloud.points[static_cast<std::size_t>(i)]) + fit.plane[3];
       if (fit.found && std::fabs(s) <= band) {
@@ -281,7 +288,7 @@ SegmentResult FastSegmenter::segment(const LabelledCloud& cloud) const {
     clock.mark("cluster_test");
   }
   if (config_.flood.enabled && result.groundFound) {
-    floodStage(cloud, config_.flood, result.ground.head<3>(), *search, w);
+    floodStage(cloud, config_.flood, result.ground, band, *search, w);
     clock.mark("flood");
   }
   if (config_.objects.enabled) {

@@ -37,7 +37,7 @@ int regionGrowingStage(const FineConfig& config, Workspace& w, std::vector<int>&
 void clusterTestStage(const LabelledCloud& cloud, const FineConfig& config,
                       const std::vector<int>& labels, const std::vector<int>& sizes, Workspace& w);
 // Improved: clears w.structure where candidates are smoothly connected ground (FloodConfig).
-void floodStage(const LabelledCloud& cloud, const FloodConfig& config, const Eigen::Vector3f& groundNormal,
+void floodStage(const LabelledCloud& cloud, const FloodConfig& config, const Eigen::Vector4f& ground, float band,
                 NeighbourSearch& search, Workspace& w);
 // Improved: keeps w.structure only on lattice objects (ObjectTest.hpp).
 void objectStage(const LabelledCloud& cloud, const ObjectConfig& config, Workspace& w);

@@ -12,6 +12,7 @@
 #include <pcl/segmentation/sac_segmentation.h>
 
 #include "segmenter/ClusterTest.hpp"
+#include "segmenter/GroundChoice.hpp"
 #include "segmenter/GroundPlane.hpp"
 #include "segmenter/LocalShape.hpp"
 #include "segmenter/ObjectTest.hpp"
@@ -149,13 +150,16 @@ std::vector<int> idsOf(const std::vector<std::uint8_t>& mask) {
 }  // namespace
 
 std::vector<int> floodStage(const XyzCloud& cloud, const std::vector<int>& nearGround,
-                            const std::vector<int>& candidates, const Eigen::Vector3f& groundNormal,
+                            const std::vector<int>& candidates, const Eigen::Vector4f& ground, float band,
                             const FloodConfig& config) {
   if (cloud.size() < static_cast<std::size_t>(config.normalsK)) return candidates;
+  const Eigen::Vector3f groundNormal = ground.head<3>();
   std::vector<std::uint8_t> structure = maskOf(cloud.size(), candidates);
   std::vector<int> seeds;
   for (int i : nearGround)
-    if (!structure[static_cast<std::size_t>(i)]) seeds.push_back(i);
+    if (!structure[static_cast<std::size_t>(i)] &&
+        floodSeed(groundNormal.dot(cloud[static_cast<std::size_t>(i)].getVector3fMap()) + ground[3], band))
+      seeds.push_back(i);
   ReturnsIndex index(cloud, config.normalsK);
   floodGround(seeds, groundNormal, config, structure,
               [&](int i, int* out) { return index.nearest(i, config.neighbours, out); },
@@ -250,12 +254,18 @@ SegmentResult ReferenceSegmenter::segment(const LabelledCloud& in) const {
       *voxels = cloud;
     }
     clock.mark("voxel");
-    const PlaneFit fit =
-        groundPlane(*voxels, config_.coarse, pixelSolidAngle(in.organized() ? in.width : 512));
+    const double solidAngle = pixelSolidAngle(in.organized() ? in.width : 512);
+    const GroundChoice ground = chooseGround(in, asVectors(*voxels), config_.coarse, config_.objects,
+                                             [&](const std::vector<Eigen::Vector3f>& v) {
+                                               XyzCloud remaining;
+                                               for (const auto& p : v) remaining.push_back(pcl::PointXYZ(p.x(), p.y(), p.z()));
+                                               return groundPlane(remaining, config_.coarse, solidAngle);
+                                             });
+    const PlaneFit& fit = ground.fit;
     clock.mark("ransac");
     result.groundFound = fit.found;
     result.ground = fit.plane;
-    band = fit.found ? nearGroundBand(in.points, fit.plane, config_.coarse) : 0.0f;
+    band = ground.band;
     for (std::size_t i = 0; i < cloud.size(); ++i) {
       const float s = fit.plane.head<3>().dot(cloud[i].getVector3fMap()) + fit.plane[3];
       (fit.found && std::fabs(s) <= band ? nearGround : structure)
@@ -268,7 +278,7 @@ SegmentResult ReferenceSegmenter::segment(const LabelledCloud& in) const {
   }
   if (config_.fine.enabled) fineStage(cloud, nearGround, config_.fine, structure, clock);
   if (config_.flood.enabled && result.groundFound) {
-    structure = floodStage(cloud, nearGround, structure, result.ground.head<3>(), config_.flood);
+    structure = floodStage(cloud, nearGround, structure, result.ground, band, config_.flood);
     clock.mark("flood");
   }
   if (config_.objects.enabled) {

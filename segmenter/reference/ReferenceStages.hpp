@@ -24,7 +24,7 @@ void fineStage(const XyzCloud& cloud, const std::vector<int>& nearGround, const 
                std::vector<int>& structure, StageClock& clock);
 // Improved: candidates that are not ground smoothly connected to the near-ground points.
 std::vector<int> floodStage(const XyzCloud& cloud, const std::vector<int>& nearGround,
-                            const std::vector<int>& candidates, const Eigen::Vector3f& groundNormal,
+                            const std::vector<int>& candidates, const Eigen::Vector4f& ground, float band,
                             const FloodConfig& config);
 // Improved: the candidates on lattice objects (ObjectTest.hpp); origin maps cloud to input indices.
 std::vector<int> objectStage(const LabelledCloud& in, const std::vector<int>& origin,

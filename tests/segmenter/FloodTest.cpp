@@ -38,7 +38,7 @@ TEST(Flood, TakesBackRisingTerrainKeepsBar) {
   std::size_t groundCount = 0;
   const auto points = hillAndBar(groundCount);
   const trellis::LabelledCloud cloud = trellis::test::denseCloud(points);
-  const Eigen::Vector3f up(0, 0, 1);
+  const Eigen::Vector4f plane(0, 0, 1, 0);  // z = 0, band 0.5 m
   FloodConfig config;
   config.enabled = true;
 
@@ -57,7 +57,7 @@ TEST(Flood, TakesBackRisingTerrainKeepsBar) {
                                             [&](int i) { return static_cast<std::size_t>(i) < groundCount; });
   ASSERT_GT(hillCandidates, 1000);  // the hill really leaves the band
   auto search = makeKdTreeNeighbours(cloud);
-  fast::floodStage(cloud, config, up, *search, w);
+  fast::floodStage(cloud, config, plane, 0.5f, *search, w);
   std::size_t hillKept = 0, barKept = 0, barCandidates = 0;
   for (int i : candidates) {
     const bool bar = static_cast<std::size_t>(i) >= groundCount;
@@ -69,7 +69,7 @@ TEST(Flood, TakesBackRisingTerrainKeepsBar) {
 
   reference::XyzCloud xyz;
   for (const auto& p : points) xyz.push_back(pcl::PointXYZ(p.x(), p.y(), p.z()));
-  const std::vector<int> kept = reference::floodStage(xyz, nearGround, candidates, up, config);
+  const std::vector<int> kept = reference::floodStage(xyz, nearGround, candidates, plane, 0.5f, config);
   const auto bars = std::count_if(kept.begin(), kept.end(), [&](int i) { return static_cast<std::size_t>(i) >= groundCount; });
   EXPECT_GT(static_cast<double>(bars), 0.98 * static_cast<double>(barCandidates));
   EXPECT_LT(static_cast<double>(kept.size()) - static_cast<double>(bars), 0.02 * static_cast<double>(hillCandidates));

@@ -1,0 +1,58 @@
+#pragma once
+// The coarse stage's plane, shared by both implementations. RANSAC returns a plane even when the
+// ground is out of view (a sensor high on a pylon) or when a face of the lattice outscores rolling
+// terrain; improved (reject_lattice_planes) therefore asks whether the plane's near-ground band
+// looks like ground: a band that would pass the object test as a lattice (ObjectTest.hpp) is a
+// face, its inlier voxels are dropped and RANSAC runs again, up to plane_attempts planes.
+#include <cmath>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "io/CloudReader.hpp"
+#include "segmenter/GroundPlane.hpp"
+#include "segmenter/ObjectTest.hpp"
+#include "segmenter/SegmenterConfig.hpp"
+
+namespace trellis::segmenter {
+
+struct GroundChoice {
+  PlaneFit fit;          // fit.found = false when no plane was accepted
+  float band = 0;        // near-ground half band, m
+  int facesRejected = 0;
+};
+
+// fitPlane(voxels) -> PlaneFit: the implementation's RANSAC.
+template <typename FitPlane>
+GroundChoice chooseGround(const LabelledCloud& cloud, std::vector<Eigen::Vector3f> voxels, const CoarseConfig& coarse,
+                          const ObjectConfig& objects, FitPlane fitPlane) {
+  GroundChoice choice;
+  const int attempts = coarse.rejectLatticePlanes ? coarse.planeAttempts : 1;
+  for (int attempt = 0; attempt < attempts; ++attempt) {
+    const PlaneFit fit = fitPlane(voxels);
+    if (!fit.found) break;
+    const float band = nearGroundBand(cloud.points, fit.plane, coarse);
+    const auto height = [&](const Eigen::Vector3f& p) { return fit.plane.head<3>().dot(p) + fit.plane[3]; };
+    if (coarse.rejectLatticePlanes) {
+      std::vector<std::uint8_t> inBand(cloud.points.size(), 0);
+      for (std::size_t i = 0; i < cloud.points.size(); ++i)
+        inBand[i] = cloud.hasReturn(i) && std::fabs(height(cloud.points[i])) <= band;
+      if (slenderShare(cloud, inBand, objects) > objects.minSlenderFraction) {
+        ++choice.facesRejected;
+        const float drop = static_cast<float>(coarse.scoreDistance > 0 ? coarse.scoreDistance : coarse.distance);
+        std::vector<Eigen::Vector3f> rest;
+        for (const auto& v : voxels)
+          if (std::fabs(height(v)) > drop) rest.push_back(v);
+        voxels.swap(rest);
+        continue;
+      }
+    }
+    choice.fit = fit;
+    choice.band = band;
+    return choice;
+  }
+  choice.fit = PlaneFit{};
+  return choice;
+}
+
+}  // namespace trellis::segmenter
