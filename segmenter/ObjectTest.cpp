@@ -15,6 +15,10 @@ struct ScanImage {
   std::vector<int> point;   // pixel -> point index, -1 = empty
   std::vector<int> owner;   // point -> the point holding its pixel (itself, or the nearer one)
   double rowStep = 0, colStep = 0;  // rad
+  // An empty pixel of an organized scan is a ray without a return: sky, or beyond the range. In
+  // a projected dense cloud it may just as well be a point someone dropped (the authors cut the
+  // ground to 25k points), so it says nothing.
+  bool emptyIsSky = true;
 };
 
 float elevationOf(const Eigen::Vector3f& p) { return std::atan2(p.z(), std::hypot(p.x(), p.y())); }
@@ -45,31 +49,43 @@ ScanImage imageOf(const LabelledCloud& cloud, const ObjectConfig& config) {
   } else {
     // Spherical projection onto the sensor's grid (rows evenly over the vertical field of view);
     // where two points share a pixel the nearer holds it and the other follows its decision.
+    image.emptyIsSky = false;
     image.width = config.columns;
     image.height = config.rows;
     image.point.assign(static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height), -1);
     const double fov = config.verticalFovDeg * M_PI / 180.0;
     image.rowStep = fov / (image.height - 1);
+    // Continuous pixel coordinates; the scan's rays sit at a fixed phase within the pixel grid
+    // (its columns start at some encoder angle), so each axis is shifted by the circular mean of
+    // the fractional parts before rounding - else rays on a bin edge scatter over two pixels.
+    std::vector<Eigen::Vector2d> uv(n, Eigen::Vector2d::Zero());
+    Eigen::Vector2d sinSum = Eigen::Vector2d::Zero(), cosSum = Eigen::Vector2d::Zero();
     for (std::size_t i = 0; i < n; ++i) {
       if (!cloud.hasReturn(i)) continue;
       const Eigen::Vector3f& p = cloud.points[i];
-      const double row = std::round((0.5 * fov - elevationOf(p)) / image.rowStep);
-      const double col = std::floor((std::atan2(p.y(), p.x()) + M_PI) / (2 * M_PI) * image.width);
-      const int r = std::clamp(static_cast<int>(row), 0, image.height - 1);
-      const int c = std::clamp(static_cast<int>(col), 0, image.width - 1);
-      int& held = image.point[static_cast<std::size_t>(r * image.width + c)];
-      if (held < 0 || p.squaredNorm() < cloud.points[static_cast<std::size_t>(held)].squaredNorm())
+      const double elevation = std::atan2(p.z() - config.lidarHeight, std::hypot(p.x(), p.y()) - config.beamRadius);
+      uv[i] = {(std::atan2(p.y(), p.x()) + M_PI) / (2 * M_PI) * image.width, (0.5 * fov - elevation) / image.rowStep};
+      for (int a = 0; a < 2; ++a) {
+        sinSum[a] += std::sin(2 * M_PI * uv[i][a]);
+        cosSum[a] += std::cos(2 * M_PI * uv[i][a]);
+      }
+    }
+    Eigen::Vector2d phase;
+    for (int a = 0; a < 2; ++a) phase[a] = std::atan2(sinSum[a], cosSum[a]) / (2 * M_PI);
+    const auto pixelOf = [&](std::size_t i) {
+      int c = static_cast<int>(std::lround(uv[i][0] - phase[0])) % image.width;
+      if (c < 0) c += image.width;
+      const int r = std::clamp(static_cast<int>(std::lround(uv[i][1] - phase[1])), 0, image.height - 1);
+      return static_cast<std::size_t>(r * image.width + c);
+    };
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!cloud.hasReturn(i)) continue;
+      int& held = image.point[pixelOf(i)];
+      if (held < 0 || cloud.points[i].squaredNorm() < cloud.points[static_cast<std::size_t>(held)].squaredNorm())
         held = static_cast<int>(i);
     }
-    for (std::size_t i = 0; i < n; ++i) {
-      if (!cloud.hasReturn(i)) continue;
-      const Eigen::Vector3f& p = cloud.points[i];
-      const double row = std::round((0.5 * fov - elevationOf(p)) / image.rowStep);
-      const double col = std::floor((std::atan2(p.y(), p.x()) + M_PI) / (2 * M_PI) * image.width);
-      const int r = std::clamp(static_cast<int>(row), 0, image.height - 1);
-      const int c = std::clamp(static_cast<int>(col), 0, image.width - 1);
-      image.owner[i] = image.point[static_cast<std::size_t>(r * image.width + c)];
-    }
+    for (std::size_t i = 0; i < n; ++i)
+      if (cloud.hasReturn(i)) image.owner[i] = image.point[pixelOf(i)];
   }
   image.colStep = 2 * M_PI / image.width;
   return image;
@@ -90,6 +106,7 @@ ScanImage subsampled(const ScanImage& full, int stride) {
       if (i >= 0) image.owner[static_cast<std::size_t>(i)] = i;
     }
   image.rowStep = full.rowStep * stride;
+  image.emptyIsSky = full.emptyIsSky;
   image.colStep = 2 * M_PI / image.width;
   return image;
 }
@@ -132,9 +149,8 @@ class ObjectTest {
     std::size_t seen = 0, slender = 0;
     for (std::size_t i = 0; i < cloud_.points.size(); ++i) {
       if (!candidateHere_[i]) continue;
-      const bool isSlender = slender_[i] != 0;
-      seen += isSlender || wideDirections_[i] == 2;
-      slender += isSlender;
+      ++seen;
+      slender += slender_[i] != 0;
     }
     return seen > 0 ? static_cast<double>(slender) / static_cast<double>(seen) : 0.0;
   }
@@ -173,7 +189,7 @@ class ObjectTest {
   // run's width.
   bool bounded(int end, int beyond) const {
     if (beyond == kBorder) return false;
-    if (beyond == kEmpty) return true;
+    if (beyond == kEmpty) return image_.emptyIsSky;
     if (isCandidate(beyond)) return range(beyond) > range(end) + limit(end);
     return range(beyond) > range(end) - limit(end);
   }

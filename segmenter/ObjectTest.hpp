@@ -19,8 +19,8 @@ namespace trellis::segmenter {
 std::vector<std::uint8_t> latticeObjects(const LabelledCloud& cloud, const std::vector<std::uint8_t>& candidate,
                                          const ObjectConfig& config);
 
-// Of the points in `mask` whose shape was seen, the share that is slender (0 when none was seen):
-// near 0 for the ground, near 1 for a face of a lattice.
+// The share of the points in `mask` that are seen to be slender (0 for an empty mask): near 0 for
+// the ground, near 1 for a face of a lattice.
 double slenderShare(const LabelledCloud& cloud, const std::vector<std::uint8_t>& mask, const ObjectConfig& config);
 
 }  // namespace trellis::segmenter

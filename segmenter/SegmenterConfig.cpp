@@ -123,6 +123,8 @@ void readObjects(YamlMap& m, ObjectConfig& c) {
   c.rows = positiveInt(m, "rows", c.rows);
   if (c.rows < 2) m.fail(m.child("rows"), "'rows' must be >= 2");
   c.verticalFovDeg = positive(m, "vertical_fov_deg", c.verticalFovDeg);
+  c.lidarHeight = m.number("lidar_height", c.lidarHeight);
+  c.beamRadius = nonNegative(m, "beam_radius", c.beamRadius);
 }
 
 void readFeet(YamlMap& m, FeetConfig& c) {
@@ -241,6 +243,8 @@ std::string toYaml(const SegmenterConfig& c) {
       << "  columns: " << c.objects.columns << "\n"
       << "  rows: " << c.objects.rows << "\n"
       << "  vertical_fov_deg: " << c.objects.verticalFovDeg << "\n"
+      << "  lidar_height: " << c.objects.lidarHeight << "\n"
+      << "  beam_radius: " << c.objects.beamRadius << "\n"
       << "feet:\n"
       << "  enabled: " << b(c.feet.enabled) << "\n"
       << "  min_steep_deg: " << c.feet.minSteepDeg << "\n"

@@ -66,6 +66,8 @@ struct ObjectConfig {
   int columns = 512;
   int rows = 128;
   double verticalFovDeg = 45.0;       // rows spread evenly over +-fov/2
+  double lidarHeight = 0.03618;       // m: the beams' origin above the cloud's frame (OS1: 36.18 mm)
+  double beamRadius = 0.015806;       // m: ...and off its axis (OS1: 15.806 mm)
 };
 
 // Improved only: structure reaches down into the near-ground band over steep surfaces (a post's

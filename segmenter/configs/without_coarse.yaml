@@ -23,3 +23,8 @@ density:
   enabled: true
   radius: 0.1                 # m
   min_neighbours: 5
+fast:
+  # Region growing over the whole cloud is sensitive to which 30 neighbours a normal uses: the
+  # fast path takes the 3D-nearest of twice as many window pixels, as PCL's kNN would (within
+  # 0.005 F1 of the reference; ~3x the normals' cost).
+  exact_neighbours: true

@@ -20,8 +20,8 @@ namespace trellis::segmenter {
 namespace fast {
 
 
-// Normals from k nearest near-ground points; the first `neighbours` of the same sorted list are
-// kept for region growing (PCL's two kNN searches answered by one).
+// Normals from k nearest near-ground points; the first `neighbours` of the same list are kept for
+// region growing (PCL's two kNN searches answered by one).
 void normalsStage(const LabelledCloud& cloud, const FineConfig& config, bool exactNeighbours,
                   NeighbourSearch& search, Workspace& w) {
   const int k = config.normalsK;
@@ -30,9 +30,12 @@ void normalsStage(const LabelledCloud& cloud, const FineConfig& config, bool exa
   w.curvature.assign(cloud.points.size(), std::numeric_limits<float>::infinity());
   w.neighbours.assign(cloud.points.size() * static_cast<std::size_t>(w.stride), -1);
   w.neighbourCount.assign(cloud.points.size(), 0);
-  std::vector<int> ids(static_cast<std::size_t>(k));
+  // exact: the k 3D-nearest of twice as many window candidates, nearest first (closer to PCL's
+  // kNN, ~3x the cost); else the first k in angular order.
+  const int pool = exactNeighbours ? 2 * k : k;
+  std::vector<int> ids(static_cast<std::size_t>(pool));
   for (int i : w.nearIds) {
-    const int n = search.nearest(i, w.nearGround.data(), k, ids.data(), exactNeighbours ? w.stride : 0);
+    const int n = std::min(k, search.nearest(i, w.nearGround.data(), pool, ids.data(), exactNeighbours ? k : 0));
     const int kept = std::min(n, w.stride);
     std::copy(ids.begin(), ids.begin() + kept,
               w.neighbours.begin() + static_cast<std::ptrdiff_t>(i) * w.stride);
