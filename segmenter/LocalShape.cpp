@@ -28,21 +28,6 @@ Eigen::Matrix3f covariance(const std::vector<Eigen::Vector3f>& points, const int
 }
 }  // namespace
 
-void localEigenvalues(const std::vector<Eigen::Vector3f>& points, const int* ids, int count,
-                      float lambda[3]) {
-  Eigen::Matrix3f c = covariance(points, ids, count);
-  // Scale to avoid over/underflow in the cubic, as pcl::eigen33 does.
-  const float scale = c.cwiseAbs().maxCoeff();
-  if (!(scale > 0)) {
-    lambda[0] = lambda[1] = lambda[2] = 0;
-    return;
-  }
-  c /= scale;
-  Eigen::Vector3f roots;
-  pcl::computeRoots(c, roots);  // ascending
-  for (int i = 0; i < 3; ++i) lambda[i] = std::max(0.0f, roots[i] * scale);
-}
-
 void localNormal(const std::vector<Eigen::Vector3f>& points, const int* ids, int count,
                  Eigen::Vector3f& normal, float& curvature) {
   const Eigen::Matrix3f c = covariance(points, ids, count);

@@ -10,10 +10,6 @@
 
 namespace trellis::segmenter {
 
-// Covariance eigenvalues (ascending) of points[ids[0..count)], closed form (pcl::computeRoots).
-void localEigenvalues(const std::vector<Eigen::Vector3f>& points, const int* ids, int count,
-                      float lambda[3]);
-
 // Surface normal and PCL curvature lambda0 / (lambda0 + lambda1 + lambda2) of points[ids[..]],
 // the same arithmetic as pcl::NormalEstimation (float, shifted by the first point, eigen33).
 void localNormal(const std::vector<Eigen::Vector3f>& points, const int* ids, int count,

@@ -33,19 +33,24 @@ ScanImage imageOf(const LabelledCloud& cloud, const ObjectConfig& config) {
     image.point.assign(n, -1);
     for (std::size_t i = 0; i < n; ++i)
       if (cloud.hasReturn(i)) image.point[i] = image.owner[i] = static_cast<int>(i);
-    // The sensor's own row spacing, from the elevations its rows span (one return per row).
-    float lo = 10, hi = -10;
+    // The sensor's own row spacing, from the elevations of its first and last rows with a return.
+    int firstRow = -1, lastRow = -1;
+    float firstElevation = 0, lastElevation = 0;
     for (int r = 0; r < image.height; ++r)
       for (int c = 0; c < image.width; ++c) {
         const std::size_t i = static_cast<std::size_t>(r) * cloud.width + static_cast<std::size_t>(c);
         if (!cloud.hasReturn(i)) continue;
-        const float e = elevationOf(cloud.points[i]);
-        lo = std::min(lo, e);
-        hi = std::max(hi, e);
+        if (firstRow < 0) {
+          firstRow = r;
+          firstElevation = elevationOf(cloud.points[i]);
+        }
+        lastRow = r;
+        lastElevation = elevationOf(cloud.points[i]);
         break;
       }
-    image.rowStep = hi > lo ? static_cast<double>(hi - lo) / (image.height - 1)
-                            : config.verticalFovDeg * M_PI / 180.0 / (image.height - 1);
+    const double span = std::fabs(static_cast<double>(firstElevation) - lastElevation);
+    image.rowStep = lastRow > firstRow ? span / (lastRow - firstRow)
+                                       : config.verticalFovDeg * M_PI / 180.0 / (image.height - 1);
   } else {
     // Spherical projection onto the sensor's grid (rows evenly over the vertical field of view);
     // where two points share a pixel the nearer holds it and the other follows its decision.

@@ -75,7 +75,7 @@ struct ObjectConfig {
 // 50 points narrower than 0.5 m. Grown from structure within `reach` above the band.
 struct FeetConfig {
   bool enabled = false;
-  double minSteepDeg = 60.0;    // band points on surfaces at least this steep join (terrain <= 30)
+  double minSteepDeg = 45.0;    // band points on surfaces closer to vertical than to horizontal join
   double smoothnessDeg = 30.0;  // normal within this of the point grown from
   double reach = 0.3;           // m above the band
   int neighbours = 10;          // growth neighbourhood (k nearest returns)
@@ -99,7 +99,7 @@ struct DensityConfig {
   bool enabled = true;
   double radius = 0.1;     // m
   int minNeighbours = 5;   // neighbours (not counting the point) needed to stay structure
-  // Range-adaptive radius (improved): radius = max(radius, rangeFactor * range * column spacing)
+  // Range-adaptive radius: radius = max(radius, rangeFactor * range * column spacing)
   // so the filter means "isolated in the scan" at every range instead of gating at ~8 m.
   bool rangeAdaptive = false;
   double rangeFactor = 2.5;  // multiples of the sensor's column spacing at the point's range
@@ -114,8 +114,8 @@ struct FastConfig {
   // column spacing at the point's range) away (depth edges are cut, surfaces kept).
   double distanceColumns = 3.0;
   double minDistance = 0.1;  // m
-  // Region growing's neighbours: the exact 3D-nearest of the window answer (true) or its first in
-  // angular order (false, faster; agrees with the reference as well on the paper's variants).
+  // The fine stage's neighbours: the 3D-nearest of a doubled window answer, nearest first (true,
+  // ~3x the normals' cost; without_coarse needs it), or the first in angular order (false).
   bool exactNeighbours = false;
 };
 

@@ -3,7 +3,7 @@
 # timings.csv; segmenter only, no I/O, warm-up excluded) for the reference (PCL) and the fast
 # implementation in the same run, and their ratio.
 #
-# Usage: tools/bench-segment.sh [CONFIG] [CLOUD_DIR]
+# Usage: [REPEATS=3] tools/bench-segment.sh [CONFIG] [CLOUD_DIR]
 #   CONFIG     segmenter config (default segmenter/configs/hybrid.yaml)
 #   CLOUD_DIR  folder of >= 50 clouds; default: generated once into $BENCH_DIR/eval
 #              (trellis generate --scene scenes/eval_reticular.yaml --count 50 --seed 7)
@@ -23,7 +23,7 @@ fi
 
 CLOUDS=${2:-}
 if [[ -z "$CLOUDS" ]]; then
-  CLOUDS="$BENCH_DIR/eval"
+  CLOUDS="$BENCH_DIR/eval_reticular"
   if [[ $(ls "$CLOUDS/clouds"/*.pcd 2>/dev/null | wc -l) -lt 50 ]]; then
     "$TRELLIS" generate --scene scenes/eval_reticular.yaml --count 50 --seed 7 --out "$CLOUDS" >/dev/null
   fi
@@ -41,13 +41,27 @@ stats() {
     }'
 }
 
+# The machine is shared and noisy: the fast path runs REPEATS times (default 3) around the
+# reference run, and the median of its per-run medians is reported with the spread.
+REPEATS=${REPEATS:-3}
 declare -A MEDIAN
+echo "machine: $(nproc) cores, load $(cut -d' ' -f1-3 /proc/loadavg)"
 printf "%-10s %10s %10s %7s   (%s, 1 thread)\n" implementation "median ms" "p90 ms" clouds "$CONFIG"
-for impl in reference fast; do
-  out="$BENCH_DIR/pred-$impl"
-  "$TRELLIS" segment --config "$CONFIG" --in "$CLOUDS" --out "$out" --threads 1 --implementation "$impl" >/dev/null
+fast_medians=()
+run() {  # implementation tag
+  local out="$BENCH_DIR/pred-$2"
+  "$TRELLIS" segment --config "$CONFIG" --in "$CLOUDS" --out "$out" --threads 1 --implementation "$1" >/dev/null
   read -r median p90 count < <(stats "$out/timings.csv")
-  MEDIAN[$impl]=$median
-  printf "%-10s %10s %10s %7s\n" "$impl" "$median" "$p90" "$count"
+  printf "%-10s %10s %10s %7s\n" "$1" "$median" "$p90" "$count"
+}
+for ((k = 0; k < REPEATS; k++)); do
+  run fast "fast-$k"
+  fast_medians+=("$median")
+  if ((k == 0)); then
+    run reference reference
+    MEDIAN[reference]=$median
+  fi
 done
+MEDIAN[fast]=$(printf "%s\n" "${fast_medians[@]}" | sort -g | awk '{ v[NR] = $1 } END { print v[int((NR + 1) / 2)] }')
+echo "fast, median of $REPEATS runs: ${MEDIAN[fast]} ms (runs: ${fast_medians[*]})"
 awk -v r="${MEDIAN[reference]}" -v f="${MEDIAN[fast]}" 'BEGIN { printf "speed-up (median reference / median fast): %.1fx\n", r / f }'

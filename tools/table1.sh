@@ -2,7 +2,8 @@
 # Reproduces the ICINCO 2023 paper's Table 1 on a fresh evaluation set: generates --count clouds of
 # scenes/eval_reticular.yaml (default 904, as the paper), runs every variant with the `reference`
 # implementation (PCL stages, the authors' values) plus `improved` on the fast path, and prints
-# P R F1 TP FP TN FN ms with the paper's row beside each, for two protocols:
+# P R F1 TP FP TN FN ms with the paper's row beside each - then each paper variant's F1 on the
+# fast path beside the reference's - for two protocols:
 #   full  - the full OS1-128 scans (Trellis's default)
 #   paper - each cloud cut to 25,000 points by dropping ground points only, as the authors did.
 # Usage: tools/table1.sh [--count N] [--seed S] [--threads T] [--out DIR] [--protocol full|paper|both]
@@ -50,13 +51,21 @@ if [[ " ${protocols[*]} " == *" paper "* ]] && [ ! -d "$out/paper/data" ]; then
   "$trellis" dataset cut --in "$out/full/data" --out "$out/paper/data" --points 25000 --seed "$seed"
 fi
 
+# Each paper variant runs on both implementations (the table shows the reference, the agreement
+# table below it the fast path); improved runs on the fast path.
+run() {  # protocol variant implementation name
+  "$trellis" segment --config "segmenter/configs/$2.yaml" --implementation "$3" \
+    --in "$out/$1/data" --out "$out/$1/pred-$4" --threads "$threads" > /dev/null
+  "$trellis" evaluate --truth "$out/$1/data" --pred "$out/$1/pred-$4" --out "$out/$1/eval-$4" > /dev/null
+}
 for p in "${protocols[@]}"; do
   for v in $variants; do
-    impl=reference
-    [ "$v" = improved ] && impl=fast
-    "$trellis" segment --config "segmenter/configs/$v.yaml" --implementation "$impl" \
-      --in "$out/$p/data" --out "$out/$p/pred-$v" --threads "$threads" > /dev/null
-    "$trellis" evaluate --truth "$out/$p/data" --pred "$out/$p/pred-$v" --out "$out/$p/eval-$v" > /dev/null
+    if [ "$v" = improved ]; then
+      run "$p" "$v" fast "$v"
+    else
+      run "$p" "$v" reference "$v"
+      run "$p" "$v" fast "$v-fast"
+    fi
   done
 done
 
@@ -81,5 +90,16 @@ for p in protocols:
                f"{fmt(m.get('f1'))} {m['tp']:9d} {m['fp']:8d} {m['tn']:9d} {m['fn']:8d} {t['p50_ms']:7.1f}   |")
         row += f" {ref[0]:.4f} {ref[1]:.4f} {ref[2]:.4f} {ref[3]:4d}" if ref else "  (not in the paper)"
         print(row)
+    print(f"\nfast vs reference, same clouds ({p}): micro F1, |delta F1| (goal <= 0.005), fast ms = p50 per cloud")
+    for v in paper:
+        a, b = f"{out}/{p}/eval-{v}/summary.json", f"{out}/{p}/eval-{v}-fast/summary.json"
+        if v == "improved" or not (os.path.exists(a) and os.path.exists(b)):
+            continue
+        ref, fast = json.load(open(a)), json.load(open(b))
+        fr, ff = ref["micro"].get("f1"), fast["micro"].get("f1")
+        if fr is None or ff is None:
+            continue
+        print(f"  {v:<15} reference {fr:.4f}  fast {ff:.4f}  delta {abs(ff - fr):.4f}  "
+              f"fast ms {fast['timing']['stages']['total']['p50_ms']:6.1f}")
 PY
 echo "total $(( $(date +%s) - start )) s; per-cloud CSVs and HTML reports under $out/*/eval-*/"
