@@ -26,10 +26,12 @@ void normalsStage(const LabelledCloud& cloud, const FineConfig& config, bool exa
                   NeighbourSearch& search, Workspace& w) {
   const int k = config.normalsK;
   w.stride = std::min(config.neighbours, k);
-  w.normals.assign(cloud.points.size(), Eigen::Vector3f::Zero());
-  w.curvature.assign(cloud.points.size(), std::numeric_limits<float>::infinity());
-  w.neighbours.assign(cloud.points.size() * static_cast<std::size_t>(w.stride), -1);
-  w.neighbourCount.assign(cloud.points.size(), 0);
+  // Only the near-ground points' entries are ever read (their neighbours are near-ground points
+  // too), so the arrays are sized, not filled: filling them cost more than the region growing.
+  w.normals.resize(cloud.points.size());
+  w.curvature.resize(cloud.points.size());
+  w.neighbours.resize(cloud.points.size() * static_cast<std::size_t>(w.stride));
+  w.neighbourCount.resize(cloud.points.size());
   // exact: the k 3D-nearest of twice as many window candidates, nearest first (closer to PCL's
   // kNN, ~3x the cost); else the first k in angular order.
   const int pool = exactNeighbours ? 2 * k : k;
@@ -42,6 +44,8 @@ void normalsStage(const LabelledCloud& cloud, const FineConfig& config, bool exa
     w.neighbourCount[static_cast<std::size_t>(i)] = static_cast<std::uint8_t>(kept);
     // Fewer than 3 points span no plane: a zero normal joins no region, an infinite curvature
     // seeds last and never grows.
+    w.normals[static_cast<std::size_t>(i)].setZero();
+    w.curvature[static_cast<std::size_t>(i)] = std::numeric_limits<float>::infinity();
     if (n < 3) continue;
     localNormal(cloud.points, ids.data(), n, w.normals[static_cast<std::size_t>(i)],
                 w.curvature[static_cast<std::size_t>(i)]);

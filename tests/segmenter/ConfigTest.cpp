@@ -56,6 +56,15 @@ TEST(SegmenterConfig, UnknownKeyNamesFileAndLine) {
   const std::string impl = writeTemp("bad_impl.yaml", "implementation: quick\n");
   EXPECT_NE(errorOf(impl).find(impl + ":1"), std::string::npos) << errorOf(impl);
   EXPECT_NE(errorOf("/nonexistent/seg.yaml").find("/nonexistent/seg.yaml"), std::string::npos);
+
+  // The improved sections are as strict: a misspelt key, a share above 1, zero planes to try.
+  const std::string objects = writeTemp("bad_objects.yaml", "objects:\n  enabled: true\n  max_member_widht: 0.4\n");
+  EXPECT_NE(errorOf(objects).find(objects + ":3"), std::string::npos) << errorOf(objects);
+  EXPECT_NE(errorOf(objects).find("did you mean 'max_member_width'"), std::string::npos) << errorOf(objects);
+  const std::string share = writeTemp("bad_share.yaml", "objects:\n  min_slender_fraction: 2\n");
+  EXPECT_NE(errorOf(share).find(share + ":2"), std::string::npos) << errorOf(share);
+  const std::string planes = writeTemp("bad_planes.yaml", "coarse:\n  plane_attempts: 0\n");
+  EXPECT_NE(errorOf(planes).find(planes + ":2"), std::string::npos) << errorOf(planes);
 }
 
 TEST(SegmenterConfig, ResolvedYamlRoundTrips) {
