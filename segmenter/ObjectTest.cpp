@@ -217,7 +217,8 @@ class ObjectTest {
       const float widest = std::max(static_cast<float>(config_.maxMemberWidth), 2.0f * footprint_ * r);
       if (width > widest) {  // wide whatever lies beyond its ends
         for (int i : run_) ++wideDirections_[static_cast<std::size_t>(i)];
-      } else if (bounded(first, before) && bounded(last, beyond)) {
+      } else if (run_.size() >= 2 && bounded(first, before) && bounded(last, beyond)) {
+        // (a lone pixel shows no width: a member must span two to be seen as one)
         for (int i : run_) slender_[static_cast<std::size_t>(i)] = 1;
       }
       run_.clear();
