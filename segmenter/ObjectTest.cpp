@@ -96,26 +96,6 @@ ScanImage imageOf(const LabelledCloud& cloud, const ObjectConfig& config) {
   return image;
 }
 
-// Every stride-th row and column of `full` only (a quick estimate over a quarter of the scan).
-ScanImage subsampled(const ScanImage& full, int stride) {
-  if (stride <= 1) return full;
-  ScanImage image;
-  image.width = full.width / stride;
-  image.height = full.height / stride;
-  image.owner.assign(full.owner.size(), -1);
-  image.point.assign(static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height), -1);
-  for (int r = 0; r < image.height; ++r)
-    for (int c = 0; c < image.width; ++c) {
-      const int i = full.point[static_cast<std::size_t>(r * stride * full.width + c * stride)];
-      image.point[static_cast<std::size_t>(r * image.width + c)] = i;
-      if (i >= 0) image.owner[static_cast<std::size_t>(i)] = i;
-    }
-  image.rowStep = full.rowStep * stride;
-  image.emptyIsSky = full.emptyIsSky;
-  image.colStep = 2 * M_PI / image.width;
-  return image;
-}
-
 struct Direction {
   int dr, dc;
 };
@@ -128,9 +108,8 @@ constexpr float kGrazingFootprints = 20.0f;
 
 class ObjectTest {
  public:
-  ObjectTest(const LabelledCloud& cloud, const std::vector<std::uint8_t>& candidate, const ObjectConfig& config,
-             int stride = 1)
-      : cloud_(cloud), candidate_(candidate), config_(config), image_(subsampled(imageOf(cloud, config), stride)),
+  ObjectTest(const LabelledCloud& cloud, const std::vector<std::uint8_t>& candidate, const ObjectConfig& config)
+      : cloud_(cloud), candidate_(candidate), config_(config), image_(imageOf(cloud, config)),
         range_(cloud.points.size(), 0.0f), candidateHere_(cloud.points.size(), 0), slender_(cloud.points.size(), 0),
         wideDirections_(cloud.points.size(), 0), parent_(cloud.points.size()) {
     for (std::size_t i = 0; i < cloud.points.size(); ++i) {
