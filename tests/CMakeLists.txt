@@ -24,3 +24,6 @@ trellis_add_test(test_dataset SOURCES test_dataset.cpp LIBS trellis_dataset)
 trellis_add_test(test_scene_builders SOURCES test_scene_builders.cpp LIBS trellis_raycast)
 trellis_add_test(test_scene_cli SOURCES test_scene_cli.cpp LIBS trellis_core)
 add_dependencies(test_scene_cli trellis)
+# `trellis segment` (and evaluate) from the CLI on generated and authors'-layout clouds.
+trellis_add_test(test_segment_cli SOURCES test_segment_cli.cpp LIBS trellis_io)
+add_dependencies(test_segment_cli trellis)
