@@ -5,6 +5,7 @@
 // looks like ground: a band that would pass the object test as a lattice (ObjectTest.hpp) is a
 // face, its inlier voxels are dropped and RANSAC runs again, up to plane_attempts planes.
 #include <cmath>
+#include <cstdint>
 #include <vector>
 
 #include <Eigen/Core>
@@ -39,7 +40,7 @@ GroundChoice chooseGround(const LabelledCloud& cloud, std::vector<Eigen::Vector3
         inBand[i] = cloud.hasReturn(i) && std::fabs(height(cloud.points[i])) <= band;
       if (slenderShare(cloud, inBand, objects) > objects.minSlenderFraction) {
         ++choice.facesRejected;
-        const float drop = static_cast<float>(coarse.scoreDistance > 0 ? coarse.scoreDistance : coarse.distance);
+        const float drop = scoreBand(coarse);
         std::vector<Eigen::Vector3f> rest;
         for (const auto& v : voxels)
           if (std::fabs(height(v)) > drop) rest.push_back(v);
@@ -51,8 +52,7 @@ GroundChoice chooseGround(const LabelledCloud& cloud, std::vector<Eigen::Vector3
     choice.band = band;
     return choice;
   }
-  choice.fit = PlaneFit{};
-  return choice;
+  return choice;  // no plane accepted: fit.found stays false
 }
 
 }  // namespace trellis::segmenter

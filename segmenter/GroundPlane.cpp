@@ -97,9 +97,7 @@ PlaneFit fitGroundPlane(const std::vector<Eigen::Vector3f>& points, const Coarse
     zs[k] = p.z();
     if (config.areaWeighted) area[k] = std::max(leafArea, static_cast<float>(p.squaredNorm() * pixelSolidAngle));
   }
-  const float band = static_cast<float>(config.oneSidedScore && config.scoreDistance > 0
-                                            ? config.scoreDistance
-                                            : config.distance);
+  const float band = scoreBand(config);
   SampleRng rng{seed};
   const double logProbability = std::log(1.0 - 0.99);  // PCL's default confidence
   double needed = static_cast<double>(config.iterations);

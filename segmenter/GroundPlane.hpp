@@ -24,6 +24,12 @@ struct PlaneFit {
 PlaneFit fitGroundPlane(const std::vector<Eigen::Vector3f>& points, const CoarseConfig& config,
                         double pixelSolidAngle = 0.0, std::uint64_t seed = 12345);
 
+// The band hypotheses are scored in: score_distance under the improved score, else distance.
+inline float scoreBand(const CoarseConfig& config) {
+  return static_cast<float>(config.oneSidedScore && config.scoreDistance > 0 ? config.scoreDistance
+                                                                             : config.distance);
+}
+
 // Solid angle of one pixel: 360 deg / columns by the OS1-128's 45 deg / 128 rows (nominal).
 double pixelSolidAngle(std::uint32_t columns);
 

@@ -1,18 +1,12 @@
 #include "segmenter/LabelledPcdWriter.hpp"
 
-#include <cerrno>
-#include <cstdio>
 #include <cstring>
-#include <filesystem>
-#include <fstream>
 #include <sstream>
-#include <thread>
 
 #include "core/Error.hpp"
 #include "io/AtomicFile.hpp"
 
 namespace trellis::segmenter {
-
 
 void writeLabelledPcd(const std::string& path, const LabelledCloud& cloud,
                       const std::vector<std::uint8_t>& labels) {

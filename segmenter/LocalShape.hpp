@@ -15,6 +15,35 @@ namespace trellis::segmenter {
 void localNormal(const std::vector<Eigen::Vector3f>& points, const int* ids, int count,
                  Eigen::Vector3f& normal, float& curvature);
 
+// Unit normals of any points, computed once per point on first use (the improved floods visit a
+// small part of the cloud): nearest(i, out) writes point i's neighbours (at most `capacity`) and
+// returns how many of them the normal uses; fewer than 3 give a zero normal.
+template <typename Nearest>
+class LazyNormals {
+ public:
+  LazyNormals(const std::vector<Eigen::Vector3f>& points, int capacity, Nearest nearest)
+      : points_(points), nearest_(nearest), normals_(points.size()), known_(points.size(), 0),
+        ids_(static_cast<std::size_t>(capacity)) {}
+  const Eigen::Vector3f& operator()(int i) {
+    const auto u = static_cast<std::size_t>(i);
+    if (!known_[u]) {
+      known_[u] = 1;
+      normals_[u].setZero();
+      const int n = nearest_(i, ids_.data());
+      float curvature = 0;
+      if (n >= 3) localNormal(points_, ids_.data(), n, normals_[u], curvature);
+    }
+    return normals_[u];
+  }
+
+ private:
+  const std::vector<Eigen::Vector3f>& points_;
+  Nearest nearest_;
+  std::vector<Eigen::Vector3f> normals_;
+  std::vector<std::uint8_t> known_;
+  std::vector<int> ids_;
+};
+
 // Breadth-first flood shared by the improved floods: from `queue`, over neighboursOf(i, out)
 // (writes up to `neighbours` point indices, returns the count); j is taken, and floods further,
 // when take(i, j) says so (take marks j, so it is not taken twice).
@@ -40,7 +69,7 @@ inline bool floodSeed(float height, float band) { return std::fabs(height) > 0.5
 template <typename NeighboursOf, typename NormalOf>
 void floodGround(const std::vector<int>& seeds, const Eigen::Vector3f& groundNormal,
                  const FloodConfig& config, std::vector<std::uint8_t>& structure,
-                 NeighboursOf neighboursOf, NormalOf normalOf) {
+                 NeighboursOf&& neighboursOf, NormalOf&& normalOf) {
   const float slope = static_cast<float>(std::cos(config.maxSlopeDeg * M_PI / 180.0));
   const float smooth = static_cast<float>(std::cos(config.smoothnessDeg * M_PI / 180.0));
   flood(seeds, config.neighbours, neighboursOf, [&](int i, int j) {
@@ -58,7 +87,7 @@ void floodGround(const std::vector<int>& seeds, const Eigen::Vector3f& groundNor
 template <typename NeighboursOf, typename NormalOf, typename Height>
 void growFeet(const std::vector<int>& candidates, float band, const Eigen::Vector3f& groundNormal,
               const FeetConfig& config, const std::vector<std::uint8_t>& nearGround,
-              std::vector<std::uint8_t>& structure, NeighboursOf neighboursOf, NormalOf normalOf,
+              std::vector<std::uint8_t>& structure, NeighboursOf&& neighboursOf, NormalOf&& normalOf,
               Height height) {
   const float steep = static_cast<float>(std::cos(config.minSteepDeg * M_PI / 180.0));
   const float smooth = static_cast<float>(std::cos(config.smoothnessDeg * M_PI / 180.0));

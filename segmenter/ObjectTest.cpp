@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstdint>
 
+#include "core/Rng.hpp"
+
 namespace trellis::segmenter {
 
 namespace {
@@ -289,7 +291,7 @@ class ObjectTest {
     std::vector<std::uint64_t> keys(slots, kFree);
     std::vector<int> holder(slots, -1);
     const auto slotOf = [&](std::uint64_t k) {
-      std::size_t s = static_cast<std::size_t>((k * 0x9E3779B97F4A7C15ull) >> 20) & (slots - 1);
+      std::size_t s = static_cast<std::size_t>(mix64(k)) & (slots - 1);  // every key bit reaches the slot
       while (keys[s] != kFree && keys[s] != k) s = (s + 1) & (slots - 1);
       return s;
     };

@@ -16,7 +16,7 @@
 namespace trellis::segmenter {
 
 struct StageTime {
-  std::string stage;  // voxel, ransac, split, normals, region_growing, cluster_test, shape, density
+  std::string stage;  // voxel, ransac, split, normals, region_growing, cluster_test, flood, objects, feet, density
   double ms = 0;
 };
 

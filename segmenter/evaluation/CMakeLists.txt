@@ -1,5 +1,5 @@
 # The evaluator: metrics over plain structs, the readers of truth/prediction folders, and the
-# writers of per_cloud.csv, summary.json and report.html (with libpng pictures).
+# writers of per_cloud.csv, summary.json and report.html (PNG pictures through io/).
 
 add_library(trellis_evaluation
   Metrics.cpp

@@ -141,36 +141,15 @@ void clusterTestStage(const LabelledCloud& cloud, const FineConfig& config, cons
 }
 
 namespace {
-// Unit normals of any returns, computed once per point on first use (the improved floods visit a
-// small part of the cloud): from the first k returns of the window's angular order, or with
-// pool > k from the k nearest in 3D of the first `pool` (which keeps a ground point's normal off
-// the bar beside it).
-class LazyNormals {
- public:
-  LazyNormals(const LabelledCloud& cloud, NeighbourSearch& search, const Workspace& w, int k, int pool)
-      : cloud_(cloud), search_(search), valid_(w.valid.data()), k_(k), pool_(std::max(k, pool)),
-        normals_(cloud.points.size()), known_(cloud.points.size(), 0), ids_(static_cast<std::size_t>(pool_)) {}
-  const Eigen::Vector3f& operator()(int i) {
-    const auto u = static_cast<std::size_t>(i);
-    if (!known_[u]) {
-      known_[u] = 1;
-      normals_[u].setZero();
-      const int n = std::min(k_, search_.nearest(i, valid_, pool_, ids_.data(), pool_ > k_ ? k_ : 0));
-      float curvature = 0;
-      if (n >= 3) localNormal(cloud_.points, ids_.data(), n, normals_[u], curvature);
-    }
-    return normals_[u];
-  }
-
- private:
-  const LabelledCloud& cloud_;
-  NeighbourSearch& search_;
-  const std::uint8_t* valid_;
-  int k_, pool_;
-  std::vector<Eigen::Vector3f> normals_;
-  std::vector<std::uint8_t> known_;
-  std::vector<int> ids_;
-};
+// Normals of any returns from the window: the first k in angular order, or with pool > k the k
+// nearest in 3D of the first `pool` (which keeps a ground point's normal off the bar beside it).
+auto lazyNormals(const LabelledCloud& cloud, NeighbourSearch& search, const Workspace& w, int k, int pool) {
+  pool = std::max(k, pool);
+  const std::uint8_t* valid = w.valid.data();
+  return LazyNormals(cloud.points, pool, [&search, valid, k, pool](int i, int* out) {
+    return std::min(k, search.nearest(i, valid, pool, out, pool > k ? k : 0));
+  });
+}
 }  // namespace
 
 void floodStage(const LabelledCloud& cloud, const FloodConfig& config, const Eigen::Vector4f& ground, float band,
@@ -181,7 +160,7 @@ void floodStage(const LabelledCloud& cloud, const FloodConfig& config, const Eig
     if (!w.structure[static_cast<std::size_t>(i)] &&
         floodSeed(ground.head<3>().dot(cloud.points[static_cast<std::size_t>(i)]) + ground[3], band))
       seeds.push_back(i);
-  LazyNormals normals(cloud, search, w, config.normalsK, config.normalsK);
+  auto normals = lazyNormals(cloud, search, w, config.normalsK, config.normalsK);
   const auto neighboursOf = [&](int i, int* out) {
     return search.nearest(i, w.valid.data(), config.neighbours, out, 0);
   };
@@ -194,7 +173,7 @@ void objectStage(const LabelledCloud& cloud, const ObjectConfig& config, Workspa
 
 void feetStage(const LabelledCloud& cloud, const FeetConfig& config, const Eigen::Vector4f& ground, float band,
                NeighbourSearch& search, Workspace& w) {
-  LazyNormals normals(cloud, search, w, config.normalsK, 3 * config.normalsK);
+  auto normals = lazyNormals(cloud, search, w, config.normalsK, 3 * config.normalsK);
   const auto neighboursOf = [&](int i, int* out) {
     return search.nearest(i, w.valid.data(), config.neighbours, out, 0);
   };

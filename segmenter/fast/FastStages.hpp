@@ -1,5 +1,5 @@
 #pragma once
-// The fast implementation's stages as functions over one plain per-cloud workspace, indexed by
+// The fast implementation's stages as functions over one plain workspace, indexed by
 // input point (pixel) so masks and lists need no index translation.
 #include <cstdint>
 #include <vector>
@@ -12,7 +12,7 @@
 
 namespace trellis::segmenter::fast {
 
-// Per-cloud working arrays, indexed by input point (pixel). Allocated once per cloud.
+// Working arrays, indexed by input point (pixel); one per thread, reused from cloud to cloud.
 struct Workspace {
   std::vector<std::uint8_t> valid, nearGround, structure;
   std::vector<int> validIds, nearIds;

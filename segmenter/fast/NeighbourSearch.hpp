@@ -1,6 +1,6 @@
 #pragma once
-// The fast path's one neighbour structure per cloud, shared by normals, region growing, the shape
-// test and the density filter. Queries take a mask so each stage searches only its own subset
+// The fast path's one neighbour structure per cloud, shared by normals, region growing, the
+// improved floods and the density filter. Queries take a mask so each stage searches only its own subset
 // (near-ground points, structure candidates) without building a structure per subset.
 //   RangeImageNeighbours - organized scans: the pixel window around a point, 3D distances.
 //   KdTreeNeighbours     - dense (height 1) clouds: one kd-tree over all returns.

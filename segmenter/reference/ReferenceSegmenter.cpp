@@ -37,7 +37,8 @@ std::vector<Eigen::Vector3f> asVectors(const XyzCloud& cloud) {
 }
 }  // namespace
 
-// RANSAC on the voxel cloud; the paper's plane, or the improved one-sided choice (not in PCL).
+// RANSAC on the voxel cloud; the paper's plane, or the improved area-weighted one-sided choice
+// (not in PCL).
 PlaneFit groundPlane(const XyzCloud& voxels, const CoarseConfig& config, double pixelSolidAngle) {
   if (config.oneSidedScore || config.areaWeighted)
     return fitGroundPlane(asVectors(voxels), config, pixelSolidAngle);
@@ -103,8 +104,7 @@ namespace {
 // k nearest returns computed once per point on first use.
 class ReturnsIndex {
  public:
-  ReturnsIndex(const XyzCloud& cloud, int normalsK) : points_(asVectors(cloud)), k_(normalsK),
-        normals_(cloud.size()), known_(cloud.size(), 0) {
+  explicit ReturnsIndex(const XyzCloud& cloud) : points_(asVectors(cloud)) {
     tree_.setInputCloud(std::make_shared<XyzCloud>(cloud));
   }
   int nearest(int i, int k, int* out) {
@@ -112,25 +112,14 @@ class ReturnsIndex {
     std::copy(ids_.begin(), ids_.begin() + n, out);
     return n;
   }
-  const Eigen::Vector3f& normal(int i) {
-    const auto u = static_cast<std::size_t>(i);
-    if (!known_[u]) {
-      known_[u] = 1;
-      normals_[u].setZero();
-      const int n = tree_.nearestKSearch(i, k_, ids_, d2_);
-      float curvature = 0;
-      if (n >= 3) localNormal(points_, ids_.data(), n, normals_[u], curvature);
-    }
-    return normals_[u];
+  // Normals from the k nearest returns, computed on first use.
+  auto normals(int k) {
+    return LazyNormals(points_, k, [this, k](int i, int* out) { return nearest(i, k, out); });
   }
-  const std::vector<Eigen::Vector3f>& points() const { return points_; }
 
  private:
   pcl::KdTreeFLANN<pcl::PointXYZ> tree_;
   std::vector<Eigen::Vector3f> points_;
-  int k_;
-  std::vector<Eigen::Vector3f> normals_;
-  std::vector<std::uint8_t> known_;
   std::vector<int> ids_;
   std::vector<float> d2_;
 };
@@ -160,10 +149,10 @@ std::vector<int> floodStage(const XyzCloud& cloud, const std::vector<int>& nearG
     if (!structure[static_cast<std::size_t>(i)] &&
         floodSeed(groundNormal.dot(cloud[static_cast<std::size_t>(i)].getVector3fMap()) + ground[3], band))
       seeds.push_back(i);
-  ReturnsIndex index(cloud, config.normalsK);
+  ReturnsIndex index(cloud);
+  auto normals = index.normals(config.normalsK);
   floodGround(seeds, groundNormal, config, structure,
-              [&](int i, int* out) { return index.nearest(i, config.neighbours, out); },
-              [&](int i) { return index.normal(i); });
+              [&](int i, int* out) { return index.nearest(i, config.neighbours, out); }, normals);
   return idsOf(structure);
 }
 
@@ -184,10 +173,10 @@ std::vector<int> feetStage(const XyzCloud& cloud, const std::vector<int>& nearGr
   if (cloud.size() < static_cast<std::size_t>(config.normalsK)) return structureIds;
   std::vector<std::uint8_t> structure = maskOf(cloud.size(), structureIds);
   const std::vector<std::uint8_t> near = maskOf(cloud.size(), nearGround);
-  ReturnsIndex index(cloud, config.normalsK);
+  ReturnsIndex index(cloud);
+  auto normals = index.normals(config.normalsK);
   growFeet(structureIds, band, ground.head<3>(), config, near, structure,
-           [&](int i, int* out) { return index.nearest(i, config.neighbours, out); },
-           [&](int i) { return index.normal(i); },
+           [&](int i, int* out) { return index.nearest(i, config.neighbours, out); }, normals,
            [&](int i) { return ground.head<3>().dot(cloud[static_cast<std::size_t>(i)].getVector3fMap()) + ground[3]; });
   return idsOf(structure);
 }

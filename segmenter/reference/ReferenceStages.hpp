@@ -15,7 +15,7 @@ namespace trellis::segmenter::reference {
 
 using XyzCloud = pcl::PointCloud<pcl::PointXYZ>;
 
-// pcl::SACSegmentation (SACMODEL_PLANE, SAC_RANSAC), or the improved one-sided RANSAC.
+// pcl::SACSegmentation (SACMODEL_PLANE, SAC_RANSAC), or the improved area-weighted one-sided RANSAC.
 // pixelSolidAngle: see fitGroundPlane (used by the improved, area-weighted score only).
 PlaneFit groundPlane(const XyzCloud& voxels, const CoarseConfig& config, double pixelSolidAngle);
 // pcl::NormalEstimation + pcl::RegionGrowing on cloud[nearGround]; members of clusters passing the
