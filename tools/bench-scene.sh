@@ -6,6 +6,7 @@
 set -euo pipefail
 here="$(cd "$(dirname "$0")/.." && pwd)"
 build="${1:-$here/build}"
+[ -x "$build/src/trellis" ] || { "$here/tools/install-deps.sh"; BUILD_DIR="$build" "$here/tools/build.sh"; }
 shift || true
 scenes=("$@")
 [ ${#scenes[@]} -gt 0 ] || scenes=("$here/scenes/train_parallelepipeds.yaml")

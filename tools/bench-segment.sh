@@ -16,10 +16,7 @@ BENCH_DIR=${BENCH_DIR:-$BUILD_DIR/bench-segment}
 CONFIG=${1:-segmenter/configs/hybrid.yaml}
 TRELLIS="$BUILD_DIR/src/trellis"
 
-if [[ ! -x "$TRELLIS" ]]; then
-  cmake -S . -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=Release >/dev/null
-  cmake --build "$BUILD_DIR" -j"$(nproc)" --target trellis >/dev/null
-fi
+[[ -x "$TRELLIS" ]] || { tools/install-deps.sh; BUILD_DIR="$BUILD_DIR" tools/build.sh; }
 
 CLOUDS=${2:-}
 if [[ -z "$CLOUDS" ]]; then

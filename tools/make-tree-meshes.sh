@@ -6,6 +6,7 @@
 set -euo pipefail
 here="$(cd "$(dirname "$0")/.." && pwd)"
 build="${1:-$here/build}"
+[ -x "$build/src/trellis" ] || { "$here/tools/install-deps.sh"; BUILD_DIR="$build" "$here/tools/build.sh"; }
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 for species in oak pine; do

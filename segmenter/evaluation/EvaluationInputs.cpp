@@ -13,6 +13,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "core/Error.hpp"
+#include "io/AtomicFile.hpp"
 #include "core/Yaml.hpp"
 #include "segmenter/evaluation/Format.hpp"
 
@@ -158,10 +159,7 @@ SegmenterRun readSegmenterRun(const std::string& predictionDir) {
   const fs::path config = fs::path(predictionDir) / "segment.yaml";
   if (fs::is_regular_file(config, ec)) {
     run.configPath = config.string();
-    std::ifstream in(config);
-    std::stringstream text;
-    text << in.rdbuf();
-    run.configText = text.str();
+    run.configText = readWholeFile(config.string());
     try {
       const YAML::Node root = YAML::Load(run.configText);
       if (root.IsMap()) {

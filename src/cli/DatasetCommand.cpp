@@ -1,7 +1,6 @@
 // trellis dataset ...: operations on a generated dataset folder.
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <memory>
 

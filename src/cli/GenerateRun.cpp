@@ -3,12 +3,10 @@
 #include <unistd.h>
 
 #include <array>
-#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
-#include <memory>
 #include <sstream>
 #include <mutex>
 #include <thread>
@@ -18,6 +16,7 @@
 #include "core/Error.hpp"
 #include "dataset/CloudFactory.hpp"
 #include "dataset/Manifest.hpp"
+#include "io/AtomicFile.hpp"
 #include "scene/SceneFile.hpp"
 #include "sensor/SensorFile.hpp"
 
@@ -36,13 +35,6 @@ Enum choose(const std::string& option, const std::string& value,
     names += (names.empty() ? "" : ", ") + std::string(name);
   }
   throw Error(option + ": unknown value '" + value + "' (" + names + ")");
-}
-
-std::string fileText(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
 }
 
 std::string indented(const std::string& text) {
@@ -76,8 +68,8 @@ std::string datasetYaml(const GenerateArgs& args, const SensorSpec& sensor, cons
   for (int c = 0; c < kClassCount; ++c) y << "  " << c << ": " << className(static_cast<SemanticClass>(c)) << "\n";
   y << "positive_classes: [structure]\n"
     << "# The scene and sensor files as they were read:\n"
-    << "scene_file: |\n" << indented(fileText(args.scene)) << "\n"
-    << "sensor_file: |\n" << indented(fileText(args.sensor)) << "\n";
+    << "scene_file: |\n" << indented(readWholeFile(args.scene)) << "\n"
+    << "sensor_file: |\n" << indented(readWholeFile(args.sensor)) << "\n";
   return y.str();
 }
 

@@ -24,13 +24,6 @@ namespace {
 
 constexpr const char* kRecords = "records";  // one finished record per cloud while a run is going
 
-std::string readText(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 bool filesMatch(const fs::path& folder, const CloudRecord& record) {
   for (const auto& [relative, sha] : record.files) {
     const fs::path path = folder / relative;
@@ -50,7 +43,7 @@ std::map<std::uint64_t, std::string> existingRecords(const fs::path& out) {
   if (fs::is_directory(out / kRecords))
     for (const auto& entry : fs::directory_iterator(out / kRecords)) {
       if (entry.path().extension() != ".json") continue;
-      const std::string text = readText(entry.path());
+      const std::string text = readWholeFile(entry.path().string());
       lines[parseRecordLine(text, entry.path().string()).index] = text;
     }
   return lines;
@@ -231,10 +224,10 @@ std::vector<std::string> verifyDataset(const fs::path& folder) {
 
 void mergeDatasets(const std::vector<fs::path>& shards, const fs::path& out) {
   if (shards.empty()) throw Error("dataset merge: name at least one shard folder");
-  const std::string datasetYaml = readText(shards.front() / "dataset.yaml");
+  const std::string datasetYaml = readWholeFile((shards.front() / "dataset.yaml").string());
   std::map<std::uint64_t, std::string> records;
   for (const auto& shard : shards) {
-    if (readText(shard / "dataset.yaml") != datasetYaml)
+    if (readWholeFile((shard / "dataset.yaml").string()) != datasetYaml)
       throw Error((shard / "dataset.yaml").string() + ": differs from " +
                   (shards.front() / "dataset.yaml").string() + " (shards of different runs?)");
     const auto problems = verifyDataset(shard);

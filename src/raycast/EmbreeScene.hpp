@@ -32,8 +32,6 @@ class EmbreeScene {
     return instanceId == RTC_INVALID_GEOMETRY_ID ? top_[geometryId].surfaces[0]
                                                  : top_[instanceId].surfaces[geometryId];
   }
-  // A world mesh's surface, by geomID (no instance).
-  const Surface& surface(unsigned geometryId) const { return top_[geometryId].surfaces[0]; }
   // Embree reports Ng of instanced hits in the child's frame; this turns it into the world's.
   Eigen::Vector3f worldNormal(unsigned instanceId, const Eigen::Vector3f& normal) const {
     return instanceId == RTC_INVALID_GEOMETRY_ID ? normal : top_[instanceId].normalToWorld * normal;

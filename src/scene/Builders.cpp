@@ -94,11 +94,6 @@ TriangleMesh terrainMesh(const TerrainSpec& spec, const Surface& surface) {
   return mesh;
 }
 
-void addTerrain(Scene& scene, const TerrainSpec& spec, float reflectivity) {
-  scene.meshes.push_back(terrainMesh(spec, {SemanticClass::kGround, scene.nextInstance++, reflectivity, 0}));
-  scene.groundHeight = TerrainHeight(spec);
-}
-
 std::uint32_t addBox(Scene& scene, const Pose& pose, const Vec3& size, SemanticClass semantic,
                      float reflectivity) {
   const std::uint32_t id = scene.nextInstance++;
@@ -107,6 +102,9 @@ std::uint32_t addBox(Scene& scene, const Pose& pose, const Vec3& size, SemanticC
   return id;
 }
 
+namespace {
+// The frame of a member from `from` to `to`: x along it, y the section width (horizontal, or
+// along x for vertical members), z the depth, turned by rollDeg about x.
 Mat3 memberAxes(const Vec3& from, const Vec3& to, double rollDeg) {
   const Vec3 along = (to - from).normalized();
   // Horizontal members keep their width horizontal; vertical ones keep it along x.
@@ -119,15 +117,7 @@ Mat3 memberAxes(const Vec3& from, const Vec3& to, double rollDeg) {
   axes.col(2) = along.cross(across);
   return axes * Eigen::AngleAxisd(rollDeg * M_PI / 180.0, Vec3::UnitX()).matrix();
 }
-
-std::uint32_t addBoxMember(Scene& scene, const Vec3& from, const Vec3& to,
-                           const Eigen::Vector2d& section, double rollDeg,
-                           SemanticClass semantic, float reflectivity) {
-  Profile box;
-  box.width = section.x();
-  box.depth = section.y();
-  return addMember(scene, from, to, box, rollDeg, {semantic, 0, reflectivity, 0});
-}
+}  // namespace
 
 std::uint32_t addMember(Scene& scene, const Vec3& from, const Vec3& to, const Profile& profile,
                         double rollDeg, Surface surface) {

@@ -39,7 +39,6 @@ class TerrainHeight {
   std::array<std::array<double, 3>, 16> waves_;  // direction x, y and phase, per wave
 };
 
-void addTerrain(Scene& scene, const TerrainSpec& spec, float reflectivity);
 // The terrain's mesh in its own frame (for placing one shared terrain by transform).
 TriangleMesh terrainMesh(const TerrainSpec& spec, const Surface& surface);
 
@@ -47,16 +46,6 @@ TriangleMesh terrainMesh(const TerrainSpec& spec, const Surface& surface);
 std::uint32_t addBox(Scene& scene, const Pose& pose, const Vec3& size, SemanticClass semantic,
                      float reflectivity);
 
-// One straight lattice member of rectangular section from `from` to `to` (world frame). The
-// section's width lies horizontal (or along x for vertical members), turned by `rollDeg` about
-// the member's axis. Returns the member's instance id.
-std::uint32_t addBoxMember(Scene& scene, const Vec3& from, const Vec3& to,
-                           const Eigen::Vector2d& section, double rollDeg,
-                           SemanticClass semantic, float reflectivity);
-
-// The frame of a member from `from` to `to`: x along it, y the section width (horizontal, or
-// along x for vertical members), z the depth, turned by rollDeg about x.
-Mat3 memberAxes(const Vec3& from, const Vec3& to, double rollDeg);
 
 // A member of any profile with its own instance id (returned), its envelope as a solid and a
 // Member record (for sensors standing on it). `surface.instance` is ignored.

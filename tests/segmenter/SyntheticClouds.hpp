@@ -94,26 +94,26 @@ inline LabelledCloud scanScene(const std::vector<Box>& boxes, const std::vector<
   return cloud;
 }
 
-// Ground at z = -groundDepth, vertical 0.2 m bars 4 m tall standing on it and a beam across two.
-inline LabelledCloud scanBarsOnGround(float groundDepth = 1.8f, unsigned seed = 1) {
+// Six vertical 0.2 m bars 4 m tall standing on the ground at z = ground, and a beam across two.
+inline std::vector<Box> barsAndBeam(float ground) {
   std::vector<Box> bars;
-  const float ground = -groundDepth;
   for (const auto& xy : std::vector<Eigen::Vector2f>{{2.0f, 0.5f}, {-2.0f, 1.5f}, {0.5f, -3.0f},
                                                      {3.0f, 3.0f}, {-4.0f, -4.0f}, {6.0f, -1.0f}})
     bars.push_back({{xy.x() - 0.1f, xy.y() - 0.1f, ground}, {xy.x() + 0.1f, xy.y() + 0.1f, ground + 4.0f}});
-  bars.push_back({{-2.0f, 1.4f, ground + 2.0f}, {2.0f, 1.6f, ground + 2.2f}});  // a beam
-  return scanScene(bars, {}, groundDepth, seed);
+  bars.push_back({{-2.0f, 1.4f, ground + 2.0f}, {2.0f, 1.6f, ground + 2.2f}});  // the beam
+  return bars;
+}
+
+// Ground at z = -groundDepth with barsAndBeam on it.
+inline LabelledCloud scanBarsOnGround(float groundDepth = 1.8f, unsigned seed = 1) {
+  return scanScene(barsAndBeam(-groundDepth), {}, groundDepth, seed);
 }
 
 // scanBarsOnGround plus two tree crowns (balls of 1.5 and 2 m radius, 8 and 12 m away, clear of
 // the ground) and a 0.15 m bar lying on the ground.
 inline LabelledCloud scanBarsAndCrowns(unsigned seed = 1) {
   const float depth = 1.8f, ground = -depth;
-  std::vector<Box> bars;
-  for (const auto& xy : std::vector<Eigen::Vector2f>{{2.0f, 0.5f}, {-2.0f, 1.5f}, {0.5f, -3.0f},
-                                                     {3.0f, 3.0f}, {-4.0f, -4.0f}, {6.0f, -1.0f}})
-    bars.push_back({{xy.x() - 0.1f, xy.y() - 0.1f, ground}, {xy.x() + 0.1f, xy.y() + 0.1f, ground + 4.0f}});
-  bars.push_back({{-2.0f, 1.4f, ground + 2.0f}, {2.0f, 1.6f, ground + 2.2f}});
+  std::vector<Box> bars = barsAndBeam(ground);
   bars.push_back({{-1.0f, -2.0f, ground}, {2.0f, -1.85f, ground + 0.15f}});  // lying on the ground
   const std::vector<Ball> crowns = {{{-6.0f, 5.0f, ground + 4.5f}, 1.5f}, {{9.0f, -8.0f, ground + 5.0f}, 2.0f}};
   return scanScene(bars, crowns, depth, seed);
