@@ -59,8 +59,7 @@ void writeManifest(const fs::path& out, const std::map<std::uint64_t, std::strin
 void removeTemporaries(const fs::path& out) {
   std::vector<fs::path> stale;
   for (const auto& entry : fs::recursive_directory_iterator(out)) {
-    const std::string name = entry.path().filename().string();
-    if (name.size() > 1 && name[0] == '.' && name.find(".tmp") != std::string::npos) stale.push_back(entry.path());
+    if (isTemporaryName(entry.path().filename().string())) stale.push_back(entry.path());
   }
   for (const auto& path : stale) fs::remove(path);
 }
@@ -217,7 +216,7 @@ std::vector<std::string> verifyDataset(const fs::path& folder) {
     }
   }
   for (const auto& entry : fs::recursive_directory_iterator(folder))
-    if (entry.path().filename().string().find(".tmp") != std::string::npos)
+    if (isTemporaryName(entry.path().filename().string()))
       problems.push_back(entry.path().string() + ": leftover temporary file");
   return problems;
 }

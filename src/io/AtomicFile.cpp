@@ -11,11 +11,19 @@
 
 namespace trellis {
 
+std::string temporaryPathFor(const std::string& path) {
+  const std::filesystem::path target(path);
+  return (target.parent_path() / ("." + target.filename().string() + ".tmp" + std::to_string(getpid()))).string();
+}
+
+bool isTemporaryName(const std::string& fileName) {
+  return fileName.size() > 1 && fileName[0] == '.' && fileName.find(".tmp") != std::string::npos;
+}
+
 void writeFileAtomically(const std::string& path, const void* data, std::size_t size) {
   namespace fs = std::filesystem;
   const fs::path target(path);
-  const fs::path temporary =
-      target.parent_path() / ("." + target.filename().string() + ".tmp" + std::to_string(getpid()));
+  const fs::path temporary = temporaryPathFor(path);
   std::FILE* file = std::fopen(temporary.c_str(), "wb");
   if (!file) throw Error(path + ": cannot write: " + std::strerror(errno));
   const bool written = std::fwrite(data, 1, size, file) == size;

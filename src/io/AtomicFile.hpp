@@ -9,6 +9,11 @@
 namespace trellis {
 
 void writeFileAtomically(const std::string& path, const void* data, std::size_t size);
+
+// The temporary a write to `path` goes through (".NAME.tmpPID" beside it), and whether a file
+// name is one: a killed run can leave them behind, and they are never part of a dataset.
+std::string temporaryPathFor(const std::string& path);
+bool isTemporaryName(const std::string& fileName);
 inline void writeFileAtomically(const std::string& path, const std::string& text) {
   writeFileAtomically(path, text.data(), text.size());
 }

@@ -3,11 +3,10 @@
 #include <filesystem>
 #include <system_error>
 
-#include <unistd.h>
-
 #include <pcl/io/pcd_io.h>
 
 #include "core/Error.hpp"
+#include "io/AtomicFile.hpp"
 
 namespace trellis {
 
@@ -22,8 +21,7 @@ bool parsePcdEncoding(const std::string& name, PcdEncoding& out) {
 void writeCloud(const std::string& path, const Cloud& cloud, PcdEncoding encoding) {
   namespace fs = std::filesystem;
   const fs::path target(path);
-  const fs::path temporary =
-      target.parent_path() / ("." + target.filename().string() + ".tmp" + std::to_string(getpid()));
+  const fs::path temporary = temporaryPathFor(path);
   pcl::PCDWriter writer;
   int status = -1;
   try {
