@@ -2,10 +2,10 @@
 add_library(trellis_segmenter
   SegmenterConfig.cpp
   Segmenter.cpp
-  ClusterTest.cpp
+  ClusterShape.cpp
   GroundPlane.cpp
   LocalShape.cpp
-  ObjectTest.cpp
+  LatticeObjects.cpp
   LabelledPcdWriter.cpp
   reference/ReferenceSegmenter.cpp
   fast/NeighbourSearch.cpp

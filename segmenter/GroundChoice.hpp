@@ -2,7 +2,7 @@
 // The coarse stage's plane, shared by both implementations. RANSAC returns a plane even when the
 // ground is out of view (a sensor high on a pylon) or when a face of the lattice outscores rolling
 // terrain; improved (reject_lattice_planes) therefore asks whether the plane's near-ground band
-// looks like ground: a band that would pass the object test as a lattice (ObjectTest.hpp) is a
+// looks like ground: a band that would pass the object test as a lattice (LatticeObjects.hpp) is a
 // face, its inlier voxels are dropped and RANSAC runs again, up to plane_attempts planes.
 #include <cmath>
 #include <cstdint>
@@ -10,9 +10,9 @@
 
 #include <Eigen/Core>
 
-#include "io/CloudReader.hpp"
+#include "core/LabelledCloud.hpp"
 #include "segmenter/GroundPlane.hpp"
-#include "segmenter/ObjectTest.hpp"
+#include "segmenter/LatticeObjects.hpp"
 #include "segmenter/SegmenterConfig.hpp"
 
 namespace trellis::segmenter {

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "io/CloudReader.hpp"
+#include "core/LabelledCloud.hpp"
 
 namespace trellis::segmenter {
 

@@ -10,7 +10,7 @@
 
 #include <Eigen/Core>
 
-#include "io/CloudReader.hpp"
+#include "core/LabelledCloud.hpp"
 #include "segmenter/SegmenterConfig.hpp"
 
 namespace trellis::segmenter {

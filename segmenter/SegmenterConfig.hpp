@@ -50,7 +50,7 @@ struct FineConfig {
 };
 
 // Improved only: keep the structure candidates whose connected object is a lattice, i.e. mostly
-// slender surfaces (segmenter/ObjectTest.hpp): tree crowns, thick trunks and hillsides are not.
+// slender surfaces (segmenter/LatticeObjects.hpp): tree crowns, thick trunks and hillsides are not.
 struct ObjectConfig {
   bool enabled = false;
   // A point is slender when its surface, followed across the range image in one of four

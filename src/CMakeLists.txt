@@ -1,6 +1,7 @@
 # The generator, as one library per concept; data flows core -> sensor/scene -> raycast -> io -> cli.
 add_library(trellis_core
   core/Types.cpp
+  core/LabelledCloud.cpp
   core/Yaml.cpp)
 target_include_directories(trellis_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(trellis_core SYSTEM PUBLIC ${PCL_INCLUDE_DIRS})

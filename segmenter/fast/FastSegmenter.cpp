@@ -6,11 +6,11 @@
 #include <cstring>
 #include <limits>
 
-#include "segmenter/ClusterTest.hpp"
+#include "segmenter/ClusterShape.hpp"
 #include "segmenter/GroundChoice.hpp"
 #include "segmenter/GroundPlane.hpp"
 #include "segmenter/LocalShape.hpp"
-#include "segmenter/ObjectTest.hpp"
+#include "segmenter/LatticeObjects.hpp"
 #include "segmenter/StageClock.hpp"
 #include "segmenter/fast/NeighbourSearch.hpp"
 #include "segmenter/fast/VoxelCentroids.hpp"

@@ -6,7 +6,7 @@
 
 #include <Eigen/Core>
 
-#include "io/CloudReader.hpp"
+#include "core/LabelledCloud.hpp"
 #include "segmenter/SegmenterConfig.hpp"
 #include "segmenter/fast/NeighbourSearch.hpp"
 
@@ -39,7 +39,7 @@ void clusterTestStage(const LabelledCloud& cloud, const FineConfig& config,
 // Improved: clears w.structure where candidates are smoothly connected ground (FloodConfig).
 void floodStage(const LabelledCloud& cloud, const FloodConfig& config, const Eigen::Vector4f& ground, float band,
                 NeighbourSearch& search, Workspace& w);
-// Improved: keeps w.structure only on lattice objects (ObjectTest.hpp).
+// Improved: keeps w.structure only on lattice objects (LatticeObjects.hpp).
 void objectStage(const LabelledCloud& cloud, const ObjectConfig& config, Workspace& w);
 // Improved: grows w.structure into the near-ground band over steep surfaces (FeetConfig).
 void feetStage(const LabelledCloud& cloud, const FeetConfig& config, const Eigen::Vector4f& ground, float band,

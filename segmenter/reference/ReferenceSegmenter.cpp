@@ -11,11 +11,11 @@
 #include <pcl/segmentation/region_growing.h>
 #include <pcl/segmentation/sac_segmentation.h>
 
-#include "segmenter/ClusterTest.hpp"
+#include "segmenter/ClusterShape.hpp"
 #include "segmenter/GroundChoice.hpp"
 #include "segmenter/GroundPlane.hpp"
 #include "segmenter/LocalShape.hpp"
-#include "segmenter/ObjectTest.hpp"
+#include "segmenter/LatticeObjects.hpp"
 #include "segmenter/StageClock.hpp"
 
 namespace trellis::segmenter {

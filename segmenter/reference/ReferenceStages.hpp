@@ -6,7 +6,7 @@
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 
-#include "io/CloudReader.hpp"
+#include "core/LabelledCloud.hpp"
 #include "segmenter/GroundPlane.hpp"
 #include "segmenter/SegmenterConfig.hpp"
 #include "segmenter/StageClock.hpp"
@@ -26,7 +26,7 @@ void fineStage(const XyzCloud& cloud, const std::vector<int>& nearGround, const 
 std::vector<int> floodStage(const XyzCloud& cloud, const std::vector<int>& nearGround,
                             const std::vector<int>& candidates, const Eigen::Vector4f& ground, float band,
                             const FloodConfig& config);
-// Improved: the candidates on lattice objects (ObjectTest.hpp); origin maps cloud to input indices.
+// Improved: the candidates on lattice objects (LatticeObjects.hpp); origin maps cloud to input indices.
 std::vector<int> objectStage(const LabelledCloud& in, const std::vector<int>& origin,
                              const std::vector<int>& candidates, const ObjectConfig& config);
 // Improved: the structure plus near-ground points on steep surfaces grown from it (FeetConfig).

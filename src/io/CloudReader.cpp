@@ -73,38 +73,38 @@ LabelledCloud readLabelledCloud(const std::string& path) {
   cloud.width = raw.width;
   cloud.height = raw.height;
   if (label && instance)
-    cloud.layout = CloudLayout::kTrellis;
+    cloud.labels = LabelConvention::kTrellis;
   else if (label)
-    cloud.layout = CloudLayout::kAuthorsLabel;
+    cloud.labels = LabelConvention::kAuthorsLabel;
   else if (intensity && !findField(raw, "ring"))
-    cloud.layout = CloudLayout::kAuthorsIntensity;
+    cloud.labels = LabelConvention::kAuthorsIntensity;
   else
-    cloud.layout = CloudLayout::kUnlabelled;
+    cloud.labels = LabelConvention::kUnlabelled;
 
   const std::size_t n = static_cast<std::size_t>(raw.width) * raw.height;
   if (raw.data.size() < n * raw.point_step) throw Error(path + ": PCD data is truncated");
   cloud.points.resize(n);
-  if (cloud.layout != CloudLayout::kUnlabelled) cloud.classes.resize(n);
-  if (cloud.layout == CloudLayout::kTrellis) cloud.instances.resize(n);
+  if (cloud.labels != LabelConvention::kUnlabelled) cloud.classes.resize(n);
+  if (cloud.labels == LabelConvention::kTrellis) cloud.instances.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
     const std::uint8_t* p = raw.data.data() + i * raw.point_step;
     cloud.points[i] = {static_cast<float>(readScalar(p + x->offset, x->datatype)),
                        static_cast<float>(readScalar(p + y->offset, y->datatype)),
                        static_cast<float>(readScalar(p + z->offset, z->datatype))};
-    switch (cloud.layout) {
-      case CloudLayout::kTrellis:
+    switch (cloud.labels) {
+      case LabelConvention::kTrellis:
         cloud.classes[i] = static_cast<std::uint32_t>(readScalar(p + label->offset, label->datatype));
         cloud.instances[i] =
             static_cast<std::uint32_t>(readScalar(p + instance->offset, instance->datatype));
         break;
-      case CloudLayout::kAuthorsLabel:
+      case LabelConvention::kAuthorsLabel:
         cloud.classes[i] = structureIfPositive(readScalar(p + label->offset, label->datatype));
         break;
-      case CloudLayout::kAuthorsIntensity:
+      case LabelConvention::kAuthorsIntensity:
         cloud.classes[i] =
             structureIfPositive(readScalar(p + intensity->offset, intensity->datatype));
         break;
-      case CloudLayout::kUnlabelled:
+      case LabelConvention::kUnlabelled:
         break;
     }
   }

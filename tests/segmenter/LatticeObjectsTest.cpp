@@ -7,7 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "SyntheticClouds.hpp"
-#include "segmenter/ObjectTest.hpp"
+#include "segmenter/LatticeObjects.hpp"
 #include "segmenter/Segmenter.hpp"
 #include "segmenter/fast/FastStages.hpp"
 #include "segmenter/reference/ReferenceStages.hpp"
@@ -69,7 +69,7 @@ TEST(LatticeObjects, DenseCloudsAreProjectedFirst) {
   // The same returns in shuffled order as a height-1 cloud (the authors' files) decide the same.
   const trellis::LabelledCloud organized = trellis::test::scanBarsAndCrowns();
   trellis::LabelledCloud dense;
-  dense.layout = organized.layout;
+  dense.labels = organized.labels;
   for (std::size_t i = 0; i < organized.points.size(); ++i) {
     if (!organized.hasReturn(i)) continue;
     dense.points.push_back(organized.points[i]);

@@ -9,7 +9,7 @@
 
 #include <Eigen/Core>
 
-#include "io/CloudReader.hpp"
+#include "core/LabelledCloud.hpp"
 
 namespace trellis::test {
 
@@ -59,7 +59,7 @@ inline LabelledCloud scanScene(const std::vector<Box>& boxes, const std::vector<
   LabelledCloud cloud;
   cloud.width = cols;
   cloud.height = rows;
-  cloud.layout = CloudLayout::kTrellis;
+  cloud.labels = LabelConvention::kTrellis;
   cloud.points.assign(rows * cols, Eigen::Vector3f::Constant(std::numeric_limits<float>::quiet_NaN()));
   cloud.classes.assign(rows * cols, 0);
   cloud.instances.assign(rows * cols, 0);

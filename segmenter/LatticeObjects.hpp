@@ -9,7 +9,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "io/CloudReader.hpp"
+#include "core/LabelledCloud.hpp"
 #include "segmenter/SegmenterConfig.hpp"
 
 namespace trellis::segmenter {

@@ -1,4 +1,4 @@
-#include "segmenter/ClusterTest.hpp"
+#include "segmenter/ClusterShape.hpp"
 
 #include <algorithm>
 #include <limits>

@@ -1,4 +1,4 @@
-#include "segmenter/ObjectTest.hpp"
+#include "segmenter/LatticeObjects.hpp"
 
 #include <algorithm>
 #include <array>
@@ -108,9 +108,9 @@ constexpr int kEmpty = -1;   // no return
 constexpr int kBorder = -2;  // beyond the image's top or bottom row
 constexpr float kGrazingFootprints = 20.0f;
 
-class ObjectTest {
+class LatticeVote {
  public:
-  ObjectTest(const LabelledCloud& cloud, const std::vector<std::uint8_t>& candidate, const ObjectConfig& config)
+  LatticeVote(const LabelledCloud& cloud, const std::vector<std::uint8_t>& candidate, const ObjectConfig& config)
       : cloud_(cloud), candidate_(candidate), config_(config), image_(imageOf(cloud, config)),
         range_(cloud.points.size(), 0.0f), candidateHere_(cloud.points.size(), 0), slender_(cloud.points.size(), 0),
         wideDirections_(cloud.points.size(), 0), parent_(cloud.points.size()) {
@@ -365,11 +365,11 @@ class ObjectTest {
 
 std::vector<std::uint8_t> latticeObjects(const LabelledCloud& cloud, const std::vector<std::uint8_t>& candidate,
                                          const ObjectConfig& config) {
-  return ObjectTest(cloud, candidate, config).run();
+  return LatticeVote(cloud, candidate, config).run();
 }
 
 double slenderShare(const LabelledCloud& cloud, const std::vector<std::uint8_t>& mask, const ObjectConfig& config) {
-  return ObjectTest(cloud, mask, config).slenderShare();
+  return LatticeVote(cloud, mask, config).slenderShare();
 }
 
 }  // namespace trellis::segmenter

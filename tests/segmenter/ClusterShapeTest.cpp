@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "segmenter/ClusterTest.hpp"
+#include "segmenter/ClusterShape.hpp"
 
 using namespace trellis::segmenter;
 
