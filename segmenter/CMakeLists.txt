@@ -7,10 +7,11 @@ add_library(trellis_segmenter
   LocalShape.cpp
   LatticeObjects.cpp
   LabelledPcdWriter.cpp
-  reference/ReferenceSegmenter.cpp
+  ScanGrid.cpp
+  reference/ReferenceBackend.cpp
   fast/NeighbourSearch.cpp
   fast/VoxelCentroids.cpp
-  fast/FastSegmenter.cpp)
+  fast/FastBackend.cpp)
 # Headers are included as "segmenter/...".
 target_include_directories(trellis_segmenter PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(trellis_segmenter

@@ -25,7 +25,7 @@ struct GroundChoice {
 
 // fitPlane(voxels) -> PlaneFit: the implementation's RANSAC.
 template <typename FitPlane>
-GroundChoice chooseGround(const LabelledCloud& cloud, std::vector<Eigen::Vector3f> voxels, const CoarseConfig& coarse,
+GroundChoice chooseGround(const LabelledCloud& cloud, const ScanGrid& grid, std::vector<Eigen::Vector3f> voxels, const CoarseConfig& coarse,
                           const ObjectConfig& objects, FitPlane fitPlane) {
   GroundChoice choice;
   const int attempts = coarse.rejectLatticePlanes ? coarse.planeAttempts : 1;
@@ -38,7 +38,7 @@ GroundChoice chooseGround(const LabelledCloud& cloud, std::vector<Eigen::Vector3
       std::vector<std::uint8_t> inBand(cloud.points.size(), 0);
       for (std::size_t i = 0; i < cloud.points.size(); ++i)
         inBand[i] = cloud.hasReturn(i) && std::fabs(height(cloud.points[i])) <= band;
-      if (slenderShare(cloud, inBand, objects) > objects.minSlenderFraction) {
+      if (slenderShare(cloud, grid, inBand, objects) > objects.minSlenderFraction) {
         ++choice.facesRejected;
         const float drop = scoreBand(coarse);
         std::vector<Eigen::Vector3f> rest;

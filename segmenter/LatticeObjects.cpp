@@ -23,78 +23,56 @@ struct ScanImage {
   bool emptyIsSky = true;
 };
 
-float elevationOf(const Eigen::Vector3f& p) { return std::atan2(p.z(), std::hypot(p.x(), p.y())); }
-
-ScanImage imageOf(const LabelledCloud& cloud, const ObjectConfig& config) {
+ScanImage imageOf(const LabelledCloud& cloud, const ScanGrid& grid) {
   ScanImage image;
   const std::size_t n = cloud.points.size();
   image.owner.assign(n, -1);
-  if (cloud.organized() && static_cast<std::size_t>(cloud.width) * cloud.height == n) {
-    image.width = static_cast<int>(cloud.width);
-    image.height = static_cast<int>(cloud.height);
+  image.width = grid.columns;
+  image.height = grid.rows;
+  image.rowStep = grid.rowStep;
+  image.colStep = grid.colStep;
+  if (grid.organized) {
     image.point.assign(n, -1);
     for (std::size_t i = 0; i < n; ++i)
       if (cloud.hasReturn(i)) image.point[i] = image.owner[i] = static_cast<int>(i);
-    // The sensor's own row spacing, from the elevations of its first and last rows with a return.
-    int firstRow = -1, lastRow = -1;
-    float firstElevation = 0, lastElevation = 0;
-    for (int r = 0; r < image.height; ++r)
-      for (int c = 0; c < image.width; ++c) {
-        const std::size_t i = static_cast<std::size_t>(r) * cloud.width + static_cast<std::size_t>(c);
-        if (!cloud.hasReturn(i)) continue;
-        if (firstRow < 0) {
-          firstRow = r;
-          firstElevation = elevationOf(cloud.points[i]);
-        }
-        lastRow = r;
-        lastElevation = elevationOf(cloud.points[i]);
-        break;
-      }
-    const double span = std::fabs(static_cast<double>(firstElevation) - lastElevation);
-    image.rowStep = lastRow > firstRow ? span / (lastRow - firstRow)
-                                       : config.verticalFovDeg * M_PI / 180.0 / (image.height - 1);
-  } else {
-    // Spherical projection onto the sensor's grid (rows evenly over the vertical field of view);
-    // where two points share a pixel the nearer holds it and the other follows its decision.
-    image.emptyIsSky = false;
-    image.width = config.columns;
-    image.height = config.rows;
-    image.point.assign(static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height), -1);
-    const double fov = config.verticalFovDeg * M_PI / 180.0;
-    image.rowStep = fov / (image.height - 1);
-    // Continuous pixel coordinates; the scan's rays sit at a fixed phase within the pixel grid
-    // (its columns start at some encoder angle), so each axis is shifted by the circular mean of
-    // the fractional parts before rounding - else rays on a bin edge scatter over two pixels.
-    std::vector<Eigen::Vector2d> uv(n, Eigen::Vector2d::Zero());
-    Eigen::Vector2d sinSum = Eigen::Vector2d::Zero(), cosSum = Eigen::Vector2d::Zero();
-    for (std::size_t i = 0; i < n; ++i) {
-      if (!cloud.hasReturn(i)) continue;
-      const Eigen::Vector3f& p = cloud.points[i];
-      const double elevation = std::atan2(p.z() - config.lidarHeight, std::hypot(p.x(), p.y()) - config.beamRadius);
-      uv[i] = {(std::atan2(p.y(), p.x()) + M_PI) / (2 * M_PI) * image.width, (0.5 * fov - elevation) / image.rowStep};
-      for (int a = 0; a < 2; ++a) {
-        sinSum[a] += std::sin(2 * M_PI * uv[i][a]);
-        cosSum[a] += std::cos(2 * M_PI * uv[i][a]);
-      }
-    }
-    Eigen::Vector2d phase;
-    for (int a = 0; a < 2; ++a) phase[a] = std::atan2(sinSum[a], cosSum[a]) / (2 * M_PI);
-    const auto pixelOf = [&](std::size_t i) {
-      int c = static_cast<int>(std::lround(uv[i][0] - phase[0])) % image.width;
-      if (c < 0) c += image.width;
-      const int r = std::clamp(static_cast<int>(std::lround(uv[i][1] - phase[1])), 0, image.height - 1);
-      return static_cast<std::size_t>(r * image.width + c);
-    };
-    for (std::size_t i = 0; i < n; ++i) {
-      if (!cloud.hasReturn(i)) continue;
-      int& held = image.point[pixelOf(i)];
-      if (held < 0 || cloud.points[i].squaredNorm() < cloud.points[static_cast<std::size_t>(held)].squaredNorm())
-        held = static_cast<int>(i);
-    }
-    for (std::size_t i = 0; i < n; ++i)
-      if (cloud.hasReturn(i)) image.owner[i] = image.point[pixelOf(i)];
+    return image;
   }
-  image.colStep = 2 * M_PI / image.width;
+  // Spherical projection onto the sensor's grid (rows evenly over the vertical field of view);
+  // where two points share a pixel the nearer holds it and the other follows its decision.
+  image.emptyIsSky = false;
+  image.point.assign(static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height), -1);
+  // Continuous pixel coordinates; the scan's rays sit at a fixed phase within the pixel grid
+  // (its columns start at some encoder angle), so each axis is shifted by the circular mean of
+  // the fractional parts before rounding - else rays on a bin edge scatter over two pixels.
+  std::vector<Eigen::Vector2d> uv(n, Eigen::Vector2d::Zero());
+  Eigen::Vector2d sinSum = Eigen::Vector2d::Zero(), cosSum = Eigen::Vector2d::Zero();
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!cloud.hasReturn(i)) continue;
+    const Eigen::Vector3f& p = cloud.points[i];
+    const double elevation = std::atan2(p.z() - grid.lidarHeight, std::hypot(p.x(), p.y()) - grid.beamRadius);
+    uv[i] = {(std::atan2(p.y(), p.x()) + M_PI) / (2 * M_PI) * image.width,
+             (0.5 * grid.verticalFov - elevation) / image.rowStep};
+    for (int a = 0; a < 2; ++a) {
+      sinSum[a] += std::sin(2 * M_PI * uv[i][a]);
+      cosSum[a] += std::cos(2 * M_PI * uv[i][a]);
+    }
+  }
+  Eigen::Vector2d phase;
+  for (int a = 0; a < 2; ++a) phase[a] = std::atan2(sinSum[a], cosSum[a]) / (2 * M_PI);
+  const auto pixelOf = [&](std::size_t i) {
+    int c = static_cast<int>(std::lround(uv[i][0] - phase[0])) % image.width;
+    if (c < 0) c += image.width;
+    const int r = std::clamp(static_cast<int>(std::lround(uv[i][1] - phase[1])), 0, image.height - 1);
+    return static_cast<std::size_t>(r * image.width + c);
+  };
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!cloud.hasReturn(i)) continue;
+    int& held = image.point[pixelOf(i)];
+    if (held < 0 || cloud.points[i].squaredNorm() < cloud.points[static_cast<std::size_t>(held)].squaredNorm())
+      held = static_cast<int>(i);
+  }
+  for (std::size_t i = 0; i < n; ++i)
+    if (cloud.hasReturn(i)) image.owner[i] = image.point[pixelOf(i)];
   return image;
 }
 
@@ -110,8 +88,9 @@ constexpr float kGrazingFootprints = 20.0f;
 
 class LatticeVote {
  public:
-  LatticeVote(const LabelledCloud& cloud, const std::vector<std::uint8_t>& candidate, const ObjectConfig& config)
-      : cloud_(cloud), candidate_(candidate), config_(config), image_(imageOf(cloud, config)),
+  LatticeVote(const LabelledCloud& cloud, const ScanGrid& grid, const std::vector<std::uint8_t>& candidate,
+              const ObjectConfig& config)
+      : cloud_(cloud), candidate_(candidate), config_(config), image_(imageOf(cloud, grid)),
         range_(cloud.points.size(), 0.0f), candidateHere_(cloud.points.size(), 0), slender_(cloud.points.size(), 0),
         wideDirections_(cloud.points.size(), 0), parent_(cloud.points.size()) {
     for (std::size_t i = 0; i < cloud.points.size(); ++i) {
@@ -363,13 +342,14 @@ class LatticeVote {
 
 }  // namespace
 
-std::vector<std::uint8_t> latticeObjects(const LabelledCloud& cloud, const std::vector<std::uint8_t>& candidate,
-                                         const ObjectConfig& config) {
-  return LatticeVote(cloud, candidate, config).run();
+std::vector<std::uint8_t> latticeObjects(const LabelledCloud& cloud, const ScanGrid& grid,
+                                         const std::vector<std::uint8_t>& candidate, const ObjectConfig& config) {
+  return LatticeVote(cloud, grid, candidate, config).run();
 }
 
-double slenderShare(const LabelledCloud& cloud, const std::vector<std::uint8_t>& mask, const ObjectConfig& config) {
-  return LatticeVote(cloud, mask, config).slenderShare();
+double slenderShare(const LabelledCloud& cloud, const ScanGrid& grid, const std::vector<std::uint8_t>& mask,
+                    const ObjectConfig& config) {
+  return LatticeVote(cloud, grid, mask, config).slenderShare();
 }
 
 }  // namespace trellis::segmenter

@@ -10,17 +10,20 @@
 #include <vector>
 
 #include "core/LabelledCloud.hpp"
+#include "segmenter/ScanGrid.hpp"
 #include "segmenter/SegmenterConfig.hpp"
 
 namespace trellis::segmenter {
 
 // For each point of `cloud`: 1 where candidate[i] is set and i's connected object is mostly
 // slender (ObjectConfig), else 0. `candidate` has one entry per point.
-std::vector<std::uint8_t> latticeObjects(const LabelledCloud& cloud, const std::vector<std::uint8_t>& candidate,
+std::vector<std::uint8_t> latticeObjects(const LabelledCloud& cloud, const ScanGrid& grid,
+                                         const std::vector<std::uint8_t>& candidate,
                                          const ObjectConfig& config);
 
 // The share of the points in `mask` that are seen to be slender (0 for an empty mask): near 0 for
 // the ground, near 1 for a face of a lattice.
-double slenderShare(const LabelledCloud& cloud, const std::vector<std::uint8_t>& mask, const ObjectConfig& config);
+double slenderShare(const LabelledCloud& cloud, const ScanGrid& grid, const std::vector<std::uint8_t>& mask,
+                    const ObjectConfig& config);
 
 }  // namespace trellis::segmenter

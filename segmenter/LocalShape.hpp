@@ -106,16 +106,11 @@ void growFeet(const std::vector<int>& candidates, float band, const Eigen::Vecto
 }
 
 // The density filter's radius at a point: fixed, or (improved) grown with range so that
-// "isolated" means the same number of scan pixels at every range.
+// "isolated" means the same number of scan pixels at every range (`columns` per revolution).
 inline float densityRadius(const DensityConfig& config, const Eigen::Vector3f& p, int columns) {
   if (!config.rangeAdaptive) return static_cast<float>(config.radius);
-  const double spacing = 2.0 * M_PI / (columns > 0 ? columns : 512);
+  const double spacing = 2.0 * M_PI / columns;
   return static_cast<float>(std::max(config.radius, config.rangeFactor * p.norm() * spacing));
-}
-
-inline int densityColumns(const DensityConfig& config, std::uint32_t width, bool organized) {
-  if (config.columns > 0) return config.columns;
-  return organized ? static_cast<int>(width) : 512;
 }
 
 }  // namespace trellis::segmenter

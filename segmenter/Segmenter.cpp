@@ -1,14 +1,25 @@
 #include "segmenter/Segmenter.hpp"
 
-#include "segmenter/fast/FastSegmenter.hpp"
-#include "segmenter/reference/ReferenceSegmenter.hpp"
+#include "segmenter/Pipeline.hpp"
+#include "segmenter/fast/FastBackend.hpp"
+#include "segmenter/reference/ReferenceBackend.hpp"
 
 namespace trellis::segmenter {
 
+namespace {
+// One pipeline, one backend: the implementations differ only in how they find neighbours.
+template <typename Backend>
+class PipelineSegmenter final : public Segmenter {
+ public:
+  using Segmenter::Segmenter;
+  SegmentResult segment(const LabelledCloud& cloud) const override { return runPipeline<Backend>(config_, cloud); }
+};
+}  // namespace
+
 std::unique_ptr<Segmenter> makeSegmenter(const SegmenterConfig& config) {
   if (config.implementation == Implementation::kReference)
-    return std::make_unique<ReferenceSegmenter>(config);
-  return std::make_unique<FastSegmenter>(config);
+    return std::make_unique<PipelineSegmenter<reference::ReferenceBackend>>(config);
+  return std::make_unique<PipelineSegmenter<fast::FastBackend>>(config);
 }
 
 }  // namespace trellis::segmenter

@@ -1,7 +1,11 @@
 // Segmenter configs: every shipped one loads, unknown keys name file and line, the resolved YAML
 // reads back to the same values.
-#include <cstdio>
+#include <filesystem>
 #include <fstream>
+
+#include <unistd.h>
+
+#include <tuple>
 
 #include <gtest/gtest.h>
 
@@ -15,7 +19,8 @@ std::string configPath(const std::string& name) {
   return std::string(TRELLIS_SOURCE_DIR) + "/segmenter/configs/" + name + ".yaml";
 }
 std::string writeTemp(const std::string& name, const std::string& text) {
-  const std::string path = ::testing::TempDir() + name;
+  // The process id keeps parallel test processes (ctest -j) off each other's files.
+  const std::string path = ::testing::TempDir() + std::to_string(::getpid()) + "-" + name;
   std::ofstream(path) << text;
   return path;
 }
@@ -29,12 +34,17 @@ std::string errorOf(const std::string& path) {
 }
 }  // namespace
 
+// Every file in segmenter/configs/, found by listing the folder, loads and names itself.
 TEST(SegmenterConfig, EveryShippedConfigLoads) {
-  for (const char* name : {"ratio", "module", "hybrid", "without_coarse", "without_fine", "improved"}) {
+  int count = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(std::string(TRELLIS_SOURCE_DIR) + "/segmenter/configs")) {
+    if (entry.path().extension() != ".yaml") continue;
+    ++count;
     SegmenterConfig c;
-    ASSERT_NO_THROW(c = loadSegmenterConfig(configPath(name))) << name;
-    EXPECT_EQ(c.name, name);
+    ASSERT_NO_THROW(c = loadSegmenterConfig(entry.path().string())) << entry.path();
+    EXPECT_EQ(c.name, entry.path().stem().string());
   }
+  EXPECT_GE(count, 6);
   const SegmenterConfig ratio = loadSegmenterConfig(configPath("ratio"));
   EXPECT_EQ(ratio.fine.test, ClusterTest::kRatio);
   const SegmenterConfig withoutCoarse = loadSegmenterConfig(configPath("without_coarse"));
@@ -67,9 +77,53 @@ TEST(SegmenterConfig, UnknownKeyNamesFileAndLine) {
   EXPECT_NE(errorOf(planes).find(planes + ":2"), std::string::npos) << errorOf(planes);
 }
 
+// A config with every field off its default is written and read back to the same struct.
 TEST(SegmenterConfig, ResolvedYamlRoundTrips) {
-  SegmenterConfig c = loadSegmenterConfig(configPath("improved"));
-  const std::string path = writeTemp("resolved.yaml", toYaml(c));
-  const SegmenterConfig back = loadSegmenterConfig(path);
-  EXPECT_EQ(toYaml(back), toYaml(c));
+  SegmenterConfig c;
+  c.name = "every_field";
+  c.implementation = Implementation::kReference;
+  c.coarse = {false, 0.07, 0.45, 900, false, true, true, 0.15, 1000, true, 3.5, 0.06, true, 2};
+  c.fine = {false, 25, 12.0, 0.9, 8, 40, 20000, ClusterTest::kModule, 0.3, 0.6};
+  c.flood = {true, 25.0, 12.0, 9, 20};
+  c.objects = {true, 0.35, 0.6, 2.5, 0.12, 0.25, 1024, 64, 33.0, 0.04, 0.02};
+  c.feet = {true, 50.0, 25.0, 0.25, 9, 12};
+  c.density = {false, 0.15, 4, true, 2.0, 2048};
+  c.fast = {2.5, 5.0, 2.5, 0.12, true};
+  const SegmenterConfig b = loadSegmenterConfig(writeTemp("resolved.yaml", toYaml(c)));
+  EXPECT_EQ(b.name, c.name);
+  EXPECT_EQ(b.implementation, c.implementation);
+  const auto& x = c.coarse;
+  const auto& y = b.coarse;
+  EXPECT_EQ(std::tie(y.enabled, y.voxelLeaf, y.distance, y.iterations, y.optimizeCoefficients, y.areaWeighted,
+                     y.oneSidedScore, y.scoreDistance, y.scoreSamples, y.adaptiveBand, y.bandSigmas, y.minBand,
+                     y.rejectLatticePlanes, y.planeAttempts),
+            std::tie(x.enabled, x.voxelLeaf, x.distance, x.iterations, x.optimizeCoefficients, x.areaWeighted,
+                     x.oneSidedScore, x.scoreDistance, x.scoreSamples, x.adaptiveBand, x.bandSigmas, x.minBand,
+                     x.rejectLatticePlanes, x.planeAttempts));
+  const auto& f = c.fine;
+  const auto& g = b.fine;
+  EXPECT_EQ(std::tie(g.enabled, g.normalsK, g.smoothnessDeg, g.curvatureThreshold, g.neighbours, g.minClusterSize,
+                     g.maxClusterSize, g.test, g.maxRatio, g.maxModule),
+            std::tie(f.enabled, f.normalsK, f.smoothnessDeg, f.curvatureThreshold, f.neighbours, f.minClusterSize,
+                     f.maxClusterSize, f.test, f.maxRatio, f.maxModule));
+  EXPECT_EQ(std::tie(b.flood.enabled, b.flood.maxSlopeDeg, b.flood.smoothnessDeg, b.flood.neighbours, b.flood.normalsK),
+            std::tie(c.flood.enabled, c.flood.maxSlopeDeg, c.flood.smoothnessDeg, c.flood.neighbours, c.flood.normalsK));
+  const auto& o = c.objects;
+  const auto& q = b.objects;
+  EXPECT_EQ(std::tie(q.enabled, q.maxMemberWidth, q.minSlenderFraction, q.linkPixels, q.minLink, q.joinDistance,
+                     q.columns, q.rows, q.verticalFovDeg, q.lidarHeight, q.beamRadius),
+            std::tie(o.enabled, o.maxMemberWidth, o.minSlenderFraction, o.linkPixels, o.minLink, o.joinDistance,
+                     o.columns, o.rows, o.verticalFovDeg, o.lidarHeight, o.beamRadius));
+  EXPECT_EQ(std::tie(b.feet.enabled, b.feet.minSteepDeg, b.feet.smoothnessDeg, b.feet.reach, b.feet.neighbours,
+                     b.feet.normalsK),
+            std::tie(c.feet.enabled, c.feet.minSteepDeg, c.feet.smoothnessDeg, c.feet.reach, c.feet.neighbours,
+                     c.feet.normalsK));
+  EXPECT_EQ(std::tie(b.density.enabled, b.density.radius, b.density.minNeighbours, b.density.rangeAdaptive,
+                     b.density.rangeFactor, b.density.columns),
+            std::tie(c.density.enabled, c.density.radius, c.density.minNeighbours, c.density.rangeAdaptive,
+                     c.density.rangeFactor, c.density.columns));
+  EXPECT_EQ(std::tie(b.fast.nearestHalfDeg, b.fast.radiusHalfDeg, b.fast.distanceColumns, b.fast.minDistance,
+                     b.fast.exactNeighbours),
+            std::tie(c.fast.nearestHalfDeg, c.fast.radiusHalfDeg, c.fast.distanceColumns, c.fast.minDistance,
+                     c.fast.exactNeighbours));
 }

@@ -5,8 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "SyntheticClouds.hpp"
-#include "segmenter/fast/FastStages.hpp"
-#include "segmenter/reference/ReferenceStages.hpp"
+#include "Backends.hpp"
 
 using namespace trellis::segmenter;
 
@@ -22,46 +21,40 @@ std::vector<Eigen::Vector3f> patchAndStrays() {
 }
 }  // namespace
 
-TEST(Density, DropsIsolatedKeepsDense) {
-  const auto points = patchAndStrays();
-  const trellis::LabelledCloud cloud = trellis::test::denseCloud(points);
-  DensityConfig config;
-
-  fast::Workspace w;
-  fast::initWorkspace(cloud, w);
-  w.structure = w.valid;
-  auto search = makeKdTreeNeighbours(cloud);
-  fast::densityStage(cloud, config, *search, w);
-  for (std::size_t i = 0; i < points.size(); ++i) EXPECT_EQ(w.structure[i], i < 400 ? 1 : 0) << i;
-
-  reference::XyzCloud xyz;
-  std::vector<int> all;
-  for (const auto& p : points) {
-    all.push_back(static_cast<int>(xyz.size()));
-    xyz.push_back(pcl::PointXYZ(p.x(), p.y(), p.z()));
-  }
-  const std::vector<int> kept = reference::densityStage(xyz, all, config, 512);
-  EXPECT_EQ(kept.size(), 400u);
-  for (int i : kept) EXPECT_LT(i, 400);
+// The filter's verdicts on every point, as the pipeline applies them.
+std::vector<std::uint8_t> filtered(Implementation implementation, const trellis::LabelledCloud& cloud,
+                                   const DensityConfig& density, int columns) {
+  SegmenterConfig config;
+  config.density = density;
+  PointSets sets;
+  sets.reset(cloud);
+  sets.structure = sets.valid;
+  trellis::test::withBackend(implementation, cloud, config, sets, [&](auto& backend) {
+    for (int i : backend.densityRejects(sets, density, columns)) sets.structure[static_cast<std::size_t>(i)] = 0;
+  });
+  return sets.structure;
 }
 
-TEST(Density, RangeAdaptiveRadiusKeepsSparseFarSurface) {
+class Density : public ::testing::TestWithParam<Implementation> {};
+
+TEST_P(Density, DropsIsolatedKeepsDense) {
+  const auto points = patchAndStrays();
+  const trellis::LabelledCloud cloud = trellis::test::denseCloud(points);
+  const std::vector<std::uint8_t> kept = filtered(GetParam(), cloud, DensityConfig{}, 512);
+  for (std::size_t i = 0; i < points.size(); ++i) EXPECT_EQ(kept[i], i < 400 ? 1 : 0) << i;
+}
+
+TEST_P(Density, RangeAdaptiveRadiusKeepsSparseFarSurface) {
   // A wall at 20 m sampled at the OS1's 512-column spacing (0.25 m): isolated at r = 0.1 m.
   std::vector<Eigen::Vector3f> points;
   for (int a = 0; a < 10; ++a)
     for (int b = 0; b < 10; ++b) points.emplace_back(20.0f, 0.25f * static_cast<float>(a), 0.12f * static_cast<float>(b));
   const trellis::LabelledCloud cloud = trellis::test::denseCloud(points);
-  auto search = makeKdTreeNeighbours(cloud);
   for (bool adaptive : {false, true}) {
     DensityConfig config;
     config.rangeAdaptive = adaptive;
-    config.columns = 512;
-    fast::Workspace w;
-    fast::initWorkspace(cloud, w);
-    w.structure = w.valid;
-    fast::densityStage(cloud, config, *search, w);
     int kept = 0;
-    for (auto s : w.structure) kept += s;
+    for (auto s : filtered(GetParam(), cloud, config, 512)) kept += s;
     if (adaptive) {
       EXPECT_GT(kept, 90);
     } else {
@@ -70,3 +63,4 @@ TEST(Density, RangeAdaptiveRadiusKeepsSparseFarSurface) {
   }
 }
 
+INSTANTIATE_TEST_SUITE_P(Backends, Density, trellis::test::kImplementations, trellis::test::implementationLabel);

@@ -5,8 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "SyntheticClouds.hpp"
-#include "segmenter/fast/FastStages.hpp"
-#include "segmenter/reference/ReferenceStages.hpp"
+#include "Backends.hpp"
 
 using namespace trellis::segmenter;
 
@@ -34,43 +33,40 @@ std::vector<Eigen::Vector3f> hillAndBar(std::size_t& groundCount) {
 }
 }  // namespace
 
-TEST(Flood, TakesBackRisingTerrainKeepsBar) {
+class Flood : public ::testing::TestWithParam<Implementation> {};
+
+TEST_P(Flood, TakesBackRisingTerrainKeepsBar) {
   std::size_t groundCount = 0;
   const auto points = hillAndBar(groundCount);
   const trellis::LabelledCloud cloud = trellis::test::denseCloud(points);
   const Eigen::Vector4f plane(0, 0, 1, 0);  // z = 0, band 0.5 m
-  FloodConfig config;
-  config.enabled = true;
+  SegmenterConfig config;
+  config.flood.enabled = true;
 
-  fast::Workspace w;
-  fast::initWorkspace(cloud, w);
-  w.nearGround.assign(points.size(), 0);
-  std::vector<int> nearGround, candidates;
+  PointSets sets;
+  sets.reset(cloud);
+  std::vector<int> candidates;
   for (std::size_t i = 0; i < points.size(); ++i) {
     const bool near = points[i].z() <= 0.5f;
-    (near ? nearGround : candidates).push_back(static_cast<int>(i));
-    w.nearGround[i] = near;
-    w.structure[i] = !near;
+    if (near) sets.nearIds.push_back(static_cast<int>(i));
+    else candidates.push_back(static_cast<int>(i));
+    sets.nearGround[i] = near;
+    sets.structure[i] = !near;
   }
-  w.nearIds = nearGround;
   const auto hillCandidates = std::count_if(candidates.begin(), candidates.end(),
                                             [&](int i) { return static_cast<std::size_t>(i) < groundCount; });
   ASSERT_GT(hillCandidates, 1000);  // the hill really leaves the band
-  auto search = makeKdTreeNeighbours(cloud);
-  fast::floodStage(cloud, config, plane, 0.5f, *search, w);
+  trellis::test::withBackend(GetParam(), cloud, config, sets, [&](auto& backend) {
+    pipeline::floodStage(cloud, config.flood, plane, 0.5f, backend, sets);
+  });
   std::size_t hillKept = 0, barKept = 0, barCandidates = 0;
   for (int i : candidates) {
     const bool bar = static_cast<std::size_t>(i) >= groundCount;
     barCandidates += bar;
-    (bar ? barKept : hillKept) += w.structure[static_cast<std::size_t>(i)];
+    (bar ? barKept : hillKept) += sets.structure[static_cast<std::size_t>(i)];
   }
   EXPECT_LT(hillKept, 0.02 * static_cast<double>(hillCandidates));
   EXPECT_GT(barKept, 0.98 * static_cast<double>(barCandidates));
-
-  reference::XyzCloud xyz;
-  for (const auto& p : points) xyz.push_back(pcl::PointXYZ(p.x(), p.y(), p.z()));
-  const std::vector<int> kept = reference::floodStage(xyz, nearGround, candidates, plane, 0.5f, config);
-  const auto bars = std::count_if(kept.begin(), kept.end(), [&](int i) { return static_cast<std::size_t>(i) >= groundCount; });
-  EXPECT_GT(static_cast<double>(bars), 0.98 * static_cast<double>(barCandidates));
-  EXPECT_LT(static_cast<double>(kept.size()) - static_cast<double>(bars), 0.02 * static_cast<double>(hillCandidates));
 }
+
+INSTANTIATE_TEST_SUITE_P(Backends, Flood, trellis::test::kImplementations, trellis::test::implementationLabel);

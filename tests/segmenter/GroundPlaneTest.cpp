@@ -6,7 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "segmenter/GroundPlane.hpp"
-#include "segmenter/reference/ReferenceStages.hpp"
+#include "segmenter/reference/ReferenceBackend.hpp"
 
 using namespace trellis::segmenter;
 

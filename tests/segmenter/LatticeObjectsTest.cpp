@@ -9,8 +9,7 @@
 #include "SyntheticClouds.hpp"
 #include "segmenter/LatticeObjects.hpp"
 #include "segmenter/Segmenter.hpp"
-#include "segmenter/fast/FastStages.hpp"
-#include "segmenter/reference/ReferenceStages.hpp"
+#include "Backends.hpp"
 
 using namespace trellis::segmenter;
 
@@ -48,7 +47,7 @@ std::vector<std::uint8_t> offTheGround(const trellis::LabelledCloud& cloud) {
 TEST(LatticeObjects, KeepsBarsDropsCrowns) {
   const trellis::LabelledCloud cloud = trellis::test::scanBarsAndCrowns();
   const std::vector<std::uint8_t> candidate = offTheGround(cloud);
-  const Kept kept = keptFractions(cloud, candidate, latticeObjects(cloud, candidate, ObjectConfig{}));
+  const Kept kept = keptFractions(cloud, candidate, latticeObjects(cloud, scanGridOf(cloud, ObjectConfig{}), candidate, ObjectConfig{}));
   EXPECT_GT(kept.structure, 0.98);
   EXPECT_LT(kept.tree, 0.02);
 }
@@ -59,10 +58,10 @@ TEST(LatticeObjects, WideObjectsFailWhateverTheirRange) {
   const std::vector<std::uint8_t> candidate = offTheGround(cloud);
   ObjectConfig wide;
   wide.maxMemberWidth = 10.0;
-  EXPECT_GT(keptFractions(cloud, candidate, latticeObjects(cloud, candidate, wide)).tree, 0.5);
+  EXPECT_GT(keptFractions(cloud, candidate, latticeObjects(cloud, scanGridOf(cloud, ObjectConfig{}), candidate, wide)).tree, 0.5);
   ObjectConfig narrow;
   narrow.maxMemberWidth = 0.05;
-  EXPECT_LT(keptFractions(cloud, candidate, latticeObjects(cloud, candidate, narrow)).structure, 0.5);
+  EXPECT_LT(keptFractions(cloud, candidate, latticeObjects(cloud, scanGridOf(cloud, ObjectConfig{}), candidate, narrow)).structure, 0.5);
 }
 
 TEST(LatticeObjects, DenseCloudsAreProjectedFirst) {
@@ -86,74 +85,47 @@ TEST(LatticeObjects, DenseCloudsAreProjectedFirst) {
   shuffled.width = static_cast<std::uint32_t>(shuffled.points.size());
   shuffled.height = 1;
   const std::vector<std::uint8_t> candidate = offTheGround(shuffled);
-  const Kept kept = keptFractions(shuffled, candidate, latticeObjects(shuffled, candidate, ObjectConfig{}));
+  const Kept kept = keptFractions(shuffled, candidate, latticeObjects(shuffled, scanGridOf(shuffled, ObjectConfig{}), candidate, ObjectConfig{}));
   EXPECT_GT(kept.structure, 0.97);
   EXPECT_LT(kept.tree, 0.03);
 }
 
-TEST(Feet, LatticeReachesIntoTheBandGroundDoesNot) {
+class Feet : public ::testing::TestWithParam<Implementation> {};
+
+TEST_P(Feet, LatticeReachesIntoTheBandGroundDoesNot) {
   const trellis::LabelledCloud cloud = trellis::test::scanBarsAndCrowns();
   const float groundZ = -1.8f, band = 0.3f;  // a rough-terrain band: bar feet are seen from ~4 m on
   const Eigen::Vector4f plane(0, 0, 1, -groundZ);
-  FeetConfig config;
-  config.enabled = true;
+  SegmenterConfig config;
+  config.feet.enabled = true;
 
-  fast::Workspace w;
-  fast::initWorkspace(cloud, w);
-  w.nearGround.assign(cloud.points.size(), 0);
-  std::vector<int> nearGround, structure;
+  PointSets sets;
+  sets.reset(cloud);
   std::size_t barsInBand = 0;
-  for (int i : w.validIds) {
+  for (int i : sets.validIds) {
     const auto u = static_cast<std::size_t>(i);
     const bool near = cloud.points[u].z() - groundZ <= band;
     const bool lattice = cloud.classes[u] == kStructure;
-    w.nearGround[u] = near;
-    w.structure[u] = !near && lattice;  // as after the object test
-    (near ? nearGround : structure).push_back(i);
-    if (near) w.nearIds.push_back(i);
+    sets.nearGround[u] = near;
+    sets.structure[u] = !near && lattice;  // as after the object test
+    if (near) sets.nearIds.push_back(i);
     barsInBand += near && lattice;
   }
-  structure.erase(std::remove_if(structure.begin(), structure.end(),
-                                 [&](int i) { return cloud.classes[static_cast<std::size_t>(i)] != kStructure; }),
-                  structure.end());
   ASSERT_GT(barsInBand, 100u);  // the feet and the lying bar
-
-  const auto score = [&](const std::vector<std::uint8_t>& grown, std::size_t& barsGrown, std::size_t& groundGrown) {
-    barsGrown = groundGrown = 0;
-    for (int i : nearGround) {
-      const auto u = static_cast<std::size_t>(i);
-      barsGrown += grown[u] && cloud.classes[u] == kStructure;
-      groundGrown += grown[u] && cloud.classes[u] == kGround;
-    }
-  };
-  FastConfig window;
-  auto search = makeRangeImageNeighbours(cloud, window);
-  fast::feetStage(cloud, config, plane, band, *search, w);
+  trellis::test::withBackend(GetParam(), cloud, config, sets, [&](auto& backend) {
+    pipeline::feetStage(cloud, config.feet, plane, band, backend, sets);
+  });
   std::size_t barsGrown = 0, groundGrown = 0;
-  score(w.structure, barsGrown, groundGrown);
-  EXPECT_GT(static_cast<double>(barsGrown), 0.6 * static_cast<double>(barsInBand));
-  EXPECT_LT(groundGrown, barsGrown / 10);
-
-  reference::XyzCloud xyz;
-  std::vector<int> denseOf(cloud.points.size(), -1), origin;
-  for (int i : w.validIds) {
-    denseOf[static_cast<std::size_t>(i)] = static_cast<int>(xyz.size());
-    origin.push_back(i);
-    const Eigen::Vector3f& p = cloud.points[static_cast<std::size_t>(i)];
-    xyz.push_back(pcl::PointXYZ(p.x(), p.y(), p.z()));
+  for (int i : sets.nearIds) {
+    const auto u = static_cast<std::size_t>(i);
+    barsGrown += sets.structure[u] && cloud.classes[u] == kStructure;
+    groundGrown += sets.structure[u] && cloud.classes[u] == kGround;
   }
-  const auto toDense = [&](const std::vector<int>& ids) {
-    std::vector<int> out;
-    for (int i : ids) out.push_back(denseOf[static_cast<std::size_t>(i)]);
-    return out;
-  };
-  const std::vector<int> grown = reference::feetStage(xyz, toDense(nearGround), toDense(structure), plane, band, config);
-  std::vector<std::uint8_t> grownMask(cloud.points.size(), 0);
-  for (int i : grown) grownMask[static_cast<std::size_t>(origin[static_cast<std::size_t>(i)])] = 1;
-  score(grownMask, barsGrown, groundGrown);
   EXPECT_GT(static_cast<double>(barsGrown), 0.6 * static_cast<double>(barsInBand));
   EXPECT_LT(groundGrown, barsGrown / 10);
 }
+
+INSTANTIATE_TEST_SUITE_P(Backends, Feet, trellis::test::kImplementations, trellis::test::implementationLabel);
 
 TEST(Improved, SeparatesLatticeFromCrownsInBothImplementations) {
   const trellis::LabelledCloud cloud = trellis::test::scanBarsAndCrowns();

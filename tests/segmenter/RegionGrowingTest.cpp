@@ -1,14 +1,11 @@
-// Region growing (PCL semantics) separates two planes meeting at 90 degrees, in our own
-// implementation and in pcl::RegionGrowing alike.
+// Region growing (PCL semantics) separates two planes meeting at 90 degrees, in the fast
+// backend's own implementation and in pcl::RegionGrowing (the reference backend) alike.
 #include <map>
 
 #include <gtest/gtest.h>
-#include <pcl/features/normal_3d.h>
-#include <pcl/search/kdtree.h>
-#include <pcl/segmentation/region_growing.h>
 
+#include "Backends.hpp"
 #include "SyntheticClouds.hpp"
-#include "segmenter/fast/FastStages.hpp"
 
 using namespace trellis::segmenter;
 
@@ -40,41 +37,29 @@ void expectSeparated(const std::vector<int>& labels, std::size_t floorCount) {
 }
 }  // namespace
 
-TEST(RegionGrowing, SeparatesPlanesAtRightAngle) {
+class RegionGrowing : public ::testing::TestWithParam<Implementation> {};
+
+// Each backend's normals + region growing, as the pipeline runs them on the near-ground points.
+TEST_P(RegionGrowing, SeparatesPlanesAtRightAngle) {
   std::size_t floorCount = 0;
   const auto points = floorAndWall(floorCount);
   const trellis::LabelledCloud cloud = trellis::test::denseCloud(points);
-  const FineConfig config;
-  fast::Workspace w;
-  fast::initWorkspace(cloud, w);
-  w.nearGround = w.valid;
-  w.nearIds = w.validIds;
-  auto search = makeKdTreeNeighbours(cloud);
-  fast::normalsStage(cloud, config, false, *search, w);
-  std::vector<int> labels, sizes;
-  fast::regionGrowingStage(config, w, labels, sizes);
+  SegmenterConfig config;
+  PointSets sets;
+  sets.reset(cloud);
+  sets.nearGround = sets.valid;
+  sets.nearIds = sets.validIds;
+  config.fine.minClusterSize = 1;
+  Clusters clusters;
+  trellis::test::withBackend(GetParam(), cloud, config, sets, [&](auto& backend) {
+    backend.normals(sets, config.fine);
+    clusters = backend.regionGrowing(sets, config.fine);
+  });
+  std::vector<int> labels(points.size(), -1);
+  for (std::size_t c = 0; c < clusters.count(); ++c)
+    for (int m = clusters.start[c]; m < clusters.start[c + 1]; ++m)
+      labels[static_cast<std::size_t>(clusters.members[static_cast<std::size_t>(m)])] = static_cast<int>(c);
   expectSeparated(labels, floorCount);
-
-  // pcl::RegionGrowing on the same points, as the reference runs it.
-  auto xyz = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
-  for (const auto& p : points) xyz->push_back(pcl::PointXYZ(p.x(), p.y(), p.z()));
-  auto normals = std::make_shared<pcl::PointCloud<pcl::Normal>>();
-  pcl::NormalEstimation<pcl::PointXYZ, pcl::Normal> ne;
-  ne.setSearchMethod(std::make_shared<pcl::search::KdTree<pcl::PointXYZ>>());
-  ne.setKSearch(config.normalsK);
-  ne.setInputCloud(xyz);
-  ne.compute(*normals);
-  pcl::RegionGrowing<pcl::PointXYZ, pcl::Normal> rg;
-  rg.setNumberOfNeighbours(static_cast<unsigned int>(config.neighbours));
-  rg.setSmoothnessThreshold(static_cast<float>(config.smoothnessDeg * M_PI / 180));
-  rg.setCurvatureThreshold(static_cast<float>(config.curvatureThreshold));
-  rg.setMinClusterSize(1);
-  rg.setInputCloud(xyz);
-  rg.setInputNormals(normals);
-  std::vector<pcl::PointIndices> clusters;
-  rg.extract(clusters);
-  std::vector<int> pclLabels(points.size(), -1);
-  for (std::size_t c = 0; c < clusters.size(); ++c)
-    for (int i : clusters[c].indices) pclLabels[static_cast<std::size_t>(i)] = static_cast<int>(c);
-  expectSeparated(pclLabels, floorCount);
 }
+
+INSTANTIATE_TEST_SUITE_P(Backends, RegionGrowing, trellis::test::kImplementations, trellis::test::implementationLabel);

@@ -1,0 +1,28 @@
+#pragma once
+// The scan grid the segmenter reasons in: how many rows and columns, how far apart, and where the
+// beams start. Taken from what is known about the cloud, in this order: the sensor that made it
+// (cloud.scan: a Trellis dataset's sensor), the cloud's own organized shape and points, and only
+// for a dense cloud of unknown origin the config's `objects.rows/columns/vertical_fov_deg/
+// lidar_height/beam_radius` (the grid it is projected onto). Never a sensor's constants in code.
+#include <cstdint>
+
+#include "core/LabelledCloud.hpp"
+#include "segmenter/SegmenterConfig.hpp"
+
+namespace trellis::segmenter {
+
+struct ScanGrid {
+  int rows = 0, columns = 0;
+  bool organized = false;     // the cloud is this grid (else its points are projected onto it)
+  double colStep = 0;         // rad between columns
+  double rowStep = 0;         // rad between rows (mean over the field of view)
+  double verticalFov = 0;     // rad spanned by the beams, first row to last
+  double lidarHeight = 0;     // m: the beams' origin above the cloud frame's origin
+  double beamRadius = 0;      // m: ...and off the rotation axis
+  // Solid angle of one pixel (sr): converts range to the area a sample covers.
+  double pixelSolidAngle() const { return colStep * rowStep; }
+};
+
+ScanGrid scanGridOf(const LabelledCloud& cloud, const ObjectConfig& fallback);
+
+}  // namespace trellis::segmenter
