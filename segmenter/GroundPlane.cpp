@@ -45,11 +45,6 @@ Eigen::Vector4f refinePlane(const std::vector<Eigen::Vector3f>& points, const st
           static_cast<float>(normal.z()), static_cast<float>(-normal.dot(mean))};
 }
 
-double pixelSolidAngle(std::uint32_t columns) {
-  const double cols = columns > 1 ? columns : 512;
-  return (2.0 * M_PI / cols) * (45.0 / 128.0 * M_PI / 180.0);
-}
-
 float nearGroundBand(const std::vector<Eigen::Vector3f>& points, const Eigen::Vector4f& plane,
                      const CoarseConfig& config) {
   const float wide = static_cast<float>(config.distance);

@@ -30,9 +30,6 @@ inline float scoreBand(const CoarseConfig& config) {
                                                                              : config.distance);
 }
 
-// Solid angle of one pixel: 360 deg / columns by the OS1-128's 45 deg / 128 rows (nominal).
-double pixelSolidAngle(std::uint32_t columns);
-
 // The near-ground half band for `plane` over all returns (see CoarseConfig::adaptiveBand).
 float nearGroundBand(const std::vector<Eigen::Vector3f>& points, const Eigen::Vector4f& plane,
                      const CoarseConfig& config);

@@ -37,42 +37,12 @@ ScanImage imageOf(const LabelledCloud& cloud, const ScanGrid& grid) {
       if (cloud.hasReturn(i)) image.point[i] = image.owner[i] = static_cast<int>(i);
     return image;
   }
-  // Spherical projection onto the sensor's grid (rows evenly over the vertical field of view);
-  // where two points share a pixel the nearer holds it and the other follows its decision.
+  // A projected dense cloud: the nearer of two points in a pixel holds it, the other follows
+  // its decision.
   image.emptyIsSky = false;
-  image.point.assign(static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height), -1);
-  // Continuous pixel coordinates; the scan's rays sit at a fixed phase within the pixel grid
-  // (its columns start at some encoder angle), so each axis is shifted by the circular mean of
-  // the fractional parts before rounding - else rays on a bin edge scatter over two pixels.
-  std::vector<Eigen::Vector2d> uv(n, Eigen::Vector2d::Zero());
-  Eigen::Vector2d sinSum = Eigen::Vector2d::Zero(), cosSum = Eigen::Vector2d::Zero();
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!cloud.hasReturn(i)) continue;
-    const Eigen::Vector3f& p = cloud.points[i];
-    const double elevation = std::atan2(p.z() - grid.lidarHeight, std::hypot(p.x(), p.y()) - grid.beamRadius);
-    uv[i] = {(std::atan2(p.y(), p.x()) + M_PI) / (2 * M_PI) * image.width,
-             (0.5 * grid.verticalFov - elevation) / image.rowStep};
-    for (int a = 0; a < 2; ++a) {
-      sinSum[a] += std::sin(2 * M_PI * uv[i][a]);
-      cosSum[a] += std::cos(2 * M_PI * uv[i][a]);
-    }
-  }
-  Eigen::Vector2d phase;
-  for (int a = 0; a < 2; ++a) phase[a] = std::atan2(sinSum[a], cosSum[a]) / (2 * M_PI);
-  const auto pixelOf = [&](std::size_t i) {
-    int c = static_cast<int>(std::lround(uv[i][0] - phase[0])) % image.width;
-    if (c < 0) c += image.width;
-    const int r = std::clamp(static_cast<int>(std::lround(uv[i][1] - phase[1])), 0, image.height - 1);
-    return static_cast<std::size_t>(r * image.width + c);
-  };
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!cloud.hasReturn(i)) continue;
-    int& held = image.point[pixelOf(i)];
-    if (held < 0 || cloud.points[i].squaredNorm() < cloud.points[static_cast<std::size_t>(held)].squaredNorm())
-      held = static_cast<int>(i);
-  }
+  image.point = grid.pointAt;
   for (std::size_t i = 0; i < n; ++i)
-    if (cloud.hasReturn(i)) image.owner[i] = image.point[pixelOf(i)];
+    if (grid.pixelOf[i] >= 0) image.owner[i] = grid.pointAt[static_cast<std::size_t>(grid.pixelOf[i])];
   return image;
 }
 

@@ -133,7 +133,7 @@ SegmentResult runPipeline(const SegmenterConfig& config, const LabelledCloud& cl
   if (config.coarse.enabled) {
     std::vector<Eigen::Vector3f> voxels = backend.voxels(sets, static_cast<float>(config.coarse.voxelLeaf));
     clock.mark("voxel");
-    const double solidAngle = pixelSolidAngle(static_cast<std::uint32_t>(grid.columns));
+    const double solidAngle = grid.pixelSolidAngle();
     const GroundChoice ground =
         chooseGround(cloud, grid, std::move(voxels), config.coarse, config.objects,
                      [&](const std::vector<Eigen::Vector3f>& v) { return backend.fitPlane(v, config.coarse, solidAngle); });

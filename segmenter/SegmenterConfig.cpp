@@ -166,6 +166,7 @@ void readFast(YamlMap& m, FastConfig& c) {
   c.distanceColumns = positive(m, "distance_columns", c.distanceColumns);
   c.minDistance = positive(m, "min_distance", c.minDistance);
   c.exactNeighbours = m.boolean("exact_neighbours", c.exactNeighbours);
+  c.projectDense = m.boolean("project_dense", c.projectDense);
 }
 
 }  // namespace
@@ -264,7 +265,8 @@ std::string toYaml(const SegmenterConfig& c) {
       << "  radius_window_deg: " << c.fast.radiusHalfDeg << "\n"
       << "  distance_columns: " << c.fast.distanceColumns << "\n"
       << "  min_distance: " << c.fast.minDistance << "\n"
-      << "  exact_neighbours: " << b(c.fast.exactNeighbours) << "\n";
+      << "  exact_neighbours: " << b(c.fast.exactNeighbours) << "\n"
+      << "  project_dense: " << b(c.fast.projectDense) << "\n";
   return out.str();
 }
 

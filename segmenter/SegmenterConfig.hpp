@@ -117,6 +117,9 @@ struct FastConfig {
   // The fine stage's neighbours: the 3D-nearest of a doubled window answer, nearest first (true,
   // ~3x the normals' cost; without_coarse needs it), or the first in angular order (false).
   bool exactNeighbours = false;
+  // Dense (unorganized) clouds: projected onto their scan grid and searched like a range image
+  // (true), or one kd-tree over the returns (false: for point sets that are not one lidar scan).
+  bool projectDense = true;
 };
 
 struct SegmenterConfig {

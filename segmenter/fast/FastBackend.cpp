@@ -49,7 +49,8 @@ std::vector<int> orderByCurvature(const std::vector<int>& nearIds, const std::ve
 FastBackend::FastBackend(const LabelledCloud& cloud, const SegmenterConfig& config, const ScanGrid& grid,
                          const PointSets& sets)
     : cloud_(cloud), config_(config), sets_(sets),
-      search_(grid.organized ? makeRangeImageNeighbours(cloud, config.fast) : makeKdTreeNeighbours(cloud)),
+      search_(grid.organized || config.fast.projectDense ? makeRangeImageNeighbours(cloud, grid, config.fast)
+                                                         : makeKdTreeNeighbours(cloud)),
       fine_(threadFineArrays()) {}
 
 std::vector<Eigen::Vector3f> FastBackend::voxels(const PointSets& sets, float leaf) const {

@@ -11,10 +11,6 @@ namespace trellis::segmenter {
 namespace {
 
 constexpr double kDeg = M_PI / 180.0;
-// OS1-128 rows are 0.26-0.39 deg apart (DESIGN §2); the smallest spacing makes the angular lower
-// bound below conservative. Half a pixel is given away for destaggering round-off.
-constexpr double kMinRowSpacingDeg = 0.26;
-constexpr float kOriginSlack = 0.06f;  // m: beam origins sit up to ~4 cm off the frame origin
 
 struct Offset {
   int dr, dc;
@@ -23,15 +19,21 @@ struct Offset {
 
 class RangeImageNeighbours final : public NeighbourSearch {
  public:
-  RangeImageNeighbours(const LabelledCloud& cloud, const FastConfig& window)
-      : points_(cloud.points), width_(static_cast<int>(cloud.width)),
-        height_(static_cast<int>(cloud.height)) {
+  RangeImageNeighbours(const LabelledCloud& cloud, const ScanGrid& grid, const FastConfig& window)
+      : points_(cloud.points), width_(grid.columns), height_(grid.rows),
+        pixelOf_(grid.organized ? nullptr : grid.pixelOf.data()),
+        pointAt_(grid.organized ? nullptr : grid.pointAt.data()),
+        // Rays start on the beam-origin ring, not at the frame origin: a pixel pair's distance
+        // bound from its angle is off by up to that much (plus a centimetre of round-off).
+        originSlack_(static_cast<float>(grid.lidarHeight + grid.beamRadius + 0.01)) {
     const double colDeg = 360.0 / width_;
-    nearest_ = offsets(window.nearestHalfDeg, colDeg, 0.35, false);
+    nearest_ = offsets(window.nearestHalfDeg, colDeg, grid.rowStep / kDeg, false);
     // A neighbour may be this many column spacings (at the point's range) away in 3D.
     distanceFactor_ = static_cast<float>(window.distanceColumns * colDeg * kDeg);
     minDistance_ = static_cast<float>(window.minDistance);
-    radius_ = offsets(window.radiusHalfDeg, colDeg, kMinRowSpacingDeg, true);
+    // The closest rows bound the angle a pixel pair spans from below, so the early exit of
+    // countWithin stays exact; half a pixel is given away for destaggering round-off.
+    radius_ = offsets(window.radiusHalfDeg, colDeg, grid.minRowStep / kDeg, true);
     ranges_.resize(points_.size());
     xs_.resize(points_.size());
     ys_.resize(points_.size());
@@ -57,14 +59,16 @@ class RangeImageNeighbours final : public NeighbourSearch {
   // distance (region growing with exact_neighbours; ~5 ms more per cloud), the rest stay in
   // spiral order.
   int nearest(int i, const std::uint8_t* mask, int k, int* out, int sorted) override {
-    const int r = i / width_, c = i % width_;
+    const int pixel = pixelOf(i);
+    const int r = pixel / width_, c = pixel % width_;
     const float px = xs_[static_cast<std::size_t>(i)], py = ys_[static_cast<std::size_t>(i)],
                 pz = zs_[static_cast<std::size_t>(i)];
     const float limit = std::max(minDistance_, distanceFactor_ * ranges_[static_cast<std::size_t>(i)]);
     const float limit2 = limit * limit;
     int n = 0;
-    const auto consider = [&](int j) {
-      if (!mask[j]) return false;
+    const auto consider = [&](int at) {
+      const int j = pointAt(at);
+      if (j < 0 || !mask[j]) return false;
       const float dx = xs_[static_cast<std::size_t>(j)] - px, dy = ys_[static_cast<std::size_t>(j)] - py,
                   dz = zs_[static_cast<std::size_t>(j)] - pz;
       if (dx * dx + dy * dy + dz * dz > limit2) return false;
@@ -74,7 +78,7 @@ class RangeImageNeighbours final : public NeighbourSearch {
     };
     if (r >= nearestRows_ && r < height_ - nearestRows_ && c >= nearestCols_ && c < width_ - nearestCols_) {
       for (const int delta : nearestDelta_)  // interior: no bounds, no wrap
-        if (consider(i + delta)) break;
+        if (consider(pixel + delta)) break;
     } else {
       for (const Offset& o : nearest_) {
         const int rr = r + o.dr;
@@ -112,7 +116,8 @@ class RangeImageNeighbours final : public NeighbourSearch {
   }
 
   int countWithin(int i, const std::uint8_t* mask, float radius, int enough) override {
-    const int r = i / width_, c = i % width_;
+    const int pixel = pixelOf(i);
+    const int r = pixel / width_, c = pixel % width_;
     const Eigen::Vector3f p = points_[static_cast<std::size_t>(i)];
     const float range = ranges_[static_cast<std::size_t>(i)];
     const float r2 = radius * radius;
@@ -120,19 +125,24 @@ class RangeImageNeighbours final : public NeighbourSearch {
     // Offsets run in order of their angular lower bound: once range * sin(bound) exceeds the
     // radius, no later pixel can be within it.
     for (const Offset& o : radius_) {
-      if (range * std::sin(o.minAngle) > radius + kOriginSlack) break;
+      if (range * std::sin(o.minAngle) > radius + originSlack_) break;
       const int rr = r + o.dr;
       if (rr < 0 || rr >= height_) continue;
       int cc = c + o.dc;
       cc += cc < 0 ? width_ : (cc >= width_ ? -width_ : 0);
-      const int j = rr * width_ + cc;
-      if (j == i || !mask[j]) continue;
+      const int j = pointAt(rr * width_ + cc);
+      if (j < 0 || j == i || !mask[j]) continue;
       if ((points_[static_cast<std::size_t>(j)] - p).squaredNorm() <= r2 && ++count >= enough) break;
     }
     return count;
   }
 
  private:
+  // Organized scans are their own grid; a dense cloud's points sit in the pixels it was projected
+  // onto (the nearest point holds a shared pixel).
+  int pixelOf(int point) const { return pixelOf_ ? pixelOf_[point] : point; }
+  int pointAt(int pixel) const { return pointAt_ ? pointAt_[pixel] : pixel; }
+
   // The window's pixel offsets in order of angle; with `lowerBound`, the angle is the smallest
   // the pixel pair can span (for early exits), else the nominal one (for the spiral order).
   std::vector<Offset> offsets(double halfDeg, double colDeg, double rowDeg, bool lowerBound) const {
@@ -154,8 +164,11 @@ class RangeImageNeighbours final : public NeighbourSearch {
 
   const std::vector<Eigen::Vector3f>& points_;
   int width_, height_;
+  const int* pixelOf_;  // null when organized (identity)
+  const int* pointAt_;
   std::vector<Offset> nearest_, radius_;
   std::vector<float> ranges_, xs_, ys_, zs_;  // structure of arrays for the hot loops
+  float originSlack_;
   float distanceFactor_ = 0, minDistance_ = 0;
   std::vector<float> dist2_;  // squared distances of the current nearest() answer
   std::vector<int> nearestDelta_;
@@ -211,9 +224,9 @@ class KdTreeNeighbours final : public NeighbourSearch {
 
 }  // namespace
 
-std::unique_ptr<NeighbourSearch> makeRangeImageNeighbours(const LabelledCloud& cloud,
+std::unique_ptr<NeighbourSearch> makeRangeImageNeighbours(const LabelledCloud& cloud, const ScanGrid& grid,
                                                           const FastConfig& window) {
-  return std::make_unique<RangeImageNeighbours>(cloud, window);
+  return std::make_unique<RangeImageNeighbours>(cloud, grid, window);
 }
 
 std::unique_ptr<NeighbourSearch> makeKdTreeNeighbours(const LabelledCloud& cloud) {

@@ -12,6 +12,7 @@
 #include <Eigen/Core>
 
 #include "core/LabelledCloud.hpp"
+#include "segmenter/ScanGrid.hpp"
 #include "segmenter/SegmenterConfig.hpp"
 
 namespace trellis::segmenter {
@@ -28,7 +29,7 @@ class NeighbourSearch {
 };
 
 // For an organized cloud (height > 1, row-major, NaN = no return). Columns wrap around (360 deg).
-std::unique_ptr<NeighbourSearch> makeRangeImageNeighbours(const LabelledCloud& cloud,
+std::unique_ptr<NeighbourSearch> makeRangeImageNeighbours(const LabelledCloud& cloud, const ScanGrid& grid,
                                                           const FastConfig& window);
 // For any cloud; the tree holds every return once.
 std::unique_ptr<NeighbourSearch> makeKdTreeNeighbours(const LabelledCloud& cloud);

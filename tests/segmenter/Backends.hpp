@@ -12,9 +12,12 @@
 namespace trellis::test {
 
 // fn(backend) with the backend of `implementation` prepared over cloud and sets.
+// Synthetic point sets that are not one lidar scan are searched with a kd-tree (fast.project_dense
+// off), as a user would for such data.
 template <typename Fn>
 void withBackend(segmenter::Implementation implementation, const LabelledCloud& cloud,
-                 const segmenter::SegmenterConfig& config, segmenter::PointSets& sets, Fn fn) {
+                 segmenter::SegmenterConfig config, segmenter::PointSets& sets, Fn fn) {
+  config.fast.projectDense = false;
   const segmenter::ScanGrid grid = segmenter::scanGridOf(cloud, config.objects);
   if (implementation == segmenter::Implementation::kFast) {
     segmenter::fast::FastBackend backend(cloud, config, grid, sets);

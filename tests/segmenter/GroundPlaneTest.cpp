@@ -59,7 +59,7 @@ TEST(GroundPlane, AreaScorePrefersGroundOverDenserBeamLayer) {
   improved.areaWeighted = true;
   improved.oneSidedScore = true;
   improved.scoreDistance = 0.2;
-  const PlaneFit ground = fitGroundPlane(points, improved, pixelSolidAngle(512));
+  const PlaneFit ground = fitGroundPlane(points, improved, (2 * M_PI / 512) * (45.0 / 127 * M_PI / 180));
   ASSERT_TRUE(ground.found);
   EXPECT_NEAR(std::fabs(ground.plane[3]), 0.0f, 0.1f);
   EXPECT_GT(std::fabs(ground.plane.z()), 0.99f);
