@@ -6,6 +6,7 @@
 #include <cstdint>
 
 #include "core/Rng.hpp"
+#include "segmenter/ClusterShape.hpp"
 
 namespace trellis::segmenter {
 
@@ -21,6 +22,10 @@ struct ScanImage {
   // a projected dense cloud it may just as well be a point someone dropped (the authors cut the
   // ground to 25k points), so it says nothing.
   bool emptyIsSky = true;
+  std::vector<int> pixelOf;  // projected dense clouds: point -> pixel (empty when organized)
+  int rowOf(int i) const {
+    return (pixelOf.empty() ? i : pixelOf[static_cast<std::size_t>(i)]) / width;
+  }
 };
 
 ScanImage imageOf(const LabelledCloud& cloud, const ScanGrid& grid) {
@@ -41,6 +46,7 @@ ScanImage imageOf(const LabelledCloud& cloud, const ScanGrid& grid) {
   // its decision.
   image.emptyIsSky = false;
   image.point = grid.pointAt;
+  image.pixelOf = grid.pixelOf;
   for (std::size_t i = 0; i < n; ++i)
     if (grid.pixelOf[i] >= 0) image.owner[i] = grid.pointAt[static_cast<std::size_t>(grid.pixelOf[i])];
   return image;
@@ -55,6 +61,15 @@ constexpr Direction kDirections[4] = {{0, 1}, {1, 0}, {1, 1}, {1, -1}};
 constexpr int kEmpty = -1;   // no return
 constexpr int kBorder = -2;  // beyond the image's top or bottom row
 constexpr float kGrazingFootprints = 20.0f;
+// Straightness of a scan column on a plane (markFlat): within a few range-noise sigmas (OS1:
+// 8 mm) of a chord reaching half a metre to one side.
+constexpr float kFlatTolerance = 0.015f;  // m
+constexpr float kFlatReach = 0.5f;       // m
+// A lattice's widest flat patch is a joint or gusset, about a member width squared (0.4 m
+// members: 0.16-0.3 m^2); a deck, wall, abutment or panel is bigger than this.
+constexpr double kSurfaceArea = 1.0;  // m^2
+// ...and nearly all flat: a crown of flat facets (a low-poly tree) still bends between them.
+constexpr double kSurfaceFlatShare = 0.8;
 
 class LatticeVote {
  public:
@@ -62,7 +77,8 @@ class LatticeVote {
               const ObjectConfig& config)
       : cloud_(cloud), candidate_(candidate), config_(config), image_(imageOf(cloud, grid)),
         range_(cloud.points.size(), 0.0f), candidateHere_(cloud.points.size(), 0), slender_(cloud.points.size(), 0),
-        wideDirections_(cloud.points.size(), 0), parent_(cloud.points.size()) {
+        wideDirections_(cloud.points.size(), 0), flat_(cloud.points.size(), 0),
+        parent_(cloud.points.size()) {
     for (std::size_t i = 0; i < cloud.points.size(); ++i) {
       if (cloud.hasReturn(i)) range_[i] = cloud.points[i].norm();
       candidateHere_[i] = candidate[i] && image_.owner[i] == static_cast<int>(i);
@@ -72,7 +88,14 @@ class LatticeVote {
 
   std::vector<std::uint8_t> run() {
     for (const Direction& d : kDirections) walkLines(d, true);
-    joinPiecesInSpace();
+    // Objects are joined only now, when every point's shape is known: a surface (below) joins
+    // nothing, so a deck, an abutment or a wall touching the members is its own object and the
+    // lattice keeps its own vote.
+    findSurfaces();
+    for (const auto& [a, b] : links_)
+      if (!isSurface(a) && !isSurface(b)) unite(a, b);
+    joinInSpace([this](int i) { return candidateHere_[static_cast<std::size_t>(i)] && !isSurface(i); },
+                [this](int a, int b) { unite(a, b); });
     return keepLatticeObjects();
   }
 
@@ -147,6 +170,7 @@ class LatticeVote {
       const float widest = std::max(static_cast<float>(config_.maxMemberWidth), 2.0f * footprint_ * r);
       if (width > widest) {  // wide whatever lies beyond its ends
         for (int i : run_) ++wideDirections_[static_cast<std::size_t>(i)];
+        if (columns_) markFlat();
       } else if (run_.size() >= 2 && bounded(first, before) && bounded(last, beyond)) {
         // (a lone pixel shows no width: a member must span two to be seen as one)
         for (int i : run_) slender_[static_cast<std::size_t>(i)] = 1;
@@ -162,7 +186,7 @@ class LatticeVote {
           const int beforeLast = run_.size() > 1 ? run_[run_.size() - 2] : kEmpty;
           const int after = isCandidate(line[k + 1]) ? line[k + 1] : kEmpty;
           if (linked(beforeLast, last, e, after, adjacent ? 1 : 2)) {
-            if (joining_) unite(last, e);
+            if (joining_) links_.push_back({last, e});
             run_.push_back(e);
             continue;
           }
@@ -183,6 +207,7 @@ class LatticeVote {
   void walkLines(const Direction& d, bool join) {
     footprint_ = static_cast<float>(std::hypot(d.dr * image_.rowStep, d.dc * image_.colStep));
     joining_ = join;
+    columns_ = d.dr == 1 && d.dc == 0;
     const int w = image_.width, h = image_.height;
     if (d.dr == 0) {  // rows wrap around 360 deg: each starts at a pixel that is no candidate
       for (int r = 0; r < h; ++r) {
@@ -212,6 +237,77 @@ class LatticeVote {
     }
   }
 
+  // A scan column is a vertical plane through the sensor; where it crosses a planar surface its
+  // points lie on a straight line (to the range noise), where it crosses a crown lump or a
+  // boulder they bend. A point of the open run is flat when the run is straight over kFlatReach
+  // on either side of it (the middle point within kFlatTolerance of the chord): a 1.5 m crown
+  // bends 2 cm off a 0.5 m chord both ways, a plane only by its noise, and a point beside a
+  // block's edge is straight on the side of its own face.
+  void markFlat() {
+    const std::size_t n = run_.size();
+    arc_.assign(n, 0.0f);
+    for (std::size_t k = 1; k < n; ++k) arc_[k] = arc_[k - 1] + (at(run_[k]) - at(run_[k - 1])).norm();
+    const auto straight = [&](std::size_t from, std::size_t to) {
+      if (arc_[to] - arc_[from] < 0.5f * kFlatReach) return false;  // too short to show a bend
+      const float middle = 0.5f * (arc_[from] + arc_[to]);
+      const auto m = static_cast<std::size_t>(std::lower_bound(arc_.begin() + static_cast<std::ptrdiff_t>(from),
+                                                               arc_.begin() + static_cast<std::ptrdiff_t>(to), middle) -
+                                              arc_.begin());
+      const Eigen::Vector3f a = at(run_[from]), axis = (at(run_[to]) - a).normalized(), d = at(run_[m]) - a;
+      return (d - d.dot(axis) * axis).squaredNorm() <= kFlatTolerance * kFlatTolerance;
+    };
+    std::size_t back = 0, ahead = 0;
+    for (std::size_t k = 0; k < n; ++k) {
+      while (back + 1 < k && arc_[k] - arc_[back + 1] >= kFlatReach) ++back;
+      if (ahead < k) ahead = k;
+      while (ahead + 1 < n && arc_[ahead] - arc_[k] < kFlatReach) ++ahead;
+      if (straight(back, k) || straight(k, ahead)) flat_[static_cast<std::size_t>(run_[k])] = 1;
+    }
+  }
+
+  bool isWide(int i) const { return wideDirections_[static_cast<std::size_t>(i)] == 4; }
+  // A surface: a connected patch of points wider than a member in every direction, mostly flat
+  // and more than kSurfaceArea of it - a deck, a wall, an abutment, a panel. A lattice's joints
+  // and gussets are wide and flat too, but small; a crown or a boulder is wide but not flat. No
+  // member is a surface, and no lattice is mostly one, so a surface is never structure.
+  void findSurfaces() {
+    const std::size_t n = cloud_.points.size();
+    std::vector<int> parent(n);
+    for (std::size_t i = 0; i < n; ++i) parent[i] = static_cast<int>(i);
+    const auto rootOf = [&](int a) {
+      while (parent[static_cast<std::size_t>(a)] != a)
+        a = parent[static_cast<std::size_t>(a)] = parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(a)])];
+      return a;
+    };
+    const auto join = [&](int a, int b) {
+      const int ra = rootOf(a), rb = rootOf(b);
+      if (ra != rb) parent[static_cast<std::size_t>(std::max(ra, rb))] = std::min(ra, rb);
+    };
+    for (const auto& [a, b] : links_)
+      if (isWide(a) && isWide(b)) join(a, b);
+    // A deck or a wall seen through the members in front of it is cut into pieces: pieces within
+    // join_distance in 3D are one surface (a lattice's joints lie a panel apart).
+    joinInSpace([this](int i) { return isCandidate(i) && isWide(i); }, join);
+    // Each pixel covers range^2 x its solid angle (facing the sensor; less than the true area at
+    // a grazing angle, so a surface is never overstated).
+    const double pixel = image_.rowStep * image_.colStep;
+    std::vector<double> flatArea(n, 0.0), area(n, 0.0);
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!isCandidate(static_cast<int>(i)) || !isWide(static_cast<int>(i))) continue;
+      const auto r = static_cast<std::size_t>(rootOf(static_cast<int>(i)));
+      const double a = pixel * range_[i] * range_[i];
+      area[r] += a;
+      if (flat_[i]) flatArea[r] += a;
+    }
+    surface_.assign(n, 0);
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!isCandidate(static_cast<int>(i)) || !isWide(static_cast<int>(i))) continue;
+      const auto r = static_cast<std::size_t>(rootOf(static_cast<int>(i)));
+      surface_[i] = flatArea[r] > kSurfaceArea && flatArea[r] >= kSurfaceFlatShare * area[r];
+    }
+  }
+  bool isSurface(int i) const { return surface_[static_cast<std::size_t>(i)] != 0; }
+
   int root(int a) {
     while (parent_[static_cast<std::size_t>(a)] != a)
       a = parent_[static_cast<std::size_t>(a)] = parent_[static_cast<std::size_t>(parent_[static_cast<std::size_t>(a)])];
@@ -226,14 +322,16 @@ class LatticeVote {
   // Pieces of one object split in the image by something in front of them (a post across a
   // beam) are joined when they come within join_distance in 3D: one voxel grid, 26 neighbours,
   // in an open-addressing table (std::unordered_map's nodes cost more than the whole test).
-  void joinPiecesInSpace() {
+  // take(i): whether point i joins; join(a, b): unites two points' sets.
+  template <typename Take, typename Join>
+  void joinInSpace(Take take, Join join) {
     const float leaf = static_cast<float>(config_.joinDistance);
     const auto key = [](std::int64_t x, std::int64_t y, std::int64_t z) {
       return (static_cast<std::uint64_t>(x & 0x1FFFFF) << 42) | (static_cast<std::uint64_t>(y & 0x1FFFFF) << 21) |
              static_cast<std::uint64_t>(z & 0x1FFFFF);
     };
     std::size_t count = 0;
-    for (std::size_t i = 0; i < cloud_.points.size(); ++i) count += candidateHere_[i];
+    for (std::size_t i = 0; i < cloud_.points.size(); ++i) count += take(static_cast<int>(i));
     std::size_t slots = 64;
     while (slots < 2 * count) slots *= 2;
     constexpr std::uint64_t kFree = ~0ull;
@@ -246,7 +344,7 @@ class LatticeVote {
     };
     std::vector<std::array<std::int64_t, 3>> cells;
     for (std::size_t i = 0; i < cloud_.points.size(); ++i) {
-      if (!candidateHere_[i]) continue;
+      if (!take(static_cast<int>(i))) continue;
       const Eigen::Vector3f& p = cloud_.points[i];
       const std::array<std::int64_t, 3> cell = {static_cast<std::int64_t>(std::floor(p.x() / leaf)),
                                                 static_cast<std::int64_t>(std::floor(p.y() / leaf)),
@@ -258,7 +356,7 @@ class LatticeVote {
         holder[s] = static_cast<int>(i);
         cells.push_back(cell);
       } else {
-        unite(holder[s], static_cast<int>(i));
+        join(holder[s], static_cast<int>(i));
       }
     }
     for (const auto& cell : cells) {
@@ -267,7 +365,7 @@ class LatticeVote {
         for (std::int64_t dy = -1; dy <= 1; ++dy)
           for (std::int64_t dz = -1; dz <= 1; ++dz) {
             const std::size_t s = slotOf(key(cell[0] + dx, cell[1] + dy, cell[2] + dz));
-            if (keys[s] != kFree) unite(here, holder[s]);
+            if (keys[s] != kFree) join(here, holder[s]);
           }
     }
   }
@@ -278,22 +376,54 @@ class LatticeVote {
   // the field of view, is neither, so it does not outvote the members seen around it.
   std::vector<std::uint8_t> keepLatticeObjects() {
     const std::size_t n = cloud_.points.size();
-    std::vector<int> seen(n, 0), slender(n, 0);
+    std::vector<int> seen(n, 0), slender(n, 0), size(n, 0);
+    std::vector<std::uint8_t> cut(n, 0);  // the object reaches the top or bottom of the view
     for (std::size_t i = 0; i < n; ++i) {
-      if (!isCandidate(static_cast<int>(i))) continue;
+      if (!isCandidate(static_cast<int>(i)) || isSurface(static_cast<int>(i))) continue;
       const auto r = static_cast<std::size_t>(root(static_cast<int>(i)));
       const bool isSlender = slender_[i] != 0, isWide = wideDirections_[i] == 4;
       seen[r] += isSlender || isWide;
       slender[r] += isSlender;
+      ++size[r];
+      const int row = image_.rowOf(static_cast<int>(i));
+      cut[r] |= row == 0 || row == image_.height - 1;
     }
+    std::vector<std::uint8_t> lattice(n, 0);
+    for (std::size_t r = 0; r < n; ++r)
+      // An object whose shape was nowhere seen cannot be told from a lattice: kept.
+      lattice[r] = size[r] > 0 && slender[r] >= config_.minSlenderFraction * seen[r];
+    if (config_.rejectLoneMembers) rejectLoneMembers(size, cut, lattice);
     std::vector<std::uint8_t> keep(n, 0);
     for (std::size_t i = 0; i < n; ++i) {
       if (!candidate_[i] || !isCandidate(image_.owner[i])) continue;  // its pixel holds something else
-      const auto r = static_cast<std::size_t>(root(image_.owner[i]));
-      // An object whose shape was nowhere seen cannot be told from a lattice: kept.
-      keep[i] = slender[r] >= config_.minSlenderFraction * seen[r];
+      if (isSurface(image_.owner[i])) continue;
+      keep[i] = lattice[static_cast<std::size_t>(root(image_.owner[i]))];
     }
     return keep;
+  }
+
+  // A lattice is members joined at nodes in more than one direction. An object whose points all
+  // lie within a member's width of one line is one straight member on its own - a lamp post, a
+  // guy wire, a person, a pipe, a loose beam on the ground - and not a lattice. Unless the view
+  // cuts it: a lattice member running out of the field of view may be joined to the rest there.
+  void rejectLoneMembers(const std::vector<int>& size, const std::vector<std::uint8_t>& cut,
+                         std::vector<std::uint8_t>& lattice) {
+    const std::size_t n = cloud_.points.size();
+    std::vector<int> start(n + 1, 0);
+    for (std::size_t r = 0; r < n; ++r) start[r + 1] = start[r] + (lattice[r] ? size[r] : 0);
+    std::vector<int> members(static_cast<std::size_t>(start[n]));
+    std::vector<int> fill(start.begin(), start.end() - 1);
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!isCandidate(static_cast<int>(i)) || isSurface(static_cast<int>(i))) continue;
+      const auto r = static_cast<std::size_t>(root(static_cast<int>(i)));
+      if (lattice[r]) members[static_cast<std::size_t>(fill[r]++)] = static_cast<int>(i);
+    }
+    for (std::size_t r = 0; r < n; ++r) {
+      if (!lattice[r] || cut[r]) continue;
+      const ClusterShape shape = clusterShape(cloud_.points, members.data() + start[r], static_cast<std::size_t>(size[r]));
+      // extent[1]: across the object's main axis, in its widest other direction.
+      if (shape.extent[1] <= config_.maxMemberWidth) lattice[r] = 0;
+    }
   }
 
   const LabelledCloud& cloud_;
@@ -304,9 +434,14 @@ class LatticeVote {
   std::vector<std::uint8_t> candidateHere_;
   std::vector<std::uint8_t> slender_;         // per point: some run through it is slender
   std::vector<std::uint8_t> wideDirections_;  // per point: directions whose run is wider than a member
+  std::vector<std::uint8_t> flat_;            // per point: its wide column run is straight
+  std::vector<std::pair<int, int>> links_;    // neighbours on one surface, joined after the walks
+  std::vector<std::uint8_t> surface_;         // per point: on a surface (findSurfaces)
   std::vector<int> parent_;
   std::vector<int> line_, run_;
+  std::vector<float> arc_;  // length along the open run up to each of its points
   bool joining_ = false;
+  bool columns_ = false;  // walking the scan's columns
   float footprint_ = 0;  // pixel footprint per metre of range along the current direction
 };
 

@@ -37,8 +37,10 @@ flood:
   normals_k: 30
 objects:
   enabled: true
-  max_member_width: 0.4       # m: a 0.2 m box member seen across its diagonal (0.28 m) plus a pixel
+  max_member_width: 0.4       # m: a 0.2 m box member seen across its diagonal (0.28 m) plus a pixel;
+                              #   0.6 for lattices of 0.3-0.4 m members (segmenter/README.md)
   min_slender_fraction: 0.5   # an object is structure when at least half of its points are slender
+  reject_lone_members: true   # ...and it is more than one straight member (not a post, wire, person)
   link_pixels: 3              # neighbouring pixels are one surface within 3 pixel footprints...
   min_link: 0.1               # m ...or this
   join_distance: 0.3          # m: pieces of one object split by an occluder are joined in 3D

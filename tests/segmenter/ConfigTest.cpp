@@ -85,7 +85,7 @@ TEST(SegmenterConfig, ResolvedYamlRoundTrips) {
   c.coarse = {false, 0.07, 0.45, 900, false, true, true, 0.15, 1000, true, 3.5, 0.06, true, 2};
   c.fine = {false, 25, 12.0, 0.9, 8, 40, 20000, ClusterTest::kModule, 0.3, 0.6};
   c.flood = {true, 25.0, 12.0, 9, 20};
-  c.objects = {true, 0.35, 0.6, 2.5, 0.12, 0.25, 1024, 64, 33.0, 0.04, 0.02};
+  c.objects = {true, 0.35, 0.6, false, 2.5, 0.12, 0.25, 1024, 64, 33.0, 0.04, 0.02};
   c.feet = {true, 50.0, 25.0, 0.25, 9, 12};
   c.density = {false, 0.15, 4, true, 2.0, 2048};
   c.fast = {2.5, 5.0, 2.5, 0.12, true, false};
@@ -110,9 +110,9 @@ TEST(SegmenterConfig, ResolvedYamlRoundTrips) {
             std::tie(c.flood.enabled, c.flood.maxSlopeDeg, c.flood.smoothnessDeg, c.flood.neighbours, c.flood.normalsK));
   const auto& o = c.objects;
   const auto& q = b.objects;
-  EXPECT_EQ(std::tie(q.enabled, q.maxMemberWidth, q.minSlenderFraction, q.linkPixels, q.minLink, q.joinDistance,
+  EXPECT_EQ(std::tie(q.enabled, q.maxMemberWidth, q.minSlenderFraction, q.rejectLoneMembers, q.linkPixels, q.minLink, q.joinDistance,
                      q.columns, q.rows, q.verticalFovDeg, q.lidarHeight, q.beamRadius),
-            std::tie(o.enabled, o.maxMemberWidth, o.minSlenderFraction, o.linkPixels, o.minLink, o.joinDistance,
+            std::tie(o.enabled, o.maxMemberWidth, o.minSlenderFraction, o.rejectLoneMembers, o.linkPixels, o.minLink, o.joinDistance,
                      o.columns, o.rows, o.verticalFovDeg, o.lidarHeight, o.beamRadius));
   EXPECT_EQ(std::tie(b.feet.enabled, b.feet.minSteepDeg, b.feet.smoothnessDeg, b.feet.reach, b.feet.neighbours,
                      b.feet.normalsK),

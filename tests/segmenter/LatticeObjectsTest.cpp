@@ -52,6 +52,57 @@ TEST(LatticeObjects, KeepsBarsDropsCrowns) {
   EXPECT_LT(kept.tree, 0.02);
 }
 
+// A wall (class other) just behind a post, and a concrete block beside the lattice: big flat things
+// beside and under a lattice do not ride on its vote (they are surfaces: wide and flat, over
+// 1 m^2), and the lattice keeps its own. (A member flush with a surface merges with it in the
+// scan: segmenter/README.md, "ambiguous cases".)
+TEST(LatticeObjects, SurfacesTouchingALatticeAreNotStructure) {
+  const float ground = -1.8f;
+  std::vector<trellis::test::Box> boxes = trellis::test::barsAndBeam(ground);
+  boxes.push_back({{2.3f, -1.5f, ground}, {2.6f, 0.6f, ground + 2.5f}, 6});         // wall behind the post at (2, 0.5)
+  boxes.push_back({{3.0f, -4.0f, ground}, {4.0f, -2.6f, ground + 1.6f}, 6});        // block beside the lattice
+  const trellis::LabelledCloud cloud = trellis::test::scanScene(boxes, {}, -ground, 1);
+  const std::vector<std::uint8_t> candidate = offTheGround(cloud);
+  const std::vector<std::uint8_t> kept = latticeObjects(cloud, scanGridOf(cloud, ObjectConfig{}), candidate, ObjectConfig{});
+  std::size_t structure = 0, structureKept = 0, other = 0, otherKept = 0;
+  for (std::size_t i = 0; i < cloud.points.size(); ++i) {
+    if (!candidate[i]) continue;
+    (cloud.classes[i] == kStructure ? structure : other) += 1;
+    (cloud.classes[i] == kStructure ? structureKept : otherKept) += kept[i];
+  }
+  ASSERT_GT(other, 2000u);
+  EXPECT_GT(static_cast<double>(structureKept), 0.97 * static_cast<double>(structure));
+  EXPECT_LT(static_cast<double>(otherKept), 0.05 * static_cast<double>(other));
+}
+
+// A post standing alone (a lamp post) is one straight member, not a lattice; the same post with an
+// arm is kept; and a lone post the view cuts off at its top may be joined to the rest out of view.
+TEST(LatticeObjects, LoneMembersAreNotLattices) {
+  const float ground = -1.8f;
+  std::vector<trellis::test::Box> boxes = trellis::test::barsAndBeam(ground);
+  boxes.push_back({{-0.1f, 4.9f, ground}, {0.1f, 5.1f, ground + 3.5f}, 6});  // lamp post, 5 m away, in view
+  const trellis::LabelledCloud cloud = trellis::test::scanScene(boxes, {}, -ground, 1);
+  const std::vector<std::uint8_t> candidate = offTheGround(cloud);
+  for (const bool reject : {true, false}) {
+    ObjectConfig config;
+    config.rejectLoneMembers = reject;
+    const std::vector<std::uint8_t> kept = latticeObjects(cloud, scanGridOf(cloud, config), candidate, config);
+    std::size_t post = 0, postKept = 0, structure = 0, structureKept = 0;
+    for (std::size_t i = 0; i < cloud.points.size(); ++i) {
+      if (!candidate[i]) continue;
+      (cloud.classes[i] == kStructure ? structure : post) += 1;
+      (cloud.classes[i] == kStructure ? structureKept : postKept) += kept[i];
+    }
+    ASSERT_GT(post, 100u);
+    EXPECT_GT(static_cast<double>(structureKept), 0.98 * static_cast<double>(structure)) << reject;
+    if (reject) {
+      EXPECT_EQ(postKept, 0u);
+    } else {
+      EXPECT_EQ(postKept, post);
+    }
+  }
+}
+
 TEST(LatticeObjects, WideObjectsFailWhateverTheirRange) {
   // With a 10 m "member" width crowns pass as lattice; with 5 cm the 0.2 m bars fail.
   const trellis::LabelledCloud cloud = trellis::test::scanBarsAndCrowns();

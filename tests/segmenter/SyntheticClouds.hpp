@@ -15,6 +15,7 @@ namespace trellis::test {
 
 struct Box {
   Eigen::Vector3f lo, hi;
+  std::uint32_t label = 2;  // structure
 };
 
 // Ray from the origin against an axis-aligned box (slab test); +inf when missed.
@@ -75,7 +76,7 @@ inline LabelledCloud scanScene(const std::vector<Box>& boxes, const std::vector<
         const float tb = hitBox(d, b);
         if (tb < t) {
           t = tb;
-          label = 2;
+          label = b.label;
         }
       }
       for (const Ball& b : balls) {
@@ -94,12 +95,19 @@ inline LabelledCloud scanScene(const std::vector<Box>& boxes, const std::vector<
   return cloud;
 }
 
-// Six vertical 0.2 m bars 4 m tall standing on the ground at z = ground, and a beam across two.
+// Six vertical 0.2 m posts 4 m tall standing on the ground at z = ground, each with a 1 m arm at
+// 3 m (a lattice is members joined at nodes: a lone post is not one), and a beam across two.
 inline std::vector<Box> barsAndBeam(float ground) {
   std::vector<Box> bars;
   for (const auto& xy : std::vector<Eigen::Vector2f>{{2.0f, 0.5f}, {-2.0f, 1.5f}, {0.5f, -3.0f},
-                                                     {3.0f, 3.0f}, {-4.0f, -4.0f}, {6.0f, -1.0f}})
+                                                     {3.0f, 3.0f}, {-4.0f, -4.0f}, {6.0f, -1.0f}}) {
     bars.push_back({{xy.x() - 0.1f, xy.y() - 0.1f, ground}, {xy.x() + 0.1f, xy.y() + 0.1f, ground + 4.0f}});
+    // The arm runs across the line of sight (along y for posts off along x), so it is seen.
+    if (std::fabs(xy.x()) > std::fabs(xy.y()))
+      bars.push_back({{xy.x() - 0.1f, xy.y() + 0.1f, ground + 3.0f}, {xy.x() + 0.1f, xy.y() + 1.1f, ground + 3.2f}});
+    else
+      bars.push_back({{xy.x() + 0.1f, xy.y() - 0.1f, ground + 3.0f}, {xy.x() + 1.1f, xy.y() + 0.1f, ground + 3.2f}});
+  }
   bars.push_back({{-2.0f, 1.4f, ground + 2.0f}, {2.0f, 1.6f, ground + 2.2f}});  // the beam
   return bars;
 }
@@ -110,11 +118,11 @@ inline LabelledCloud scanBarsOnGround(float groundDepth = 1.8f, unsigned seed = 
 }
 
 // scanBarsOnGround plus two tree crowns (balls of 1.5 and 2 m radius, 8 and 12 m away, clear of
-// the ground) and a 0.15 m bar lying on the ground.
+// the ground) and a 0.15 m bar lying on the ground from the foot of a post (a bottom chord).
 inline LabelledCloud scanBarsAndCrowns(unsigned seed = 1) {
   const float depth = 1.8f, ground = -depth;
   std::vector<Box> bars = barsAndBeam(ground);
-  bars.push_back({{-1.0f, -2.0f, ground}, {2.0f, -1.85f, ground + 0.15f}});  // lying on the ground
+  bars.push_back({{-2.6f, -3.075f, ground}, {0.4f, -2.925f, ground + 0.15f}});  // lying on the ground
   const std::vector<Ball> crowns = {{{-6.0f, 5.0f, ground + 4.5f}, 1.5f}, {{9.0f, -8.0f, ground + 5.0f}, 2.0f}};
   return scanScene(bars, crowns, depth, seed);
 }
