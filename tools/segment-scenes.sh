@@ -1,17 +1,31 @@
 #!/usr/bin/env bash
-# How a segmenter config does across the shipped lattice scenes: generates --count fresh clouds of
-# each scene, segments them (fast path unless --implementation says otherwise), evaluates, and
-# prints micro P R F1, false positives by class and the segmenter's p50 ms per cloud.
+# How a segmenter config does across lattice scenes: generates --count fresh clouds of each scene,
+# segments them (fast path unless --implementation says otherwise), evaluates, and prints per
+# scene micro P R F1, FP, FN, the structure share of all returns, how many clouds have recall
+# < 0.5 among the clouds whose structure is at least 1 % of their returns (from the evaluator's
+# per_cloud.csv), false positives by class and the segmenter's p50 ms per cloud.
 # Usage: tools/segment-scenes.sh [--config NAME|FILE] [--implementation fast|reference]
-#                                [--count N] [--seed S] [--threads T] [--out DIR] [--scenes "a b"]
+#                                [--count N] [--seed S] [--threads T] [--out DIR]
+#                                [--scenes "a b ..."] [--suite validation|holdout]
+# --scenes takes scene names (pylon = scenes/pylon.yaml), paths to scene YAML files
+# (scenes/validation/mast_square_x.yaml) and folders (every *.yaml directly inside, not
+# recursive). --suite validation is every scene in scenes/validation/ (not its holdout/);
+# --suite holdout is scenes/validation/holdout/ (see scenes/validation/README.md before using
+# it). --scenes and --suite may be given together and repeated; the lists are joined.
 # Defaults: improved, fast, 50 clouds, seed 99, all cores, out/segment-scenes,
 # scenes eval_reticular truss_orthogonal truss_crossed pylon. TRELLIS=path picks the binary.
+# A scene's clouds are reused from OUT/<scene>-<count>-<seed>/ when that set is complete and
+# newer than the scene file.
+# Example: TRELLIS=/tmp/stable/trellis tools/segment-scenes.sh --suite validation --count 5 --threads 1
 set -euo pipefail
+caller="$PWD"
 cd "$(dirname "$0")/.."
+root="$PWD"
 
 config=improved implementation=fast count=50 seed=99 threads=0 out=out/segment-scenes
-scenes="eval_reticular truss_orthogonal truss_crossed pylon"
+words=()
 while [ $# -gt 0 ]; do
+  [ $# -ge 2 ] || { echo "segment-scenes.sh: $1 needs a value (see the header of $0)" >&2; exit 2; }
   case "$1" in
     --config) config="$2"; shift 2 ;;
     --implementation) implementation="$2"; shift 2 ;;
@@ -19,32 +33,109 @@ while [ $# -gt 0 ]; do
     --seed) seed="$2"; shift 2 ;;
     --threads) threads="$2"; shift 2 ;;
     --out) out="$2"; shift 2 ;;
-    --scenes) scenes="$2"; shift 2 ;;
+    --scenes) read -r -a more <<< "$2"; words+=("${more[@]}"); shift 2 ;;
+    --suite)
+      case "$2" in
+        validation) words+=("$root/scenes/validation") ;;
+        holdout) words+=("$root/scenes/validation/holdout") ;;
+        *) echo "segment-scenes.sh: unknown suite '$2' (validation or holdout)" >&2; exit 2 ;;
+      esac
+      shift 2 ;;
     *) echo "segment-scenes.sh: unknown option $1 (see the header of $0)" >&2; exit 2 ;;
   esac
 done
+[ ${#words[@]} -gt 0 ] || words=(eval_reticular truss_orthogonal truss_crossed pylon)
+
+# Resolve every word to scene files: a folder (its *.yaml), a file, or a name under scenes/.
+# Relative paths are tried from the caller's folder first, then from the repository root.
+files=()
+for w in "${words[@]}"; do
+  found=""
+  case "$w" in /*) cands=("$w") ;; *) cands=("$caller/$w" "$root/$w") ;; esac
+  for cand in "${cands[@]}"; do
+    if [ -d "$cand" ] || [ -f "$cand" ]; then found="$cand"; break; fi
+  done
+  if [ -n "$found" ] && [ -d "$found" ]; then
+    shopt -s nullglob
+    yamls=("$found"/*.yaml)
+    shopt -u nullglob
+    [ ${#yamls[@]} -gt 0 ] || { echo "segment-scenes.sh: folder '$w' holds no *.yaml scene" >&2; exit 2; }
+    for f in "${yamls[@]}"; do files+=("$f"); done
+  elif [ -n "$found" ]; then
+    files+=("$found")
+  elif [ -f "scenes/$w.yaml" ]; then
+    files+=("scenes/$w.yaml")
+  else
+    echo "segment-scenes.sh: no scene '$w' (not a file, not a folder, not scenes/$w.yaml)" >&2; exit 2
+  fi
+done
+
+# A short unique key per file for the output folders: its path under scenes/ without .yaml,
+# '/' as '__' (scenes/pylon.yaml -> pylon, scenes/validation/crane_jib.yaml -> validation__crane_jib).
+keys=() labels=() paths=()
+for f in "${files[@]}"; do
+  abs=$(realpath "$f")
+  rel=${abs#"$root"/}
+  [ "$rel" != "$abs" ] || rel=$(basename "$abs")
+  key=${rel#scenes/}
+  key=${key%.yaml}
+  key=${key//\//__}
+  dup=0
+  for k in "${keys[@]+"${keys[@]}"}"; do [ "$k" != "$key" ] || dup=1; done
+  [ $dup -eq 0 ] || continue
+  keys+=("$key") labels+=("${key##*__}") paths+=("$abs")
+done
+
 trellis="${TRELLIS:-build/src/trellis}"
 [ -x "$trellis" ] || { tools/install-deps.sh; tools/build.sh; }
 
-printf "%-18s %6s %6s %6s %8s %8s  %-28s %s\n" scene P R F1 FP FN "false positives by class" "p50 ms"
-for scene in $scenes; do
-  data="$out/$scene-$count-$seed"
-  mkdir -p "$out"
-  if ! { [ -f "$data/manifest.jsonl" ] && [ "$(wc -l < "$data/manifest.jsonl")" -ge "$count" ]; }; then
-    "$trellis" generate --scene "scenes/$scene.yaml" --count "$count" --seed "$seed" --out "$data" \
-      --threads "$threads" > /dev/null 2> "$out/generate-$scene.log" || { cat "$out/generate-$scene.log" >&2; exit 1; }
+rows=""
+mkdir -p "$out"
+for i in "${!keys[@]}"; do
+  key=${keys[$i]} label=${labels[$i]} file=${paths[$i]}
+  echo "segment-scenes.sh: $((i + 1))/${#keys[@]} $label" >&2
+  data="$out/$key-$count-$seed"
+  if ! { [ -f "$data/manifest.jsonl" ] && [ "$(wc -l < "$data/manifest.jsonl")" -ge "$count" ] &&
+         ! [ "$file" -nt "$data/manifest.jsonl" ]; }; then
+    "$trellis" generate --scene "$file" --count "$count" --seed "$seed" --out "$data" \
+      --threads "$threads" > /dev/null 2> "$out/generate-$key.log" || { cat "$out/generate-$key.log" >&2; exit 1; }
   fi
   "$trellis" segment --config "$config" --implementation "$implementation" --in "$data" \
-    --out "$out/pred-$scene" --threads "$threads" > /dev/null
-  "$trellis" evaluate --truth "$data" --pred "$out/pred-$scene" --out "$out/eval-$scene" > /dev/null
-  python3 - "$out/eval-$scene/summary.json" "$scene" <<'PY'
-import json, sys
-s = json.load(open(sys.argv[1]))
+    --out "$out/pred-$key" --threads "$threads" > /dev/null
+  "$trellis" evaluate --truth "$data" --pred "$out/pred-$key" --out "$out/eval-$key" > /dev/null
+  rows+=$(/usr/bin/python3 - "$out/eval-$key" "$label" <<'PY'
+import csv, json, os, sys
+folder, label = sys.argv[1], sys.argv[2]
+s = json.load(open(os.path.join(folder, "summary.json")))
 m, t = s["micro"], s["timing"]["stages"]["total"]
 fp = ", ".join(f"{c['class']} {c['false_positives']}" for c in s["false_positives_by_class"] if c["false_positives"])
-f = lambda x: f"{x:6.4f}" if isinstance(x, (int, float)) else f"{'-':>6}"
-print(f"{sys.argv[2]:<18} {f(m.get('precision'))} {f(m.get('recall'))} {f(m.get('f1'))} {m['fp']:8d} {m['fn']:8d}  "
-      f"{fp:<28} {t['p50_ms']:.1f}")
+# per_cloud.csv: cloud, points, points_with_return, tp, fp, tn, fn, precision, recall, ...
+positives = returns = eligible = low = 0
+with open(os.path.join(folder, "per_cloud.csv")) as f:
+    for row in csv.DictReader(f):
+        tp, fn, n = int(row["tp"]), int(row["fn"]), int(row["points_with_return"])
+        positives += tp + fn
+        returns += n
+        if n and (tp + fn) >= 0.01 * n:
+            eligible += 1
+            low += tp / (tp + fn) < 0.5
+f = lambda x: f"{x:.4f}" if isinstance(x, (int, float)) else "-"
+share = f"{100 * positives / returns:.2f}%" if returns else "-"
+print("\t".join([label, f(m.get("precision")), f(m.get("recall")), f(m.get("f1")), str(m["fp"]), str(m["fn"]),
+                 share, f"{low}/{eligible}", fp or "-", f"{t['p50_ms']:.1f}"]))
 PY
+)$'\n'
 done
-echo "($count clouds per scene, seed $seed, config $config, $implementation; reports under $out/eval-*/)"
+# One aligned table: the scene and FP-by-class columns left-aligned, the others right-aligned.
+printf "%s" "$rows" | /usr/bin/python3 -c '
+import sys
+head = ["scene", "P", "R", "F1", "FP", "FN", "str %", "R<0.5", "false positives by class", "p50 ms"]
+rows = [head] + [l.rstrip("\n").split("\t") for l in sys.stdin if l.strip()]
+w = [max(len(r[i]) for r in rows) for i in range(len(head))]
+left = {0, 8}
+for r in rows:
+    print(" ".join(c.ljust(w[i]) if i in left else c.rjust(w[i]) for i, c in enumerate(r)).rstrip())
+'
+echo "($count clouds per scene, seed $seed, config $config, $implementation; str % = structure share of all"
+echo " returns; R<0.5 = clouds with recall < 0.5 / clouds whose structure is >= 1 % of their returns;"
+echo " reports under $out/eval-*/)"
