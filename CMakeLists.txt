@@ -4,6 +4,9 @@ project(trellis VERSION 0.1.0 LANGUAGES C CXX)
 
 option(TRELLIS_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(TRELLIS_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+# The segmenter and the evaluator (with core, sensor and io, and their tests) without the
+# generator and the CLI: no Embree, assimp, urdfdom, OpenSSL or CLI11 needed.
+option(TRELLIS_SEGMENTER_ONLY "Build only the segmenter and the evaluator" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -13,11 +16,10 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
-find_package(embree 3 REQUIRED)
+# What every part needs; each library's own dependencies are found beside it (src/CMakeLists.txt).
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(TBB REQUIRED)
-find_package(CLI11 REQUIRED)
 find_package(PCL 1.13 REQUIRED COMPONENTS common io kdtree search features filters segmentation sample_consensus)
 # Debian's FLANN headers call LZ4 inline but its CMake target does not link it.
 find_library(LZ4_LIBRARY lz4 REQUIRED)

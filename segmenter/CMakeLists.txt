@@ -21,3 +21,4 @@ target_link_libraries(trellis_segmenter
           ${PCL_SAMPLE_CONSENSUS_LIBRARIES} trellis_warnings)
 
 add_subdirectory(evaluation)
+add_subdirectory(run)

@@ -1,7 +1,10 @@
-# The generator, as one library per concept; data flows core -> sensor/scene -> raycast -> io -> cli.
+# The generator, as one library per concept; data flows core -> sensor/scene -> raycast -> io -> cli
+# (ARCHITECTURE.md). core, sensor and io are shared with the segmenter and the evaluator, and are
+# all that TRELLIS_SEGMENTER_ONLY builds of this folder.
 add_library(trellis_core
   core/Types.cpp
   core/LabelledCloud.cpp
+  core/Percentile.cpp
   core/Yaml.cpp)
 target_include_directories(trellis_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(trellis_core SYSTEM PUBLIC ${PCL_INCLUDE_DIRS})
@@ -11,8 +14,31 @@ target_link_libraries(trellis_core PUBLIC Eigen3::Eigen yaml-cpp ${PCL_COMMON_LI
 add_library(trellis_sensor
   sensor/SensorSpec.cpp
   sensor/SensorFile.cpp
-  sensor/BeamTable.cpp)
+  sensor/BeamTable.cpp
+  sensor/ScanGeometryOf.cpp)
 target_link_libraries(trellis_sensor PUBLIC trellis_core PRIVATE trellis_warnings)
+
+# One module per on-disk contract (dataset folder, manifest, prediction folder, JSON), readers
+# beside writers; PNG pictures for the previews and the report.
+add_library(trellis_io
+  io/PcdFile.cpp
+  io/AtomicFile.cpp
+  io/RawPcd.cpp
+  io/CloudReader.cpp
+  io/Json.cpp
+  io/DatasetFolder.cpp
+  io/Manifest.cpp
+  io/PredictionFolder.cpp
+  io/RgbImage.cpp)
+find_package(PNG REQUIRED)
+target_link_libraries(trellis_io PUBLIC trellis_core ${PCL_IO_LIBRARIES} PRIVATE PNG::PNG trellis_warnings)
+
+if(TRELLIS_SEGMENTER_ONLY)
+  return()
+endif()
+
+find_package(embree 3 REQUIRED)
+find_package(CLI11 REQUIRED)
 
 find_package(assimp REQUIRED)
 find_package(urdfdom REQUIRED)
@@ -42,25 +68,19 @@ target_include_directories(trellis_scene SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})
 
 add_library(trellis_raycast
   raycast/EmbreeScene.cpp
-  raycast/Scanner.cpp
-  raycast/RayFloor.cpp)
+  raycast/Scanner.cpp)
 target_link_libraries(trellis_raycast PUBLIC trellis_scene trellis_sensor embree TBB::tbb
   PRIVATE trellis_warnings)
 
-add_library(trellis_io
-  io/PcdFile.cpp
-  io/AtomicFile.cpp
-  io/CloudReader.cpp
-  io/RgbImage.cpp)
-find_package(PNG REQUIRED)
-target_link_libraries(trellis_io PUBLIC trellis_core ${PCL_IO_LIBRARIES} PRIVATE PNG::PNG trellis_warnings)
+# Benchmark code (`trellis bench`), kept out of the production libraries.
+add_library(trellis_bench bench/RayFloor.cpp)
+target_link_libraries(trellis_bench PUBLIC trellis_raycast PRIVATE trellis_warnings)
 
 find_package(OpenSSL REQUIRED)
 add_library(trellis_dataset
   dataset/CloudFactory.cpp
   dataset/DatasetRun.cpp
   dataset/KittiFiles.cpp
-  dataset/Manifest.cpp
   dataset/PaperCut.cpp
   dataset/Previews.cpp
   dataset/Sha256.cpp)
@@ -75,7 +95,7 @@ add_executable(trellis
   cli/BenchCommand.cpp
   cli/SceneCommand.cpp
   cli/DatasetCommand.cpp)
-target_link_libraries(trellis PRIVATE trellis_raycast trellis_io trellis_dataset trellis_segmenter trellis_evaluation
-  CLI11::CLI11 TBB::tbb trellis_warnings)
+target_link_libraries(trellis PRIVATE trellis_raycast trellis_bench trellis_io trellis_dataset trellis_segmenter
+  trellis_segment_run trellis_evaluation CLI11::CLI11 TBB::tbb trellis_warnings)
 target_compile_definitions(trellis PRIVATE TRELLIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   TRELLIS_VERSION="${PROJECT_VERSION}")

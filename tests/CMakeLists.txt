@@ -2,19 +2,38 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # trellis_add_test(NAME SOURCES... LIBS...): one GoogleTest executable per concept.
+# TRELLIS_BINARY names the CLI when it is built (empty under TRELLIS_SEGMENTER_ONLY; tests that
+# run it skip then).
 function(trellis_add_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main trellis_warnings)
-  target_compile_definitions(${name} PRIVATE
-    TRELLIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}" TRELLIS_BINARY="$<TARGET_FILE:trellis>")
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_FUNCTION_LIST_DIR})
+  if(TARGET trellis)
+    set(binary "$<TARGET_FILE:trellis>")
+  else()
+    set(binary "")
+  endif()
+  target_compile_definitions(${name} PRIVATE TRELLIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}" TRELLIS_BINARY="${binary}")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
 add_subdirectory(segmenter)
 add_subdirectory(evaluation)
+add_subdirectory(io)
+add_subdirectory(core)
 
 trellis_add_test(test_sensor SOURCES test_sensor.cpp LIBS trellis_sensor)
+# segmentDataset on folders it writes itself; with the CLI built, also on generated datasets.
+trellis_add_test(test_segment_run SOURCES test_segment_run.cpp LIBS trellis_segment_run trellis_io trellis_sensor)
+if(TARGET trellis)
+  add_dependencies(test_segment_run trellis)
+endif()
+
+if(TRELLIS_SEGMENTER_ONLY)
+  return()
+endif()
+
 trellis_add_test(test_scan SOURCES test_scan.cpp LIBS trellis_raycast)
 trellis_add_test(test_scene SOURCES test_scene.cpp LIBS trellis_scene)
 # Runs the built CLI; also links PCL's io to read what it wrote.

@@ -9,6 +9,8 @@
 
 #include <sys/wait.h>
 
+#include "TempFolder.hpp"
+
 namespace trellis::test {
 
 namespace fs = std::filesystem;
@@ -28,13 +30,8 @@ inline std::string slurp(const fs::path& path) {
   return buffer.str();
 }
 
-// A fresh, empty folder under the temp directory.
-inline fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("trellis-cli-" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+// A fresh, empty folder of its own under the temp directory (TempFolder.hpp).
+inline fs::path scratch(const std::string& name) { return uniqueTempFolder("cli-" + name); }
 
 // `trellis ARGS` run from the source tree; stdout and stderr land in `dir`.
 inline CliRun runTrellis(const std::string& args, const fs::path& dir) {

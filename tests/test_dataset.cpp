@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include "TempFolder.hpp"
 #include "core/Error.hpp"
 #include "dataset/DatasetRun.hpp"
 #include "dataset/PaperCut.hpp"
@@ -17,11 +18,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("trellis-dataset-" + name);
-  fs::remove_all(dir);
-  return dir;
-}
+fs::path scratch(const std::string& name) { return test::uniqueTempFolder("dataset-" + name); }
 
 std::string slurp(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
@@ -49,7 +46,7 @@ CloudProduct fakeCloud(std::uint64_t index, std::size_t) {
   product.cloud.width = 8;
   product.cloud.height = 4;
   product.sensorPose.translation() = Vec3(static_cast<double>(index), 0, 1);
-  product.drawsJson = "{\"boxes\": " + std::to_string(index % 3) + "}";
+  product.draws = {{"boxes", static_cast<double>(index % 3), ""}};
   return product;
 }
 
@@ -60,7 +57,7 @@ DatasetOptions options(const fs::path& out, std::uint64_t count) {
   o.workers = 2;
   o.kitti = true;
   o.previews = true;
-  o.datasetYaml = "seed: 1\n";
+  o.dataset.seed = 1;
   return o;
 }
 

@@ -24,6 +24,13 @@ double microF1(const fs::path& summary) {
   return std::stod(json.substr(f1 + 6));
 }
 
+// The number after `key` in `text` (e.g. "median " in segment's line, "\"p50_ms\": " in the summary).
+double numberAfter(const std::string& text, const std::string& key, std::size_t from = 0) {
+  const std::size_t at = text.find(key, from);
+  EXPECT_NE(at, std::string::npos) << key << " in " << text;
+  return at == std::string::npos ? -1.0 : std::stod(text.substr(at + key.size()));
+}
+
 double segmentAndScore(const fs::path& dir, const std::string& data, const std::string& config,
                        const std::string& implementation) {
   const std::string pred = (dir / ("pred-" + config + "-" + implementation)).string();
@@ -33,6 +40,12 @@ double segmentAndScore(const fs::path& dir, const std::string& data, const std::
   const fs::path report = dir / ("eval-" + config + "-" + implementation);
   const CliRun evaluate = runTrellis("evaluate --truth " + data + " --pred " + pred + " --out " + report.string(), dir);
   EXPECT_EQ(evaluate.exitCode, 0) << evaluate.err;
+  // One percentile definition: segment's printed median (4 decimals) is the report's total p50
+  // (3 decimals), also for an even count of clouds.
+  const std::string summary = slurp(report / "summary.json");
+  const std::size_t total = summary.find("\"total\": {", summary.find("\"stages\""));
+  EXPECT_NEAR(numberAfter(segment.out, "median "), numberAfter(summary, "\"p50_ms\": ", total), 0.00051);
+  EXPECT_NE(summary.find("\"segmenter_variant\": \"" + config + "\""), std::string::npos) << summary;
   return microF1(report / "summary.json");
 }
 }  // namespace

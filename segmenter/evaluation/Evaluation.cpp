@@ -23,7 +23,7 @@ ClassifiedCloud readAndClassify(const CloudPair& pair, const PositiveClasses& po
   if (result.truth.classes.empty()) {
     throw Error(pair.truthPath + ": truth cloud has no label field (only x y z), nothing to score");
   }
-  const PredictedLabels predicted = readPredictedLabels(pair.predictionPath);
+  const PredictedLabels predicted = readPredictionCloud(pair.predictionPath);
   const std::size_t truthCount = result.truth.points.size();
   if (predicted.structure.size() != truthCount) {
     throw Error(pair.predictionPath + ": prediction has " + std::to_string(predicted.structure.size()) +

@@ -246,9 +246,7 @@ std::string base64(const std::vector<std::uint8_t>& bytes) {
 std::string htmlReport(const EvaluationResult& r, const PictureFiles& pictures) {
   std::string title = "Trellis evaluation";
   if (!r.segmenter.configName.empty()) title += " - " + r.segmenter.configName;
-  for (const std::string& detail : {r.segmenter.configVariant, r.segmenter.configImplementation}) {
-    if (!detail.empty() && detail != r.segmenter.configName) title += " (" + detail + ")";
-  }
+  if (!r.segmenter.configImplementation.empty()) title += " (" + r.segmenter.configImplementation + ")";
   std::string positives;
   for (const std::string& name : r.config.positive.names()) positives += (positives.empty() ? "" : ", ") + name;
 

@@ -68,6 +68,14 @@ PositiveClasses PositiveClasses::parse(const std::string& list) {
   return result;
 }
 
+PositiveClasses PositiveClasses::of(const std::vector<SemanticClass>& classes) {
+  PositiveClasses result;
+  result.positive_.fill(false);
+  for (const SemanticClass c : classes)
+    if (c != SemanticClass::kNone && static_cast<int>(c) < kClassCount) result.positive_[static_cast<std::size_t>(c)] = true;
+  return result;
+}
+
 std::vector<std::string> PositiveClasses::names() const {
   std::vector<std::string> out;
   for (int i = 0; i < kClassCount; ++i) {

@@ -1,5 +1,5 @@
 #pragma once
-// Binary "structure vs not" scoring (DESIGN §6): confusion over points with a return, the figures
+// Binary "structure vs not" scoring (ARCHITECTURE.md, "Evaluation"): confusion over points with a return, the figures
 // derived from it, and the breakdowns (by true class, by range band) the report is built from.
 // A figure whose denominator is zero is std::nullopt, never NaN: callers count and report it.
 #include <array>
@@ -48,12 +48,14 @@ struct BinaryMetrics {
 BinaryMetrics metricsFrom(const Confusion& c);
 
 // Which true classes count as positive. The paper's evaluation scenes use {structure}; its training
-// scenes also label the parallelepipeds positive (DESIGN §3).
+// scenes also label the parallelepipeds positive (ARCHITECTURE.md, "Labels").
 class PositiveClasses {
  public:
   PositiveClasses() { positive_[static_cast<int>(SemanticClass::kStructure)] = true; }
   // "structure,parallelepiped" or ids "2,3" (mixed is fine); throws trellis::Error on a bad entry.
   static PositiveClasses parse(const std::string& list);
+  // As a dataset.yaml lists them (io/DatasetFolder.hpp, which checked each entry).
+  static PositiveClasses of(const std::vector<SemanticClass>& classes);
 
   bool contains(std::uint32_t classId) const {
     return classId < kClassCount && positive_[classId];

@@ -1,81 +1,13 @@
 #include "segmenter/evaluation/ResultFiles.hpp"
 
-#include <cstdio>
 #include <sstream>
 
+#include "io/Json.hpp"
 #include "segmenter/evaluation/Format.hpp"
 
 namespace trellis::eval {
 
 namespace {
-
-// A minimal pretty-printing JSON writer: enough for one summary file, with escaping done right.
-class JsonWriter {
- public:
-  std::string str() const { return out_.str() + "\n"; }
-
-  JsonWriter& beginObject(const std::string& key = "") { return open(key, '{'); }
-  JsonWriter& beginArray(const std::string& key = "") { return open(key, '['); }
-  JsonWriter& end() {
-    const char close = closers_.back();
-    closers_.pop_back();
-    const bool wasEmpty = first_.back();
-    first_.pop_back();
-    if (!wasEmpty) newline();
-    out_ << close;
-    return *this;
-  }
-  JsonWriter& raw(const std::string& key, const std::string& json) {
-    separate(key);
-    out_ << json;
-    return *this;
-  }
-  JsonWriter& text(const std::string& key, const std::string& value) { return raw(key, quoted(value)); }
-  JsonWriter& count(const std::string& key, std::uint64_t value) { return raw(key, std::to_string(value)); }
-  JsonWriter& number(const std::string& key, const Figure& value, int decimals = 6) {
-    return raw(key, formatFigure(value, decimals, "null"));
-  }
-  JsonWriter& boolean(const std::string& key, bool value) { return raw(key, value ? "true" : "false"); }
-
-  static std::string quoted(const std::string& s) {
-    std::string q = "\"";
-    for (const char c : s) {
-      if (c == '"' || c == '\\') {
-        q += '\\';
-        q += c;
-      } else if (static_cast<unsigned char>(c) < 0x20) {
-        char escaped[8];
-        std::snprintf(escaped, sizeof escaped, "\\u%04x", c);
-        q += escaped;
-      } else {
-        q += c;
-      }
-    }
-    return q + "\"";
-  }
-
- private:
-  JsonWriter& open(const std::string& key, char bracket) {
-    separate(key);
-    out_ << bracket;
-    closers_.push_back(bracket == '{' ? '}' : ']');
-    first_.push_back(true);
-    return *this;
-  }
-  void separate(const std::string& key) {
-    if (!first_.empty()) {
-      if (!first_.back()) out_ << ',';
-      first_.back() = false;
-      newline();
-    }
-    if (!key.empty()) out_ << quoted(key) << ": ";
-  }
-  void newline() { out_ << '\n' << std::string(2 * closers_.size(), ' '); }
-
-  std::ostringstream out_;
-  std::vector<char> closers_;
-  std::vector<bool> first_;
-};
 
 void writeConfusion(JsonWriter& json, const Confusion& c) {
   json.count("tp", c.tp).count("fp", c.fp).count("tn", c.tn).count("fn", c.fn);
@@ -148,7 +80,9 @@ std::string summaryJson(const EvaluationResult& result) {
   json.number("range_band_m", config.rangeBandWidth, 3);
   json.text("segmenter_config_file", result.segmenter.configPath)
       .text("segmenter_config_name", result.segmenter.configName)
-      .text("segmenter_variant", result.segmenter.configVariant)
+      // The variant is the config's name (hybrid, improved, ...): kept as its own key for
+      // readers of format_version 1.
+      .text("segmenter_variant", result.segmenter.configName)
       .text("segmenter_implementation", result.segmenter.configImplementation);
   json.end();
 

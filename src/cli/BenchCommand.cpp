@@ -21,7 +21,7 @@
 #include "core/Error.hpp"
 #include "dataset/CloudFactory.hpp"
 #include "io/PcdFile.hpp"
-#include "raycast/RayFloor.hpp"
+#include "bench/RayFloor.hpp"
 #include "scene/SceneFile.hpp"
 #include "scene/SensorPlacement.hpp"
 #include "sensor/SensorFile.hpp"

@@ -1,16 +1,17 @@
 // trellis dataset ...: operations on a generated dataset folder.
-#include <algorithm>
 #include <filesystem>
 #include <iostream>
 #include <memory>
 
-#include <pcl/io/pcd_io.h>
+#include <pcl/conversions.h>
 
 #include "cli/Commands.hpp"
 #include "core/Error.hpp"
 #include "dataset/DatasetRun.hpp"
 #include "dataset/PaperCut.hpp"
+#include "io/DatasetFolder.hpp"
 #include "io/PcdFile.hpp"
+#include "io/RawPcd.hpp"
 
 namespace trellis::cli {
 
@@ -25,35 +26,22 @@ struct CutArgs {
   std::uint64_t seed = 0;
 };
 
-std::vector<fs::path> cloudFiles(const fs::path& folder) {
-  const fs::path clouds = fs::is_directory(folder / "clouds") ? folder / "clouds" : folder;
-  if (!fs::is_directory(clouds)) throw Error(folder.string() + ": no such folder");
-  std::vector<fs::path> files;
-  for (const auto& entry : fs::directory_iterator(clouds))
-    if (entry.path().extension() == ".pcd") files.push_back(entry.path());
-  std::sort(files.begin(), files.end());
-  if (files.empty()) throw Error(clouds.string() + ": no .pcd clouds in this folder");
-  return files;
-}
-
 void runCut(const CutArgs& args) {
   if (args.points < 1) throw Error("--points must be at least 1");
-  const auto files = cloudFiles(args.in);
-  const fs::path outClouds = fs::path(args.out) / "clouds";
+  const auto files = listClouds(args.in);
+  const fs::path outClouds = fs::path(args.out) / kCloudsFolder;
   std::error_code error;
   fs::create_directories(outClouds, error);
   if (error) throw Error(outClouds.string() + ": cannot create the output folder: " + error.message());
 
   std::size_t short_ = 0, before = 0, after = 0;
   for (std::size_t i = 0; i < files.size(); ++i) {
-    pcl::PCLPointCloud2 header;
-    bool hasLabels = pcl::PCDReader().readHeader(files[i].string(), header) == 0;
-    for (const char* field : {"label", "instance"})
-      hasLabels = hasLabels && std::any_of(header.fields.begin(), header.fields.end(),
-                                           [&](const auto& f) { return f.name == field; });
+    // Through io's guarded reader: PCL's own can crash on arbitrary bytes.
+    const pcl::PCLPointCloud2 raw = readRawPcd(files[i].string());
+    if (!findField(raw, "label") || !findField(raw, "instance"))
+      throw Error(files[i].string() + ": not a Trellis PCD (needs the label and instance fields)");
     Cloud cloud;
-    if (!hasLabels || pcl::io::loadPCDFile(files[i].string(), cloud) != 0)
-      throw Error(files[i].string() + ": not a readable Trellis PCD (needs the label field)");
+    pcl::fromPCLPointCloud2(raw, cloud);
     // The cloud's own number keys its draws, so cutting a subset reproduces the same files.
     std::uint64_t index = i;
     try {

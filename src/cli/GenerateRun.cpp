@@ -15,8 +15,9 @@
 
 #include "core/Error.hpp"
 #include "dataset/CloudFactory.hpp"
-#include "dataset/Manifest.hpp"
 #include "io/AtomicFile.hpp"
+#include "io/DatasetFolder.hpp"
+#include "io/Manifest.hpp"
 #include "scene/SceneFile.hpp"
 #include "sensor/SensorFile.hpp"
 
@@ -37,48 +38,36 @@ Enum choose(const std::string& option, const std::string& value,
   throw Error(option + ": unknown value '" + value + "' (" + names + ")");
 }
 
-std::string indented(const std::string& text) {
-  std::string out = "  ";
-  for (const char c : text) {
-    out += c;
-    if (c == '\n') out += "  ";
-  }
-  return out;
-}
-
 // Everything a cloud depends on, and nothing a run or shard differs in (no threads, no paths of
 // the output), so that shards merge into exactly a one-process run.
-std::string datasetYaml(const GenerateArgs& args, const SensorSpec& sensor, const SceneTemplate& scene) {
-  std::ostringstream y;
-  y << "# Written by trellis generate. Cloud i is a pure function of (scene, sensor, seed, i).\n"
-    << "tool: trellis " << TRELLIS_VERSION << "\n"
-    << "scene: " << args.scene << "\n"
-    << "scene_name: \"" << scene.name << "\"\n"
-    << "sensor: " << args.sensor << "\n"
-    << "sensor_name: \"" << sensor.name << "\"\n"
-    << "seed: " << args.seed << "\n"
-    << "count: " << args.count << "\n"
-    << "frame: " << args.frame << "\n"
-    << "layout: " << args.layout << "\n"
-    << "column_order: " << args.order << "\n"
-    << "encoding: " << args.encoding << "\n"
-    << "kitti: " << (args.kitti ? "true" : "false") << "\n"
-    << "previews: " << (args.previews ? "true" : "false") << "\n"
-    << "classes:\n";
-  for (int c = 0; c < kClassCount; ++c) y << "  " << c << ": " << className(static_cast<SemanticClass>(c)) << "\n";
-  y << "positive_classes: [structure]\n"
-    << "# The scene and sensor files as they were read:\n"
-    << "scene_file: |\n" << indented(readWholeFile(args.scene)) << "\n"
-    << "sensor_file: |\n" << indented(readWholeFile(args.sensor)) << "\n";
-  return y.str();
+DatasetInfo datasetInfo(const GenerateArgs& args, const SensorSpec& sensor, const SceneTemplate& scene) {
+  DatasetInfo info;
+  info.tool = std::string("trellis ") + TRELLIS_VERSION;
+  info.scenePath = args.scene;
+  info.sceneName = scene.name;
+  info.sensorPath = args.sensor;
+  info.sensorName = sensor.name;
+  info.seed = args.seed;
+  info.count = static_cast<std::uint64_t>(args.count);
+  info.frame = args.frame;
+  info.layout = args.layout;
+  info.columnOrder = args.order;
+  info.encoding = args.encoding;
+  info.kitti = args.kitti;
+  info.previews = args.previews;
+  info.sceneFile = readWholeFile(args.scene);
+  info.sensorFile = readWholeFile(args.sensor);
+  const std::string metadata = sensorMetadataPath(args.sensor);
+  if (!metadata.empty()) info.sensorMetadataFile = readWholeFile(metadata);
+  return info;
 }
 
 // Fails early, before any cloud is made, when the output folder cannot take files.
 void prepareOutputFolder(const fs::path& out) {
   std::error_code error;
-  fs::create_directories(out / "clouds", error);
+  fs::create_directories(out / kCloudsFolder, error);
   if (error) throw Error(out.string() + ": cannot create the output folder: " + error.message());
-  const auto probe = out / "clouds" / ".trellis-write-test";
+  const auto probe = out / kCloudsFolder / ".trellis-write-test";
   std::ofstream test(probe);
   if (!test) throw Error(out.string() + ": the output folder is not writable");
   test.close();
@@ -144,7 +133,7 @@ void runGenerate(const GenerateArgs& args) {
   options.kitti = args.kitti;
   options.previews = args.previews;
   options.workers = threads;
-  options.datasetYaml = datasetYaml(args, sensor, scene);
+  options.dataset = datasetInfo(args, sensor, scene);
 
   const Scanner scanner(sensor);
   CloudFactory factory(scene, scanner, scan, args.seed, options.workers);
@@ -165,7 +154,7 @@ void runGenerate(const GenerateArgs& args) {
             if (counts.pointsPerClass[static_cast<std::size_t>(c)] > 0)
               line << "  " << className(static_cast<SemanticClass>(c)) << " "
                    << counts.pointsPerClass[static_cast<std::size_t>(c)];
-          line << "  -> " << (fs::path(args.out) / "clouds" / (cloudStem(index) + ".pcd")).string() << "\n";
+          line << "  -> " << (fs::path(args.out) / kCloudsFolder / (cloudStem(index) + ".pcd")).string() << "\n";
           std::lock_guard<std::mutex> lock(printing);
           std::cout << line.str() << std::flush;
         }

@@ -1,34 +1,12 @@
 #include "dataset/CloudFactory.hpp"
 
-#include <cstdio>
-
 namespace trellis {
 
-namespace {
-std::string quoted(const std::string& text) {
-  std::string json = "\"";
-  for (const char c : text) {
-    if (c == '"' || c == '\\') json += '\\';
-    if (static_cast<unsigned char>(c) < 0x20) continue;  // names and choices never hold control chars
-    json += c;
-  }
-  return json + "\"";
-}
-}  // namespace
-
-std::string drawnValuesJson(const std::vector<DrawnValue>& values) {
-  std::string json = "{";
-  for (std::size_t i = 0; i < values.size(); ++i) {
-    json += (i ? ", " : "") + quoted(values[i].name) + ": ";
-    if (!values[i].text.empty()) {
-      json += quoted(values[i].text);
-    } else {
-      char number[32];
-      std::snprintf(number, sizeof number, "%.9g", values[i].number == 0 ? 0.0 : values[i].number);
-      json += number;
-    }
-  }
-  return json + "}";
+std::vector<DrawRecord> drawRecords(const std::vector<DrawnValue>& values) {
+  std::vector<DrawRecord> records;
+  records.reserve(values.size());
+  for (const DrawnValue& v : values) records.push_back({v.name, v.number, v.text});
+  return records;
 }
 
 CloudFactory::CloudFactory(const SceneTemplate& scene, const Scanner& scanner, const ScanOptions& options,
@@ -46,7 +24,7 @@ CloudProduct CloudFactory::make(std::uint64_t index, std::size_t worker) {
   CloudProduct product;
   product.cloud = scanner_.scan(*embree, drawn.sensorPose, seed_, index, options_);
   product.sensorPose = drawn.sensorPose;
-  product.drawsJson = drawnValuesJson(drawn.values);
+  product.draws = drawRecords(drawn.values);
   return product;
 }
 

@@ -27,7 +27,7 @@ class CloudFactory {
   std::vector<std::unique_ptr<EmbreeScene>> embree_;  // per worker: a draw replaces its content
 };
 
-// The drawn values as one JSON object, {"objects[0].count": 20, ...}, for the manifest.
-std::string drawnValuesJson(const std::vector<DrawnValue>& values);
+// The drawn values as the manifest records them ({"objects[0].count": 20, ...}).
+std::vector<DrawRecord> drawRecords(const std::vector<DrawnValue>& values);
 
 }  // namespace trellis

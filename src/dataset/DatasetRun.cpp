@@ -12,7 +12,6 @@
 #include "core/Error.hpp"
 #include "io/AtomicFile.hpp"
 #include "dataset/KittiFiles.hpp"
-#include "dataset/Manifest.hpp"
 #include "dataset/Previews.hpp"
 #include "dataset/Sha256.hpp"
 
@@ -35,11 +34,11 @@ bool filesMatch(const fs::path& folder, const CloudRecord& record) {
 // Records of an earlier run: the finished manifest plus any per-cloud records of an unfinished one.
 std::map<std::uint64_t, std::string> existingRecords(const fs::path& out) {
   std::map<std::uint64_t, std::string> lines;
-  std::ifstream manifest(out / "manifest.jsonl");
+  std::ifstream manifest(out / kManifestFile);
   std::string line;
   for (int n = 1; std::getline(manifest, line); ++n)
     if (!line.empty())
-      lines[parseRecordLine(line, (out / "manifest.jsonl").string() + ":" + std::to_string(n)).index] = line + "\n";
+      lines[parseRecordLine(line, (out / kManifestFile).string() + ":" + std::to_string(n)).index] = line + "\n";
   if (fs::is_directory(out / kRecords))
     for (const auto& entry : fs::directory_iterator(out / kRecords)) {
       if (entry.path().extension() != ".json") continue;
@@ -52,7 +51,7 @@ std::map<std::uint64_t, std::string> existingRecords(const fs::path& out) {
 void writeManifest(const fs::path& out, const std::map<std::uint64_t, std::string>& lines) {
   std::string manifest;
   for (const auto& [index, line] : lines) manifest += line;
-  writeFileAtomically((out / "manifest.jsonl").string(), manifest);
+  writeFileAtomically((out / kManifestFile).string(), manifest);
 }
 
 // A killed run can leave hidden temporary files behind; they are never part of a dataset.
@@ -102,14 +101,14 @@ ShardSpec parseShard(const std::string& text, bool contiguous) {
 RunSummary runDataset(const DatasetOptions& options, const CloudMaker& maker,
                       const std::function<void(const RunProgress&)>& onProgress) {
   const fs::path& out = options.out;
-  for (const char* folder : {"clouds", kRecords}) createFolder(out / folder);
+  for (const char* folder : {kCloudsFolder, kRecords}) createFolder(out / folder);
   if (options.kitti) {
     createFolder(out / "velodyne");
     createFolder(out / "labels");
   }
   if (options.previews) createFolder(out / "previews");
   removeTemporaries(out);
-  writeFileAtomically((out / "dataset.yaml").string(), options.datasetYaml);
+  writeDatasetYaml(out, options.dataset);
 
   std::map<std::uint64_t, std::string> records = options.resume ? existingRecords(out)
                                                                 : std::map<std::uint64_t, std::string>{};
@@ -141,9 +140,9 @@ RunSummary runDataset(const DatasetOptions& options, const CloudMaker& maker,
         CloudRecord record;
         record.index = index;
         record.sensorPose = product.sensorPose;
-        record.drawsJson = product.drawsJson;
+        record.draws = product.draws;
         countPoints(product.cloud, record);
-        const std::string cloudFile = "clouds/" + stem + ".pcd";
+        const std::string cloudFile = std::string(kCloudsFolder) + "/" + stem + ".pcd";
         writeCloud((out / cloudFile).string(), product.cloud, options.encoding);
         record.files.emplace_back(cloudFile, sha256OfFile((out / cloudFile).string()));
         if (options.kitti) {
@@ -195,15 +194,19 @@ RunSummary runDataset(const DatasetOptions& options, const CloudMaker& maker,
 
 std::vector<std::string> verifyDataset(const fs::path& folder) {
   std::vector<std::string> problems;
-  if (!fs::is_regular_file(folder / "dataset.yaml")) problems.push_back((folder / "dataset.yaml").string() + ": missing");
-  std::ifstream manifest(folder / "manifest.jsonl");
+  try {
+    if (!readDatasetInfo(folder)) problems.push_back((folder / kDatasetYamlFile).string() + ": missing");
+  } catch (const Error& e) {
+    problems.push_back(e.what());
+  }
+  std::ifstream manifest(folder / kManifestFile);
   if (!manifest) {
-    problems.push_back((folder / "manifest.jsonl").string() + ": missing (an unfinished run? use --resume)");
+    problems.push_back((folder / kManifestFile).string() + ": missing (an unfinished run? use --resume)");
     return problems;
   }
   std::string line;
   for (int n = 1; std::getline(manifest, line); ++n) {
-    const std::string where = (folder / "manifest.jsonl").string() + ":" + std::to_string(n);
+    const std::string where = (folder / kManifestFile).string() + ":" + std::to_string(n);
     try {
       const CloudRecord record = parseRecordLine(line, where);
       for (const auto& [relative, sha] : record.files) {
@@ -223,12 +226,14 @@ std::vector<std::string> verifyDataset(const fs::path& folder) {
 
 void mergeDatasets(const std::vector<fs::path>& shards, const fs::path& out) {
   if (shards.empty()) throw Error("dataset merge: name at least one shard folder");
-  const std::string datasetYaml = readWholeFile((shards.front() / "dataset.yaml").string());
+  const fs::path first = shards.front() / kDatasetYamlFile;
+  const std::optional<DatasetInfo> dataset = readDatasetInfo(shards.front());
+  if (!dataset) throw Error(first.string() + ": missing (not a dataset folder?)");
   std::map<std::uint64_t, std::string> records;
   for (const auto& shard : shards) {
-    if (readWholeFile((shard / "dataset.yaml").string()) != datasetYaml)
-      throw Error((shard / "dataset.yaml").string() + ": differs from " +
-                  (shards.front() / "dataset.yaml").string() + " (shards of different runs?)");
+    if (readDatasetInfo(shard) != dataset)
+      throw Error((shard / kDatasetYamlFile).string() + ": differs from " + first.string() +
+                  " (shards of different runs?)");
     const auto problems = verifyDataset(shard);
     if (!problems.empty()) throw Error(problems.front());
     for (const auto& [index, line] : existingRecords(shard)) {
@@ -245,7 +250,7 @@ void mergeDatasets(const std::vector<fs::path>& shards, const fs::path& out) {
         fs::copy_file(shard / relative, out / relative, fs::copy_options::overwrite_existing, error);
         if (error) throw Error((out / relative).string() + ": cannot copy: " + error.message());
       }
-  writeFileAtomically((out / "dataset.yaml").string(), datasetYaml);
+  writeDatasetYaml(out, *dataset);
   writeManifest(out, records);
 }
 

@@ -11,6 +11,8 @@
 
 #include "core/Point.hpp"
 #include "core/Types.hpp"
+#include "io/DatasetFolder.hpp"
+#include "io/Manifest.hpp"
 #include "io/PcdFile.hpp"
 
 namespace trellis {
@@ -28,7 +30,7 @@ ShardSpec parseShard(const std::string& text, bool contiguous);
 struct CloudProduct {
   Cloud cloud;
   Pose sensorPose = Pose::Identity();
-  std::string drawsJson = "{}";  // what the scene drew for this cloud, a JSON object
+  std::vector<DrawRecord> draws;  // what the scene drew for this cloud, in draw order
 };
 // Called from several worker threads at once; `worker` is 0..workers-1 for per-worker state.
 using CloudMaker = std::function<CloudProduct(std::uint64_t index, std::size_t worker)>;
@@ -42,7 +44,7 @@ struct DatasetOptions {
   bool kitti = false;     // also write velodyne/*.bin and labels/*.label
   bool previews = false;  // also write previews/*-range.png and *-bev.png, coloured by class
   std::size_t workers = 1;
-  std::string datasetYaml;  // written to OUT/dataset.yaml
+  DatasetInfo dataset;  // written to OUT/dataset.yaml
 };
 
 struct RunProgress {
@@ -64,7 +66,8 @@ RunSummary runDataset(const DatasetOptions& options, const CloudMaker& maker,
 // Problems found in a dataset folder (missing or corrupt files, bad manifest lines); empty = fine.
 std::vector<std::string> verifyDataset(const std::filesystem::path& folder);
 
-// Joins shard folders into `out`, whose manifest then equals a one-process run's.
+// Joins shard folders into `out`, whose files then equal a one-process run's byte for byte; the
+// shards' dataset.yaml must describe the same run.
 void mergeDatasets(const std::vector<std::filesystem::path>& shards, const std::filesystem::path& out);
 
 std::string cloudStem(std::uint64_t index);  // "000042"

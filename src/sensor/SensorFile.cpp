@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <functional>
 
 #include "core/Error.hpp"
 #include "core/Yaml.hpp"
@@ -71,16 +72,19 @@ void readBeams(YamlMap& beams, SensorSpec& s) {
   beams.finish();
 }
 
-SensorSpec readTrellisSensor(const YAML::Node& root, const std::string& file) {
+// Reads the vendor metadata file a Trellis sensor YAML names (`relative` to the YAML's folder).
+using MetadataLoader = std::function<YAML::Node(const std::string& relative, std::string& source)>;
+
+SensorSpec readTrellisSensor(const YAML::Node& root, const std::string& file, const MetadataLoader& loadMetadata) {
   SensorSpec s;
   YamlMap top(root, file, "the sensor file");
   s.name = top.text("name", "unnamed sensor");
   bool haveBeams = false;
   if (const YAML::Node metadata = top.child("metadata")) {
     // Beam table from a vendor metadata file, resolved relative to this YAML.
-    const std::string relative = top.text("metadata", "");
-    const std::string path = (std::filesystem::path(file).parent_path() / relative).string();
-    s = sensorFromOusterMetadata(loadYamlFile(path), path, s);
+    std::string path;
+    const YAML::Node vendor = loadMetadata(top.text("metadata", ""), path);
+    s = sensorFromOusterMetadata(vendor, path, s);
     s.name = top.text("name", s.name);
     haveBeams = true;
   }
@@ -196,14 +200,59 @@ SensorSpec sensorFromOusterMetadata(const YAML::Node& root, const std::string& f
   return s;
 }
 
-SensorSpec loadSensorFile(const std::string& path) {
-  const YAML::Node root = loadYamlFile(path);
-  SensorSpec spec = looksLikeOusterMetadata(root) ? sensorFromOusterMetadata(root, path)
-                                                  : readTrellisSensor(root, path);
+namespace {
+
+SensorSpec readSensor(const YAML::Node& root, const std::string& source, const MetadataLoader& loadMetadata) {
+  SensorSpec spec = looksLikeOusterMetadata(root) ? sensorFromOusterMetadata(root, source)
+                                                  : readTrellisSensor(root, source, loadMetadata);
   if (spec.pixelShiftByRow.empty())
     spec.pixelShiftByRow = pixelShiftsFromAzimuths(spec.azimuthDeg, spec.columns);
-  validateSensor(spec, path);
+  validateSensor(spec, source);
   return spec;
+}
+
+std::string metadataNamedBy(const YAML::Node& root) {
+  if (!root.IsMap() || looksLikeOusterMetadata(root)) return "";
+  const YAML::Node metadata = childOf(root, "metadata");
+  return metadata && metadata.IsScalar() ? metadata.Scalar() : "";
+}
+
+YAML::Node parseText(const std::string& text, const std::string& source) {
+  try {
+    return YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw Error(source + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax error: " + e.msg);
+  }
+}
+
+}  // namespace
+
+SensorSpec loadSensorFile(const std::string& path) {
+  return readSensor(loadYamlFile(path), path, [&](const std::string& relative, std::string& source) {
+    source = (std::filesystem::path(path).parent_path() / relative).string();
+    return loadYamlFile(source);
+  });
+}
+
+std::string sensorMetadataPath(const std::string& path) {
+  const std::string named = metadataNamedBy(loadYamlFile(path));
+  return named.empty() ? "" : (std::filesystem::path(path).parent_path() / named).string();
+}
+
+std::string sensorTextMetadataName(const std::string& text) {
+  try {
+    return metadataNamedBy(YAML::Load(text));
+  } catch (const YAML::Exception&) {
+    return "";
+  }
+}
+
+SensorSpec sensorFromText(const std::string& text, const std::string& source, const std::string& metadataText) {
+  return readSensor(parseText(text, source), source, [&](const std::string& relative, std::string& metadataSource) {
+    metadataSource = source + " (metadata " + relative + ")";
+    if (metadataText.empty()) throw Error(source + ": names the metadata file '" + relative + "', which is not given");
+    return parseText(metadataText, metadataSource);
+  });
 }
 
 }  // namespace trellis

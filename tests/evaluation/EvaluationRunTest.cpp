@@ -129,6 +129,9 @@ TEST(EvaluationRun, WritesEveryOutputWithoutNaNOrTemporaries) {
   const std::string json = slurp(out / "summary.json");
   EXPECT_NE(json.find("\"clouds_undefined\": 1"), std::string::npos);
   EXPECT_NE(json.find("\"segmenter_config_name\": \"hybrid\""), std::string::npos);
+  // The variant is the config's name (segment.yaml has no `variant` key), never empty.
+  EXPECT_NE(json.find("\"segmenter_variant\": \"hybrid\""), std::string::npos) << json;
+  EXPECT_NE(json.find("\"segmenter_implementation\": \"fast\""), std::string::npos);
   EXPECT_NE(json.find("\"false_positives_by_class\""), std::string::npos);
   EXPECT_NE(json.find("\"p99_ms\""), std::string::npos);
 }
@@ -205,9 +208,9 @@ TEST(EvaluationRun, EmptyTruthFolderIsAnError) {
   EvaluationConfig config;
   config.truthDir = (root / "truth").string();
   config.predictionDir = (root / "pred").string();
-  expectErrorNaming(config, (root / "truth" / "clouds").string() + ": no truth clouds");
+  expectErrorNaming(config, (root / "truth" / "clouds").string() + ": no .pcd clouds in this folder");
   config.truthDir = (root / "nowhere").string();
-  expectErrorNaming(config, "nowhere: not a folder");
+  expectErrorNaming(config, "nowhere: no such folder");
 }
 
 TEST(EvaluationRun, SamplePicksAreWorstMedianBestAndDistinct) {
@@ -246,7 +249,7 @@ TEST(EvaluationRun, PositiveClassesComeFromDatasetYamlUnlessGiven) {
   EXPECT_EQ(fromManifest.totals.confusion.tp, given.totals.confusion.tp + boxSaidStructure);
 
   std::ofstream(d.truth / "dataset.yaml") << "positive_classes: [structure, trees]\n";
-  expectErrorNaming(configFor(d), (d.truth / "dataset.yaml").string() + ":1: positive classes: 'trees'");
+  expectErrorNaming(configFor(d), (d.truth / "dataset.yaml").string() + ":1: positive_classes: 'trees'");
 }
 
 TEST(EvaluationRun, RerunReplacesOutputsAndDropsStalePictures) {

@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include <unistd.h>
-
+#include "TempFolder.hpp"
 #include "core/Point.hpp"  // first: it sets PCL_NO_PRECOMPILE for the custom point type
+#include "io/PredictionFolder.hpp"
 #include <pcl/io/pcd_io.h>
 #include <pcl/point_types.h>
 
@@ -18,12 +18,7 @@ namespace trellis::testdata {
 
 namespace fs = std::filesystem;
 
-inline fs::path freshDir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("trellis_eval_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+inline fs::path freshDir(const std::string& name) { return trellis::test::uniqueTempFolder("eval-" + name); }
 
 // One synthetic OS1-like scan: rows x cols, row 0 the top beam.
 struct SyntheticScan {
@@ -140,7 +135,8 @@ inline CraftedDataset writeDataset(const std::string& name, int clouds, std::uin
             << cloudName(i) << ",normals," << 20 + 2 * i << "\n"
             << cloudName(i) << ",total," << 40 + 5 * i << "\n";
   }
-  std::ofstream(d.pred / "segment.yaml") << "name: hybrid\nvariant: hybrid\nvoxel: 0.05\n";
+  // As `trellis segment` writes it: a segmenter config, which names no separate variant.
+  writeSegmentYaml(d.pred, "name: hybrid\nimplementation: fast\ncoarse:\n  voxel_leaf: 0.05\n");
   return d;
 }
 

@@ -1,4 +1,6 @@
 // Metric arithmetic on crafted labels: every figure by hand, the undefined cases, micro vs macro.
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 
@@ -195,12 +197,32 @@ TEST(Metrics, RejectsUnknownTruthClassAndSizeMismatch) {
 }
 
 TEST(Metrics, LargeCloudIsLinear) {
-  // A scan-sized-times-thirty cloud: a per-point search here would take minutes, not a moment.
-  Crafted c;
-  const std::size_t n = 2'000'000;
-  c.points.assign(n, Eigen::Vector3f(3.f, 1.f, 0.f));
-  c.truth.assign(n, kStructure);
-  c.predicted.assign(n, 1);
-  const CloudScore s = c.score("big");
-  EXPECT_EQ(s.confusion.tp, n);
+  // Scoring 100x the points must cost about 100x the time: a per-point search (quadratic) would
+  // cost 10,000x. The bound allows 20x per point for cache effects and a noisy shared machine;
+  // each size keeps its fastest of a few runs.
+  const auto cloudOf = [](std::size_t n) {
+    Crafted c;
+    for (std::size_t i = 0; i < n; ++i)
+      c.add(static_cast<float>(1 + i % 40), i % 3 ? kStructure : kGround, i % 2 ? 1 : 0);
+    return c;
+  };
+  const auto fastestMs = [](const Crafted& c, int runs) {
+    double best = 1e300;
+    for (int r = 0; r < runs; ++r) {
+      const auto start = std::chrono::steady_clock::now();
+      const CloudScore s = c.score("timed");
+      const std::chrono::duration<double, std::milli> took = std::chrono::steady_clock::now() - start;
+      best = std::min(best, took.count());
+      EXPECT_EQ(s.withReturn, c.points.size());
+    }
+    return best;
+  };
+  const std::size_t small = 20'000, large = 2'000'000;
+  const Crafted smallCloud = cloudOf(small), largeCloud = cloudOf(large);
+  const double smallMs = fastestMs(smallCloud, 20), largeMs = fastestMs(largeCloud, 3);
+  const double perPointRatio = (largeMs / static_cast<double>(large)) / (smallMs / static_cast<double>(small));
+  EXPECT_LT(perPointRatio, 20.0) << "small " << smallMs << " ms, large " << largeMs << " ms";
+  const CloudScore s = largeCloud.score("big");
+  const auto structure = std::count(largeCloud.truth.begin(), largeCloud.truth.end(), kStructure);
+  EXPECT_EQ(s.confusion.tp + s.confusion.fn, static_cast<std::uint64_t>(structure));
 }

@@ -1,27 +1,16 @@
-// Percentiles and the segmenter's timings.csv.
+// The timing summary and the segmenter's timings.csv as the evaluator reads it (the percentile
+// itself: tests/core/PercentileTest.cpp; the file's round trip: tests/io/PredictionFolderTest.cpp).
 #include <filesystem>
 #include <fstream>
 
 #include <gtest/gtest.h>
 
+#include "TempFolder.hpp"
 #include "core/Error.hpp"
 #include "segmenter/evaluation/Timing.hpp"
 
 using namespace trellis;
 using namespace trellis::eval;
-
-TEST(Timing, PercentileInterpolatesBetweenRanks) {
-  EXPECT_FALSE(percentile({}, 0.5).has_value());
-  EXPECT_DOUBLE_EQ(*percentile({7.0}, 0.99), 7.0);
-  EXPECT_DOUBLE_EQ(*percentile({4, 1, 3, 2}, 0.5), 2.5);  // unsorted input
-  EXPECT_DOUBLE_EQ(*percentile({1, 2, 3, 4}, 0.0), 1.0);
-  EXPECT_DOUBLE_EQ(*percentile({1, 2, 3, 4}, 1.0), 4.0);
-  std::vector<double> hundredAndOne;
-  for (int i = 0; i <= 100; ++i) hundredAndOne.push_back(i);
-  EXPECT_DOUBLE_EQ(*percentile(hundredAndOne, 0.90), 90.0);
-  EXPECT_DOUBLE_EQ(*percentile(hundredAndOne, 0.99), 99.0);
-  EXPECT_NEAR(*percentile({10, 20}, 0.9), 19.0, 1e-12);
-}
 
 TEST(Timing, StatsOfValues) {
   const TimingStats s = timingStats({10, 20, 30, 40});
@@ -35,7 +24,8 @@ TEST(Timing, StatsOfValues) {
 
 namespace {
 std::string writeFile(const std::string& name, const std::string& text) {
-  const auto path = std::filesystem::temp_directory_path() / ("trellis_timing_" + name);
+  static const std::filesystem::path folder = trellis::test::uniqueTempFolder("timing");
+  const auto path = folder / name;
   std::ofstream(path) << text;
   return path.string();
 }

@@ -1,6 +1,7 @@
 #pragma once
 // The machine's floor for a scan: the same rays as Scanner::scan, precomputed, traced by a bare
-// rtcIntersect1 loop with the same parallel split. The benchmark reports the scanner against it.
+// rtcIntersect1 loop with the same parallel split. `trellis bench scan` reports the scanner
+// against it; benchmark code only, kept out of the generator's libraries.
 #include <vector>
 
 #include <embree3/rtcore.h>

@@ -1,4 +1,4 @@
-#include "raycast/RayFloor.hpp"
+#include "bench/RayFloor.hpp"
 
 #include <atomic>
 

@@ -1,0 +1,20 @@
+#include "core/Percentile.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace trellis {
+
+std::optional<double> percentile(std::vector<double> values, double q) {
+  if (values.empty()) return std::nullopt;
+  std::sort(values.begin(), values.end());
+  const double position = std::clamp(q, 0.0, 1.0) * static_cast<double>(values.size() - 1);
+  const auto below = static_cast<std::size_t>(std::floor(position));
+  const std::size_t above = std::min(below + 1, values.size() - 1);
+  const double fraction = position - static_cast<double>(below);
+  return values[below] + fraction * (values[above] - values[below]);
+}
+
+double median(std::vector<double> values) { return percentile(std::move(values), 0.5).value_or(0.0); }
+
+}  // namespace trellis

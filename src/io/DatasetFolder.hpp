@@ -1,0 +1,67 @@
+#pragma once
+// A dataset folder, as `trellis generate` writes it and every other command reads it:
+//   DIR/dataset.yaml    what every cloud depends on (DatasetInfo below), nothing run-dependent
+//   DIR/manifest.jsonl  one record per cloud (io/Manifest.hpp)
+//   DIR/clouds/*.pcd    the clouds (io/PcdFile.hpp, io/CloudReader.hpp)
+// and the rule by which any folder of clouds is listed (a Trellis dataset, a prediction folder,
+// or a plain folder of the authors' files). The writer and the reader of dataset.yaml side by side.
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/Types.hpp"
+
+namespace trellis {
+
+inline constexpr const char* kDatasetYamlFile = "dataset.yaml";
+inline constexpr const char* kCloudsFolder = "clouds";
+
+// Everything a cloud depends on, and nothing a run or shard differs in (no threads, no output
+// paths), so that shards merge into exactly a one-process run. Defaults are generate's.
+struct DatasetInfo {
+  std::string tool;        // "trellis 0.1.0"
+  std::string scenePath;   // as given to generate
+  std::string sceneName;
+  std::string sensorPath;  // as given to generate
+  std::string sensorName;
+  std::uint64_t seed = 0;
+  std::uint64_t count = 0;
+  std::string frame = "sensor";             // sensor (Ouster sensor frame) or lidar
+  std::string layout = "organized";         // organized or dense
+  std::string columnOrder = "destaggered";  // destaggered or staggered
+  std::string encoding = "binary";          // binary, binary_compressed or ascii
+  bool kitti = false;
+  bool previews = false;
+  // True classes that count as structure in this dataset's binary task.
+  std::vector<SemanticClass> positiveClasses{SemanticClass::kStructure};
+  // The input files as they were read (YAML reads any line break back as "\n").
+  std::string sceneFile;
+  std::string sensorFile;
+  // The vendor metadata file a Trellis sensor YAML names (`metadata:`), so that the sensor can
+  // be rebuilt from dataset.yaml alone; empty when the sensor file names none.
+  std::string sensorMetadataFile;
+
+  bool operator==(const DatasetInfo& other) const;
+  bool operator!=(const DatasetInfo& other) const { return !(*this == other); }
+};
+
+// dataset.yaml's bytes for `info` (a pure function: equal infos give equal bytes).
+std::string formatDatasetYaml(const DatasetInfo& info);
+// Written atomically to DIR/dataset.yaml; throws trellis::Error naming the file.
+void writeDatasetYaml(const std::filesystem::path& dir, const DatasetInfo& info);
+// Reads a dataset.yaml; every key is optional (the default applies), unknown keys and bad values
+// throw trellis::Error "FILE:LINE: ...".
+DatasetInfo readDatasetYaml(const std::string& path);
+// DIR/dataset.yaml when DIR has one (a Trellis dataset), else nullopt.
+std::optional<DatasetInfo> readDatasetInfo(const std::filesystem::path& dir);
+
+// Where a folder keeps its clouds: DIR/clouds when that is a folder (a Trellis dataset or a
+// prediction folder), else DIR itself (e.g. the authors' files).
+std::filesystem::path cloudFolderOf(const std::filesystem::path& dir);
+// The *.pcd files of cloudFolderOf(dir), sorted by name. Throws trellis::Error "DIR: no such
+// folder", "FOLDER: cannot list (...)" or "FOLDER: no .pcd clouds in this folder".
+std::vector<std::filesystem::path> listClouds(const std::filesystem::path& dir);
+
+}  // namespace trellis

@@ -1,0 +1,43 @@
+#pragma once
+// OUT/manifest.jsonl of a dataset folder: one JSON line per cloud with its index, files and
+// their SHA-256, the sensor pose, what the scene drew, and points per class. Nothing
+// run-dependent (no times, no absolute paths), so records are byte-identical across runs,
+// threads and shards. The writer and the reader of the format, side by side.
+#include <array>
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/Point.hpp"
+#include "core/Types.hpp"
+
+namespace trellis {
+
+inline constexpr const char* kManifestFile = "manifest.jsonl";
+
+// One random value the scene drew for a cloud: a number, or a choice (text non-empty).
+struct DrawRecord {
+  std::string name;  // e.g. "objects[0].count"
+  double number = 0;
+  std::string text;
+  bool operator==(const DrawRecord& o) const { return name == o.name && number == o.number && text == o.text; }
+};
+
+struct CloudRecord {
+  std::uint64_t index = 0;
+  std::vector<std::pair<std::string, std::string>> files;  // path relative to the folder, sha256
+  Pose sensorPose = Pose::Identity();
+  std::vector<DrawRecord> draws;                          // in draw order
+  std::uint64_t returns = 0;
+  std::array<std::uint64_t, kClassCount> pointsPerClass{};  // of the returns; [0] is not written
+};
+
+// One line, ending with '\n'. Numbers are written with 9 significant digits.
+std::string toJsonLine(const CloudRecord& record);
+// Reads what toJsonLine wrote; throws trellis::Error "WHERE: ..." for anything else.
+CloudRecord parseRecordLine(const std::string& line, const std::string& where);
+// Fills `returns` and `pointsPerClass` from the cloud's finite points.
+void countPoints(const Cloud& cloud, CloudRecord& record);
+
+}  // namespace trellis
