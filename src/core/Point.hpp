@@ -1,5 +1,6 @@
 #pragma once
-// The labelled LiDAR point Trellis writes: ouster-ros's point fields (DESIGN §2) plus labels.
+// The labelled LiDAR point Trellis writes: ouster-ros's point fields plus labels
+// (ARCHITECTURE.md, "Sensor").
 #define PCL_NO_PRECOMPILE
 #include <cstdint>
 

@@ -1,7 +1,7 @@
 #pragma once
 // The ICINCO 2023 authors' protocol: every cloud cut to a fixed number of points by dropping
 // ground points only. Kept as an explicit, reproducible step because it skews every metric
-// (DESIGN §4): Trellis's own datasets keep the full scan.
+// (ARCHITECTURE.md, "Scenes"): Trellis's own datasets keep the full scan.
 #include <cstdint>
 
 #include "core/Point.hpp"

@@ -1,7 +1,8 @@
 #pragma once
 // Per-pixel beam geometry in the lidar frame, exactly as the vendor's range-to-xyz table
-// (DESIGN §2): measurement column m fires at encoder angle 2*pi*(1 - m/W); beam `row` leaves its
-// origin on the beam-origin ring towards altitude alt[row] and azimuth enc - az[row].
+// (ARCHITECTURE.md, "Sensor"): measurement column m fires at encoder angle 2*pi*(1 - m/W); beam
+// `row` leaves its origin on the beam-origin ring towards altitude alt[row] and azimuth
+// enc - az[row].
 #include <vector>
 
 #include <Eigen/Core>
