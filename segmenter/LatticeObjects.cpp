@@ -70,6 +70,8 @@ constexpr float kFlatReach = 0.5f;       // m
 constexpr double kSurfaceArea = 1.0;  // m^2
 // ...and nearly all flat: a crown of flat facets (a low-poly tree) still bends between them.
 constexpr double kSurfaceFlatShare = 0.8;
+// A surface's fringe (markFringe): about a member width from it.
+constexpr float kFringe = 0.1f;  // m
 
 class LatticeVote {
  public:
@@ -92,6 +94,7 @@ class LatticeVote {
     // nothing, so a deck, an abutment or a wall touching the members is its own object and the
     // lattice keeps its own vote.
     findSurfaces();
+    markFringe();
     for (const auto& [a, b] : links_)
       if (!isSurface(a) && !isSurface(b)) unite(a, b);
     joinInSpace([this](int i) { return candidateHere_[static_cast<std::size_t>(i)] && !isSurface(i); },
@@ -308,6 +311,50 @@ class LatticeVote {
   }
   bool isSurface(int i) const { return surface_[static_cast<std::size_t>(i)] != 0; }
 
+  // The rest of a surface's patch - its bent rim, the ring around a blind spot in the ground - is
+  // cut off with it, and on its own could look slender. Points within about kFringe of a surface
+  // (in the same or a neighbouring kFringe cell) are its fringe: they vote wide.
+  void markFringe() {
+    const float leaf = kFringe;
+    const auto cellOf = [leaf](const Eigen::Vector3f& p) {
+      return std::array<std::int64_t, 3>{static_cast<std::int64_t>(std::floor(p.x() / leaf)),
+                                         static_cast<std::int64_t>(std::floor(p.y() / leaf)),
+                                         static_cast<std::int64_t>(std::floor(p.z() / leaf))};
+    };
+    const auto key = [](std::int64_t x, std::int64_t y, std::int64_t z) {
+      return (static_cast<std::uint64_t>(x & 0x1FFFFF) << 42) | (static_cast<std::uint64_t>(y & 0x1FFFFF) << 21) |
+             static_cast<std::uint64_t>(z & 0x1FFFFF);
+    };
+    const std::size_t n = cloud_.points.size();
+    std::size_t count = 0;
+    for (std::size_t i = 0; i < n; ++i) count += surface_[i];
+    fringe_.assign(n, 0);
+    if (count == 0) return;
+    std::size_t slots = 64;
+    while (slots < 2 * count) slots *= 2;
+    constexpr std::uint64_t kFree = ~0ull;
+    std::vector<std::uint64_t> keys(slots, kFree);
+    const auto slotOf = [&](std::uint64_t k) {
+      std::size_t s = static_cast<std::size_t>(mix64(k)) & (slots - 1);
+      while (keys[s] != kFree && keys[s] != k) s = (s + 1) & (slots - 1);
+      return s;
+    };
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!surface_[i]) continue;
+      const auto c = cellOf(cloud_.points[i]);
+      const std::uint64_t k = key(c[0], c[1], c[2]);
+      keys[slotOf(k)] = k;
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      if (surface_[i] || !isCandidate(static_cast<int>(i))) continue;
+      const auto c = cellOf(cloud_.points[i]);
+      for (std::int64_t dx = -1; dx <= 1 && !fringe_[i]; ++dx)
+        for (std::int64_t dy = -1; dy <= 1 && !fringe_[i]; ++dy)
+          for (std::int64_t dz = -1; dz <= 1 && !fringe_[i]; ++dz)
+            fringe_[i] = keys[slotOf(key(c[0] + dx, c[1] + dy, c[2] + dz))] != kFree;
+    }
+  }
+
   int root(int a) {
     while (parent_[static_cast<std::size_t>(a)] != a)
       a = parent_[static_cast<std::size_t>(a)] = parent_[static_cast<std::size_t>(parent_[static_cast<std::size_t>(a)])];
@@ -381,7 +428,7 @@ class LatticeVote {
     for (std::size_t i = 0; i < n; ++i) {
       if (!isCandidate(static_cast<int>(i)) || isSurface(static_cast<int>(i))) continue;
       const auto r = static_cast<std::size_t>(root(static_cast<int>(i)));
-      const bool isSlender = slender_[i] != 0, isWide = wideDirections_[i] == 4;
+      const bool isWide = wideDirections_[i] == 4 || fringe_[i], isSlender = slender_[i] && !isWide;
       seen[r] += isSlender || isWide;
       slender[r] += isSlender;
       ++size[r];
@@ -437,6 +484,7 @@ class LatticeVote {
   std::vector<std::uint8_t> flat_;            // per point: its wide column run is straight
   std::vector<std::pair<int, int>> links_;    // neighbours on one surface, joined after the walks
   std::vector<std::uint8_t> surface_;         // per point: on a surface (findSurfaces)
+  std::vector<std::uint8_t> fringe_;          // per point: near a surface (markFringe)
   std::vector<int> parent_;
   std::vector<int> line_, run_;
   std::vector<float> arc_;  // length along the open run up to each of its points
