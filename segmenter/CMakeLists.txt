@@ -6,7 +6,6 @@ add_library(trellis_segmenter
   GroundPlane.cpp
   LocalShape.cpp
   LatticeObjects.cpp
-  LabelledPcdWriter.cpp
   ScanGrid.cpp
   reference/ReferenceBackend.cpp
   fast/NeighbourSearch.cpp
@@ -15,7 +14,7 @@ add_library(trellis_segmenter
 # Headers are included as "segmenter/...".
 target_include_directories(trellis_segmenter PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(trellis_segmenter
-  PUBLIC trellis_core trellis_io
+  PUBLIC trellis_core
   PRIVATE ${PCL_COMMON_LIBRARIES} ${PCL_KDTREE_LIBRARIES} ${PCL_SEARCH_LIBRARIES}
           ${PCL_FEATURES_LIBRARIES} ${PCL_FILTERS_LIBRARIES} ${PCL_SEGMENTATION_LIBRARIES}
           ${PCL_SAMPLE_CONSENSUS_LIBRARIES} trellis_warnings)

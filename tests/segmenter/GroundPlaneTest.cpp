@@ -1,5 +1,5 @@
 // RANSAC ground plane: finds a known plane among outliers; the improved area-weighted, one-sided
-// score prefers the ground over a denser layer of beams above it (the failure mode of DESIGN §5).
+// score prefers the ground over a denser layer of beams above it (the failure mode in ARCHITECTURE.md, "Segmenter").
 #include <algorithm>
 #include <random>
 
