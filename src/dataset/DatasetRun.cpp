@@ -250,7 +250,9 @@ void mergeDatasets(const std::vector<fs::path>& shards, const fs::path& out) {
         fs::copy_file(shard / relative, out / relative, fs::copy_options::overwrite_existing, error);
         if (error) throw Error((out / relative).string() + ": cannot copy: " + error.message());
       }
-  writeDatasetYaml(out, *dataset);
+  // Copied as it is, like the clouds: equal shards' bytes are what a one-process run wrote, even
+  // when an older Trellis wrote them.
+  writeFileAtomically((out / kDatasetYamlFile).string(), readWholeFile(first.string()));
   writeManifest(out, records);
 }
 
