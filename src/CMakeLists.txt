@@ -57,6 +57,8 @@ add_library(trellis_scene
   scene/HeightGrid.cpp
   scene/BoxObjects.cpp
   scene/LatticeObject.cpp
+  scene/FrameObject.cpp
+  scene/PlacementRules.cpp
   scene/TrussObject.cpp
   scene/PlacedObjects.cpp
   scene/UrdfMount.cpp

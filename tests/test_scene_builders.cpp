@@ -435,15 +435,19 @@ TEST(SceneFile, EveryReadmeExampleLoads) {
   buffer << in.rdbuf();
   const std::string text = buffer.str();
   int examples = 0;
+  std::string portalPath;
   for (std::size_t at = text.find("```yaml\n"); at != std::string::npos; at = text.find("```yaml\n", at + 1)) {
     const std::size_t begin = at + 8, end = text.find("```", begin);
-    const std::string path = writeTemp("readme" + std::to_string(examples++) + ".yaml", text.substr(begin, end - begin));
+    const std::string example = text.substr(begin, end - begin);
+    const std::string path = writeTemp("readme" + std::to_string(examples++) + ".yaml", example);
+    if (example.rfind("name: portal\n", 0) == 0) portalPath = path;
     const SceneTemplate t = loadSceneTemplate(path);
     for (std::uint64_t cloud = 0; cloud < 5; ++cloud) EXPECT_GT(t.draw(1, cloud).scene.triangleCount(), 0u);
   }
   EXPECT_GE(examples, 2);
   // The portal: 3 members and 2 joints where they meet.
-  const Scene portal = loadSceneFile((std::filesystem::temp_directory_path() / "trellis-test-builders" / "readme0.yaml").string());
+  ASSERT_FALSE(portalPath.empty());
+  const Scene portal = loadSceneFile(portalPath);
   EXPECT_EQ(portal.members.size(), 3u);
   EXPECT_EQ(portal.solids.size(), 5u);
 }

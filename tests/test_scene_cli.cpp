@@ -47,6 +47,22 @@ TEST(SceneExportCli, WritesALabelledPly) {
   EXPECT_NE(ply.find("property uint label\nproperty uint instance\nproperty uint part\nend_header\n"), std::string::npos);
 }
 
+TEST(SceneGroundHeightCli, PrintsTheHeightUnderAPoint) {
+  const fs::path dir = sceneScratch("ground-height");
+  std::ofstream(dir / "plane.yaml") << "ground: {z: 1.25}\nsensor: {region: {min: [0, 0, 2], max: [0, 0, 2]}}\n";
+  std::ofstream(dir / "slope.yaml") << "ground: {type: terrain, size: [20, 20], cells: [20, 20], slope: [0.1, 0], amplitude: 0}\n"
+                                       "sensor: {region: {min: [0, 0, 2], max: [0, 0, 2]}}\n";
+  std::ofstream(dir / "none.yaml") << "objects: [{type: box, size: [1, 1, 1]}]\nsensor: {region: {min: [3, 3, 2], max: [3, 3, 2]}}\n";
+  CliRun run = runTrellis("scene ground-height " + (dir / "plane.yaml").string() + " 3 -4", dir);
+  EXPECT_EQ(run.exitCode, 0) << run.err;
+  EXPECT_EQ(run.out, "1.2500\n");
+  run = runTrellis("scene ground-height " + (dir / "slope.yaml").string() + " -5 2 --seed 3 --cloud 1", dir);
+  EXPECT_EQ(run.out, "-0.5000\n") << run.err;
+  run = runTrellis("scene ground-height " + (dir / "none.yaml").string() + " 0 0", dir);
+  EXPECT_EQ(run.exitCode, 1);
+  EXPECT_NE(run.err.find("none.yaml: the scene has no 'ground' to ask the height of"), std::string::npos) << run.err;
+}
+
 TEST(GenerateCli, RandomScenesAreDrawnPerCloudAndReproducible) {
   const fs::path dir = sceneScratch("draws");
   const std::string base = "generate --scene scenes/train_parallelepipeds.yaml --count 3 --seed 5 ";

@@ -26,6 +26,7 @@ struct SceneArgs {
   int repeats = 50;
   std::string out;
   bool values = false;
+  double x = 0, y = 0;
 };
 
 void printSummary(const std::string& path, const SceneTemplate& t, const DrawnScene& d) {
@@ -63,6 +64,13 @@ void runExport(const SceneArgs& args) {
   printSummary(args.scene, t, d);
   std::cout << "wrote " << args.out << " (faces carry label, instance, part)\n";
   if (args.values) std::cout << formatDrawnValues(d.values);
+}
+
+void runGroundHeight(const SceneArgs& args) {
+  const SceneTemplate t = loadSceneTemplate(args.scene);
+  const DrawnScene d = t.draw(args.seed, args.cloud, false, false);
+  if (!d.scene.groundHeight) throw Error(args.scene + ": the scene has no 'ground' to ask the height of");
+  std::cout << std::setprecision(4) << std::fixed << d.scene.surfaceAt(args.x, args.y) << "\n";
 }
 
 void runBench(const SceneArgs& args) {
@@ -115,7 +123,7 @@ void addSceneCommands(CLI::App& app) {
   validate->add_option("--draws", args->draws, "How many clouds' scenes to draw")->capture_default_str();
   validate->callback([args] { runValidate(*args); });
 
-  CLI::App* scene = app.add_subcommand("scene", "Scene tools: export a drawn scene as a labelled mesh, bench draws.");
+  CLI::App* scene = app.add_subcommand("scene", "Scene tools: export a drawn scene as a labelled mesh, ask the ground height, bench draws.");
   scene->require_subcommand(1);
   CLI::App* exporter = scene->add_subcommand(
       "export",
@@ -128,6 +136,18 @@ void addSceneCommands(CLI::App& app) {
   exporter->add_option("--out", args->out, "Output .ply file")->required();
   exporter->add_flag("--values", args->values, "Also print every value the draw picked");
   exporter->callback([args] { runExport(*args); });
+
+  CLI::App* height = scene->add_subcommand(
+      "ground-height",
+      "Print the ground height (m) under (X, Y) in the scene of cloud --cloud at --seed: the height objects "
+      "with on_ground, trees and above_ground sensors stand on.\n\nExample:\n"
+      "  trellis scene ground-height scenes/pylon.yaml 3 3 --seed 1 --cloud 0");
+  height->add_option("FILE", args->scene, "Scene YAML")->required();
+  height->add_option("X", args->x, "x (m)")->required();
+  height->add_option("Y", args->y, "y (m)")->required();
+  height->add_option("--seed", args->seed, "Seed, as given to trellis generate")->capture_default_str();
+  height->add_option("--cloud", args->cloud, "Cloud index whose scene to draw")->capture_default_str();
+  height->callback([args] { runGroundHeight(*args); });
 
   CLI::App* bench = scene->add_subcommand(
       "bench",

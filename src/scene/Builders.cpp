@@ -72,6 +72,25 @@ double TerrainHeight::operator()(double x, double y) const {
   return height;
 }
 
+double TerrainSurface::vertex(int i, int j) const {
+  // As terrainMesh places its vertices, float heights included.
+  const double x = spec_.size.x() * (static_cast<double>(i) / spec_.cells.x() - 0.5);
+  const double y = spec_.size.y() * (static_cast<double>(j) / spec_.cells.y() - 0.5);
+  return static_cast<float>(height_(x, y));
+}
+
+double TerrainSurface::operator()(double x, double y) const {
+  const int nx = spec_.cells.x(), ny = spec_.cells.y();
+  const double fx = (x / spec_.size.x() + 0.5) * nx, fy = (y / spec_.size.y() + 0.5) * ny;
+  if (fx < 0 || fy < 0 || fx > nx || fy > ny) return height_(x, y);
+  const int i = std::min(nx - 1, static_cast<int>(fx)), j = std::min(ny - 1, static_cast<int>(fy));
+  const double u = fx - i, v = fy - j;
+  // Each quad is split along its (i, j) - (i + 1, j + 1) diagonal, as terrainMesh does.
+  const double z00 = vertex(i, j), z11 = vertex(i + 1, j + 1);
+  if (u >= v) return z00 + u * (vertex(i + 1, j) - z00) + v * (z11 - vertex(i + 1, j));
+  return z00 + v * (vertex(i, j + 1) - z00) + u * (z11 - vertex(i, j + 1));
+}
+
 TriangleMesh terrainMesh(const TerrainSpec& spec, const Surface& surface) {
   const TerrainHeight height(spec);
   TriangleMesh mesh;
@@ -102,9 +121,6 @@ std::uint32_t addBox(Scene& scene, const Pose& pose, const Vec3& size, SemanticC
   return id;
 }
 
-namespace {
-// The frame of a member from `from` to `to`: x along it, y the section width (horizontal, or
-// along x for vertical members), z the depth, turned by rollDeg about x.
 Mat3 memberAxes(const Vec3& from, const Vec3& to, double rollDeg) {
   const Vec3 along = (to - from).normalized();
   // Horizontal members keep their width horizontal; vertical ones keep it along x.
@@ -117,7 +133,11 @@ Mat3 memberAxes(const Vec3& from, const Vec3& to, double rollDeg) {
   axes.col(2) = along.cross(across);
   return axes * Eigen::AngleAxisd(rollDeg * M_PI / 180.0, Vec3::UnitX()).matrix();
 }
-}  // namespace
+
+double rollForWidth(const Vec3& from, const Vec3& to, const Vec3& width) {
+  const Mat3 base = memberAxes(from, to, 0);
+  return std::atan2(width.dot(base.col(2)), width.dot(base.col(1))) * 180.0 / M_PI;
+}
 
 std::uint32_t addMember(Scene& scene, const Vec3& from, const Vec3& to, const Profile& profile,
                         double rollDeg, Surface surface) {

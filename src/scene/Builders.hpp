@@ -39,6 +39,19 @@ class TerrainHeight {
   std::array<std::array<double, 3>, 16> waves_;  // direction x, y and phase, per wave
 };
 
+// The height of terrainMesh(spec) itself: the triangles' planes, not the function they sample
+// (the two differ by up to curvature x cell^2 / 8); the function outside the mesh.
+class TerrainSurface {
+ public:
+  explicit TerrainSurface(const TerrainSpec& spec) : spec_(spec), height_(spec) {}
+  double operator()(double x, double y) const;
+
+ private:
+  double vertex(int i, int j) const;
+  TerrainSpec spec_;
+  TerrainHeight height_;
+};
+
 // The terrain's mesh in its own frame (for placing one shared terrain by transform).
 TriangleMesh terrainMesh(const TerrainSpec& spec, const Surface& surface);
 
@@ -46,6 +59,15 @@ TriangleMesh terrainMesh(const TerrainSpec& spec, const Surface& surface);
 std::uint32_t addBox(Scene& scene, const Pose& pose, const Vec3& size, SemanticClass semantic,
                      float reflectivity);
 
+
+// The frame of a member from `from` to `to`: columns along it, section width, section depth.
+// The width lies horizontal (to the left of the member seen from above; along +x for vertical
+// members), the depth then points up (+y for members going up); rollDeg turns both about the
+// member's axis, right-handed (positive roll turns the width towards the depth).
+Mat3 memberAxes(const Vec3& from, const Vec3& to, double rollDeg);
+
+// The roll that puts a member's section width along `width` (projected normal to its axis).
+double rollForWidth(const Vec3& from, const Vec3& to, const Vec3& width);
 
 // A member of any profile with its own instance id (returned), its envelope as a solid and a
 // Member record (for sensors standing on it). `surface.instance` is ignored.

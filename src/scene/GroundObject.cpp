@@ -23,6 +23,7 @@ class GroundObject : public ObjectTemplate {
   TerrainSpec spec;
   std::shared_ptr<const MeshGroup> mesh;  // the terrain, in its own frame
   std::function<double(double, double)> localHeight;  // its height, in its own frame
+  std::function<double(double, double)> localSurface;  // the mesh's own height, in its own frame
   Vec3Param offset = Vec3Param::fixed(Vec3::Zero());
   Param yawDeg = Param::fixed(0);
 
@@ -41,6 +42,10 @@ class GroundObject : public ObjectTemplate {
     const Eigen::Affine3d inverse = transform.inverse();
     // Shift and yaw only, so the height under (x, y) is the terrain's at the un-posed point.
     scene.groundHeight = [height = localHeight, inverse, dz = shift.z()](double x, double y) {
+      const Vec3 local = inverse * Vec3(x, y, 0);
+      return height(local.x(), local.y()) + dz;
+    };
+    scene.surfaceHeight = [height = localSurface, inverse, dz = shift.z()](double x, double y) {
       const Vec3 local = inverse * Vec3(x, y, 0);
       return height(local.x(), local.y()) + dz;
     };
@@ -70,9 +75,9 @@ std::unique_ptr<ObjectTemplate> readGround(YamlMap& ground, const ReadContext& c
           *loadMeshFile(context.resolve(fileNode.Scalar()), {SemanticClass::kGround, 0, reflectivity, 0}));
       for (auto& m : group->meshes)
         for (auto& v : m.vertices) v *= static_cast<float>(scale);
-      g->localHeight = [grid = std::make_shared<const HeightGrid>(*group, resolution)](double x, double y) {
-        return (*grid)(x, y);
-      };
+      const auto grid = std::make_shared<const HeightGrid>(*group, resolution);
+      g->localHeight = [grid](double x, double y) { return (*grid)(x, y); };
+      g->localSurface = [grid](double x, double y) { return grid->interpolated(x, y); };
       g->mesh = group;
     } catch (const Error& e) {
       ground.fail(fileNode, std::string(e.what()) + "; paths are relative to the scene file's folder");
@@ -134,6 +139,7 @@ std::unique_ptr<ObjectTemplate> readGround(YamlMap& ground, const ReadContext& c
     group->meshes.push_back(terrainMesh(spec, {SemanticClass::kGround, 0, g->reflectivity, 0}));
     g->mesh = group;
     g->localHeight = TerrainHeight(spec);
+    g->localSurface = TerrainSurface(spec);
   }
   ground.finish();
   return g;

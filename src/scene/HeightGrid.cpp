@@ -58,4 +58,19 @@ double HeightGrid::operator()(double x, double y) const {
   return std::isfinite(h) ? h : lowest_;
 }
 
+double HeightGrid::at(int i, int j) const {
+  if (i < 0 || j < 0 || i >= nx_ || j >= ny_) return std::numeric_limits<double>::quiet_NaN();
+  const float h = heights_[static_cast<std::size_t>(j) * static_cast<std::size_t>(nx_) + static_cast<std::size_t>(i)];
+  return std::isfinite(h) ? h : std::numeric_limits<double>::quiet_NaN();
+}
+
+double HeightGrid::interpolated(double x, double y) const {
+  const double fx = (x - origin_.x()) / cell_ - 0.5, fy = (y - origin_.y()) / cell_ - 0.5;
+  const int i = static_cast<int>(std::floor(fx)), j = static_cast<int>(std::floor(fy));
+  const double u = fx - i, v = fy - j;
+  const double h00 = at(i, j), h10 = at(i + 1, j), h01 = at(i, j + 1), h11 = at(i + 1, j + 1);
+  if (!std::isfinite(h00 + h10 + h01 + h11)) return (*this)(x, y);
+  return (1 - v) * ((1 - u) * h00 + u * h10) + v * ((1 - u) * h01 + u * h11);
+}
+
 }  // namespace trellis

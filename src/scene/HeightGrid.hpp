@@ -13,6 +13,9 @@ class HeightGrid {
   // Highest surface over the nearest cell centre; outside the mesh (or over holes) the mesh's
   // lowest point, so sensors there are still kept above it.
   double operator()(double x, double y) const;
+  // Bilinear between the four nearest cell centres (exact on planes), for objects resting on the
+  // mesh; nearest-cell where a neighbour is outside or over a hole.
+  double interpolated(double x, double y) const;
 
  private:
   double cell_ = 1;
@@ -20,6 +23,7 @@ class HeightGrid {
   int nx_ = 0, ny_ = 0;
   double lowest_ = 0;
   std::vector<float> heights_;
+  double at(int i, int j) const;  // NaN outside or over a hole
 };
 
 }  // namespace trellis

@@ -5,14 +5,13 @@
 
 #include "core/Error.hpp"
 #include "scene/MeshFile.hpp"
+#include "scene/PlacementRules.hpp"
 #include "scene/SceneReading.hpp"
 #include "scene/TreeMesh.hpp"
 
 namespace trellis {
 
 namespace {
-
-const Param kBearing{Param::Kind::kUniform, 0, 360, {}, false};
 
 // A set of copies of shared meshes, each at a drawn position (or distance and bearing from a
 // centre), scale and yaw, standing on the ground when asked.
@@ -23,49 +22,64 @@ class Scatter : public ObjectTemplate {
   std::vector<std::vector<std::pair<Vec3, Vec3>>> crowns;            // per option and variant: centre, half
   TextParam option;  // which entry of `shapes` (species); one entry when a mesh file is given
   Param count = Param::fixed(1);
-  bool byDistance = false;
-  Param distance = Param::fixed(0);
-  Vec3 centre = Vec3::Zero();
+  PlacementRules rules;
   Vec3Param position = Vec3Param::fixed(Vec3::Zero());
   Vec3Param scale = Vec3Param::fixed(Vec3::Ones());
   PoseParam rotation;  // mesh: any rotation
   bool yawOnly = true; // trees: about z only, by yawDeg
   Param yawDeg{Param::Kind::kUniform, 0, 360, {}, false};
-  bool onGround = true;
+  GroundRule onGround = GroundRule::kOrigin;
   bool solid = false;  // mesh: its bounding box is a solid
   std::string copyName = "copies";
 
   bool random() const override {
-    return option.random() || count.random() || distance.random() || position.random() || scale.random() ||
-           rotation.random() || (yawOnly && yawDeg.random());
+    return option.random() || count.random() || rules.distance.random() || position.random() || scale.random() ||
+           rotation.random() || (yawOnly && yawDeg.random()) || !rules.around.empty();
   }
 
-  void draw(Scene& scene, Drawer& drawer, const DrawState&) const override {
+  void draw(Scene& scene, Drawer& drawer, const DrawState& state) const override {
     const auto n = static_cast<int>(drawer(count, "count"));
     for (int j = 0; j < n; ++j) {
       Drawer copy = drawer.copy(static_cast<std::uint64_t>(j), copyName + "[" + std::to_string(j) + "]");
+      // A copy inside a keep-out zone is drawn again from its stream, and dropped after 100 tries
+      // (as boxes that overlap); without keep_out there is one draw, as there always was.
+      const int attempts = rules.keepOut.empty() ? 1 : 100;
+      for (int attempt = 0; attempt < attempts; ++attempt)
+        if (drawCopy(scene, copy, state)) break;
+    }
+  }
+
+ private:
+  bool drawCopy(Scene& scene, Drawer& copy, const DrawState& state) const {
+    {
       const std::string& word = copy(option, "species");
       std::size_t which = 0;
       while (option.options.size() > 1 && option.options[which] != word) ++which;
       const auto& variants = shapes[which];
       const auto variant = static_cast<std::size_t>(copy.rng().uniform() * static_cast<double>(variants.size()));
-      Vec3 at;
-      if (byDistance) {
-        const double r = copy(distance, "distance");
-        const double bearing = copy(kBearing, "bearing_deg") * M_PI / 180.0;
-        at = centre + Vec3(r * std::cos(bearing), r * std::sin(bearing), 0);
-      } else {
-        at = copy(position, "position");
-      }
-      if (onGround && scene.groundHeight) at.z() += scene.groundHeight(at.x(), at.y());
+      Vec3 at = rules.byDistance ? rules.ringPoint(copy, state) : copy(position, "position");
+      if (onGround == GroundRule::kOrigin && scene.groundHeight) at.z() += scene.groundHeight(at.x(), at.y());
       const Vec3 s = copy(scale, "scale");
       Mat3 r;
       if (yawOnly) r = Eigen::AngleAxisd(copy(yawDeg, "yaw_deg") * M_PI / 180.0, Vec3::UnitZ()).matrix();
       else r = rotation.draw(copy).linear();
+      const auto& shape = variants[std::min(variant, variants.size() - 1)];
       Eigen::Affine3d transform = Eigen::Affine3d::Identity();
       transform.translate(at).rotate(r).scale(s);
+      if (onGround == GroundRule::kRest && scene.groundHeight) {
+        double lowest = 1e300;
+        for (const auto& mesh : shape->meshes)
+          for (const auto& v : mesh.vertices) {
+            const Vec3 w = transform * v.cast<double>();
+            lowest = std::min(lowest, w.z() - scene.surfaceAt(w.x(), w.y()));
+          }
+        at.z() += at.z() - lowest;
+        transform = Eigen::Affine3d::Identity();
+        transform.translate(at).rotate(r).scale(s);
+      }
+      if (rules.keptOut(placedBounds(*shape, transform), state)) return false;
       const std::uint32_t id = scene.nextInstance++;
-      scene.placed.push_back({variants[std::min(variant, variants.size() - 1)], transform, id});
+      scene.placed.push_back({shape, transform, id});
       if (trunkRadius[which] > 0) {
         OrientedBox trunk;
         trunk.pose.linear() = r;
@@ -79,28 +93,10 @@ class Scatter : public ObjectTemplate {
         crown.halfExtents = crownHalf.cwiseProduct(s);
         scene.solids.push_back(crown);
       } else if (solid) {
-        addBoundsSolid(scene, *variants.front(), transform);
+        scene.solids.push_back(placedBounds(*variants.front(), transform));
       }
     }
-  }
-
- private:
-  static void addBoundsSolid(Scene& scene, const MeshGroup& group, const Eigen::Affine3d& transform) {
-    Eigen::Vector3f lo = Eigen::Vector3f::Constant(1e30f), hi = -lo;
-    for (const auto& mesh : group.meshes)
-      for (const auto& v : mesh.vertices) {
-        lo = lo.cwiseMin(v);
-        hi = hi.cwiseMax(v);
-      }
-    // Rotation and per-axis scale: the box's axes are the rotation's, its extents scaled.
-    const Mat3 linear = transform.linear();
-    Mat3 rotation = linear;
-    for (int k = 0; k < 3; ++k) rotation.col(k).normalize();
-    OrientedBox box;
-    box.pose.linear() = rotation;
-    box.pose.translation() = transform * (0.5 * (lo + hi)).cast<double>();
-    for (int k = 0; k < 3; ++k) box.halfExtents[k] = 0.5 * (hi - lo).cast<double>()[k] * linear.col(k).norm();
-    scene.solids.push_back(box);
+    return true;
   }
 };
 
@@ -119,16 +115,9 @@ void readScale(YamlMap& map, Scatter& s) {
 }
 
 void readWhere(YamlMap& map, Scatter& s) {
-  if (map.has("distance") && map.has("position"))
-    map.fail(map.child("position"), "give either 'distance' (from 'centre') or 'position', not both");
-  if (map.has("distance")) {
-    s.byDistance = true;
-    s.distance = requireParam(map, "distance");
-    requireAtLeast(map, "distance", s.distance, 0.0, false);
-    s.centre = map.vec3("centre", Vec3::Zero());
-  } else {
-    s.position = vec3Param(map, "position", Vec3::Zero());
-  }
+  readRing(map, s.rules, s);
+  if (!s.rules.byDistance) s.position = vec3Param(map, "position", Vec3::Zero());
+  readKeepOut(map, s.rules, s);
   s.count = param(map, "count", 1, true);
   requireAtLeast(map, "count", s.count, 0, false);
   requireAtMost(map, "count", s.count, 100000);
@@ -138,8 +127,8 @@ void readWhere(YamlMap& map, Scatter& s) {
 
 std::unique_ptr<ObjectTemplate> readTrees(YamlMap& map, const ReadContext& context) {
   auto s = std::make_unique<Scatter>();
-  map.expectOnly({"type", "species", "mesh", "variants", "count", "distance", "centre", "position", "scale",
-                  "on_ground", "reflectivity", "yaw_deg"});
+  map.expectOnly({"type", "name", "species", "mesh", "variants", "count", "distance", "centre", "around",
+                  "position", "scale", "on_ground", "reflectivity", "yaw_deg", "keep_out", "keep_out_margin"});
   s->copyName = "trees";
   if (map.has("yaw_deg")) s->yawDeg = param(map, "yaw_deg", 0.0);
   const int variants = static_cast<int>(map.integer("variants", 3));
@@ -200,15 +189,15 @@ std::unique_ptr<ObjectTemplate> readTrees(YamlMap& map, const ReadContext& conte
   }
   readWhere(map, *s);
   readScale(map, *s);
-  s->onGround = map.boolean("on_ground", true);
-  map.finish({"type"});
+  s->onGround = readGroundRule(map, context, GroundRule::kOrigin, GroundRule::kOrigin, true);
+  map.finish({"type", "name"});
   return s;
 }
 
 std::unique_ptr<ObjectTemplate> readMeshObject(YamlMap& map, const ReadContext& context) {
   auto s = std::make_unique<Scatter>();
-  map.expectOnly({"type", "file", "class", "reflectivity", "part", "count", "distance", "centre", "position",
-                  "scale", "rotation", "rotation_deg", "on_ground", "solid"});
+  map.expectOnly({"type", "name", "file", "class", "reflectivity", "part", "count", "distance", "centre", "around",
+                  "position", "scale", "rotation", "rotation_deg", "on_ground", "solid", "keep_out", "keep_out_margin"});
   s->copyName = "meshes";
   const YAML::Node fileNode = map.requireChild("file");
   const Surface surface{readClass(map, SemanticClass::kOther), 0, readReflectivity(map, 0.5), readPart(map, 0)};
@@ -225,9 +214,9 @@ std::unique_ptr<ObjectTemplate> readMeshObject(YamlMap& map, const ReadContext& 
   readScale(map, *s);
   s->rotation = readPose(map);
   s->yawOnly = false;
-  s->onGround = map.boolean("on_ground", false);
+  s->onGround = readGroundRule(map, context, GroundRule::kOrigin, GroundRule::kNone, true);
   s->solid = map.boolean("solid", false);
-  map.finish({"type"});
+  map.finish({"type", "name"});
   return s;
 }
 

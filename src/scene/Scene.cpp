@@ -1,5 +1,6 @@
 #include "scene/Scene.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace trellis {
@@ -35,6 +36,11 @@ bool OrientedBox::overlaps(const OrientedBox& b) const {
   return true;
 }
 
+bool SensorPlacement::allows(const Member& m) const {
+  return (parts.empty() || std::find(parts.begin(), parts.end(), m.part) != parts.end()) &&
+         (owners.empty() || std::find(owners.begin(), owners.end(), m.owner) != owners.end());
+}
+
 bool Scene::blocked(const Vec3& p, double clearance) const {
   if (groundHeight && p.z() < groundHeight(p.x(), p.y()) + clearance) return true;
   for (const auto& solid : solids)
@@ -62,6 +68,16 @@ std::vector<TriangleMesh> Scene::worldMeshes() const {
     }
   }
   return out;
+}
+
+Eigen::AlignedBox3d Scene::bounds(std::size_t firstMesh, std::size_t firstPlaced) const {
+  Eigen::AlignedBox3d box;
+  for (std::size_t i = firstMesh; i < meshes.size(); ++i)
+    for (const auto& v : meshes[i].vertices) box.extend(v.cast<double>());
+  for (std::size_t i = firstPlaced; i < placed.size(); ++i)
+    for (const auto& mesh : placed[i].group->meshes)
+      for (const auto& v : mesh.vertices) box.extend(placed[i].transform * v.cast<double>());
+  return box;
 }
 
 }  // namespace trellis

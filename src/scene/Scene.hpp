@@ -10,6 +10,7 @@
 #include <vector>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include "core/Types.hpp"
 
@@ -26,6 +27,15 @@ enum class Part : std::uint32_t {
   kTrunk = 5,
   kBranch = 6,
   kFoliage = 7,
+  // Roles in the parametric families (masts, girders, scaffolds); legs, struts and braces use
+  // 1, 2 and 3 whatever their direction.
+  kTopChord = 8,
+  kBottomChord = 9,
+  kDeck = 10,      // deck cross beams and stringers
+  kTransom = 11,   // scaffold tube across the bay
+  kBoard = 12,     // scaffold board
+  kAbutment = 13,  // block a girder rests on
+  kArm = 14,       // a tower's cross-arm
 };
 
 // What a ray that hits a mesh reports.
@@ -74,6 +84,7 @@ struct Member {
   Eigen::Vector2d halfSection = Eigen::Vector2d::Zero();  // half width, half depth of the envelope
   std::uint32_t instance = 0;
   std::uint32_t part = 0;
+  std::uint32_t owner = 0;  // 1 + the index of the scene template's object that drew it
 };
 
 enum class SensorRotation {
@@ -81,6 +92,13 @@ enum class SensorRotation {
   kUpright,  // z up, yaw uniform in [0, 2 pi)
   kFixed,    // exactly `fixedRotation`
   kTilted,   // z within `maxTiltDeg` of up (uniform on that spherical cap), yaw uniform
+};
+
+// How a sensor standing on a member is turned (on_structure).
+enum class StanceOrientation {
+  kFaceNormal,  // z along the face's outward normal, yaw about it uniform (a robot's body on the face)
+  kUpright,     // z up, yaw uniform: gravity-upright on the member
+  kUniform,     // uniform on SO(3)
 };
 
 enum class PlacementMode {
@@ -102,6 +120,11 @@ struct SensorPlacement {
   double mountHeight = 0.3;
   double jitter = 0.0;
   double endMargin = 0.1;
+  StanceOrientation orientation = StanceOrientation::kFaceNormal;
+  // Members a stance may use: by part id and by owning object (Member::owner); empty = any.
+  std::vector<std::uint32_t> parts;
+  std::vector<std::uint32_t> owners;
+  bool allows(const Member& m) const;
 };
 
 struct Scene {
@@ -113,6 +136,10 @@ struct Scene {
   // Height of the ground under (x, y); empty when the scene has no ground. Sensor poses below it
   // (plus clearance) are rejected.
   std::function<double(double, double)> groundHeight;
+  // The height of the ground mesh as the scanner sees it (the terrain's triangles rather than the
+  // smooth function they sample), where objects with `on_ground` rest; empty: groundHeight.
+  std::function<double(double, double)> surfaceHeight;
+  double surfaceAt(double x, double y) const { return surfaceHeight ? surfaceHeight(x, y) : groundHeight(x, y); }
   SensorPlacement placement;
   std::uint32_t nextInstance = 1;  // ids handed out by the builders, 0 = none
 
@@ -122,6 +149,8 @@ struct Scene {
   std::size_t triangleCount() const;
   // Every mesh in the world frame, placed groups expanded (for export and tests).
   std::vector<TriangleMesh> worldMeshes() const;
+  // World bounding box of meshes[firstMesh..] and placed[firstPlaced..] (empty when none).
+  Eigen::AlignedBox3d bounds(std::size_t firstMesh = 0, std::size_t firstPlaced = 0) const;
 };
 
 }  // namespace trellis

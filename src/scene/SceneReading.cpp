@@ -78,6 +78,24 @@ PoseParam readPose(YamlMap& map, const std::string& rotationDefault) {
   return p;
 }
 
+GroundRule readGroundRule(YamlMap& map, const ReadContext& context, GroundRule trueMeans, GroundRule fallback,
+                          bool legacy) {
+  const YAML::Node n = map.child("on_ground");
+  if (!n) return fallback;
+  bool flag = false;
+  GroundRule rule = GroundRule::kNone;
+  if (!n.IsScalar()) map.fail(n, "'on_ground' must be true, false, rest or origin");
+  const bool word = !YAML::convert<bool>::decode(n, flag);
+  if (!word) rule = flag ? trueMeans : GroundRule::kNone;
+  else if (n.Scalar() == "rest") rule = GroundRule::kRest;
+  else if (n.Scalar() == "origin") rule = GroundRule::kOrigin;
+  else failUnknown(map, n, "on_ground value", n.Scalar(), {"true", "false", "rest", "origin"});
+  // Trees and meshes have always skipped `on_ground: true` without a ground; the new words say so.
+  if (rule != GroundRule::kNone && (word || !legacy) && !context.hasGround)
+    map.fail(n, "'on_ground' needs a 'ground' in the scene; add one or drop 'on_ground'");
+  return rule;
+}
+
 Profile readProfile(YamlMap& map, const YAML::Node& n, const Profile& fallback) {
   Profile profile = fallback;
   if (n.IsScalar()) {

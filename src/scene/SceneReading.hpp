@@ -14,6 +14,7 @@ namespace trellis {
 struct ReadContext {
   std::string file;  // the scene file, for messages
   std::string dir;   // its folder: relative mesh and URDF paths start here
+  bool hasGround = false;  // the file has a 'ground' (drawn first, so objects may stand on it)
   // A path as written in the file, resolved against the scene's folder.
   std::string resolve(const std::string& path) const;
 };
@@ -35,6 +36,17 @@ struct PoseParam {
   Pose draw(Drawer& drawer) const;
 };
 PoseParam readPose(YamlMap& map, const std::string& rotationDefault = "rpy");
+
+// How an object meets the ground, per cloud (`on_ground`).
+enum class GroundRule {
+  kNone,    // as placed
+  kOrigin,  // the frame origin's z is measured from the ground under it
+  kRest,    // lowered or raised until its lowest vertex is `position z` above the ground
+};
+// on_ground: false, true, origin or rest; `trueMeans` is what `true` says for this object type;
+// `legacy`: the type had on_ground before (trees, meshes), whose `true` never needed a ground.
+GroundRule readGroundRule(YamlMap& map, const ReadContext& context, GroundRule trueMeans, GroundRule fallback,
+                          bool legacy = false);
 
 // `profile: {type: l_angle, size: [w, d], thickness: t, segments: n}` or just `profile: i_beam`
 // (then size comes from `section` or `fallback`).

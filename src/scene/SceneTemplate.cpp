@@ -13,11 +13,18 @@ DrawnScene SceneTemplate::draw(std::uint64_t seed, std::uint64_t cloud, bool rec
   out.scene.name = name;
   out.scene.placement = placement;
   std::vector<DrawnValue>* record = recordValues ? &out.values : nullptr;
-  auto drawObject = [&](std::size_t i, const DrawState& state) {
+  NamedBounds named;
+  auto drawObject = [&](std::size_t i, DrawState state) {
     // Object i owns the stream (seed, cloud, kSceneDraw, i + 1, copy): adding an object to a
     // file leaves every other object's draws as they were.
     Drawer drawer(seed, cloud, i + 1, 0, objects[i]->label, record);
+    const std::size_t meshes = out.scene.meshes.size(), placed = out.scene.placed.size();
+    const std::size_t members = out.scene.members.size();
+    state.named = &named;
     objects[i]->draw(out.scene, drawer, state);
+    for (std::size_t k = members; k < out.scene.members.size(); ++k)
+      out.scene.members[k].owner = static_cast<std::uint32_t>(i + 1);
+    if (!objects[i]->name.empty()) named[objects[i]->name] = out.scene.bounds(meshes, placed);
   };
   for (std::size_t i = 0; i < objects.size(); ++i)
     if (!objects[i]->afterSensor()) drawObject(i, {});

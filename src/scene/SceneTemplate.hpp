@@ -2,6 +2,7 @@
 // A scene file read once: shared meshes built, every number kept as a fixed value or a
 // distribution. draw(seed, cloud) makes the Scene of one cloud - a pure function of
 // (file, seed, cloud) - together with its sensor pose and the values it drew.
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -17,9 +18,13 @@ struct DrawnScene {
   std::vector<DrawnValue> values;  // every random value drawn, in draw order
 };
 
+// World bounding boxes, in this cloud, of the objects drawn so far that have a `name`.
+using NamedBounds = std::map<std::string, Eigen::AlignedBox3d>;
+
 // What an object's draw may look at besides its own stream.
 struct DrawState {
   const Pose* sensorPose = nullptr;  // set for objects drawn after the sensor
+  const NamedBounds* named = nullptr;
 };
 
 class ObjectTemplate {
@@ -32,6 +37,9 @@ class ObjectTemplate {
   virtual bool afterSensor() const { return false; }
   // The key under which drawn values are recorded, e.g. "objects[2]".
   std::string label;
+  std::string name;  // `name:` in the file; others place themselves around it or keep out of it
+  // Names this object refers to (around, keep_out), each with "FILE:LINE" of the reference.
+  std::vector<std::pair<std::string, std::string>> references;
 };
 
 // Turns the base pose of the sensor (or of the robot carrying it) into the sensor pose and adds

@@ -1,5 +1,6 @@
 #include "scene/SensorPlacement.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/Error.hpp"
@@ -44,11 +45,16 @@ Mat3 drawRotation(const SensorPlacement& placement, CounterRng& rng) {
 bool drawStance(const Scene& scene, CounterRng& rng, Pose& pose) {
   const SensorPlacement& placement = scene.placement;
   double total = 0;
-  for (const auto& m : scene.members) total += m.length * (m.halfSection.x() + m.halfSection.y());
+  const Member* member = nullptr;
+  for (const auto& m : scene.members)
+    if (placement.allows(m)) {
+      total += m.length * (m.halfSection.x() + m.halfSection.y());
+      member = &m;
+    }
   if (!(total > 0)) return false;
   double pick = rng.uniform(0, total);
-  const Member* member = &scene.members.back();
   for (const auto& m : scene.members) {
+    if (!placement.allows(m)) continue;
     pick -= m.length * (m.halfSection.x() + m.halfSection.y());
     if (pick <= 0) {
       member = &m;
@@ -76,7 +82,12 @@ bool drawStance(const Scene& scene, CounterRng& rng, Pose& pose) {
   frame.col(1) = normal.cross(frame.col(0));
   pose = Pose::Identity();
   pose.translation() = position;
-  pose.linear() = frame * Eigen::AngleAxisd(rng.uniform(0, 2 * M_PI), Vec3::UnitZ()).matrix();
+  const double yaw = rng.uniform(0, 2 * M_PI);
+  switch (placement.orientation) {
+    case StanceOrientation::kFaceNormal: pose.linear() = frame * Eigen::AngleAxisd(yaw, Vec3::UnitZ()).matrix(); break;
+    case StanceOrientation::kUpright: pose.linear() = Eigen::AngleAxisd(yaw, Vec3::UnitZ()).matrix(); break;
+    case StanceOrientation::kUniform: pose.linear() = uniformRotation(rng); break;
+  }
   return true;
 }
 
@@ -88,6 +99,10 @@ Pose sampleSensorPose(const Scene& scene, std::uint64_t seed, std::uint64_t clou
   constexpr int kAttempts = 100000;
   if (placement.mode == PlacementMode::kOnStructure && scene.members.empty())
     throw Error("scene '" + scene.name + "': sensor placement on_structure needs lattice or truss members");
+  if (placement.mode == PlacementMode::kOnStructure &&
+      std::none_of(scene.members.begin(), scene.members.end(), [&](const Member& m) { return placement.allows(m); }))
+    throw Error("scene '" + scene.name + "': no member matches the sensor's 'members' (parts, roles, objects) in this "
+                "draw; widen the filter");
   for (int draw = 0; draw < kAttempts; ++draw) {
     Pose pose = Pose::Identity();
     if (placement.mode == PlacementMode::kOnStructure) {

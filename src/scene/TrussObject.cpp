@@ -2,19 +2,19 @@
 // may each be drawn afresh per cloud; or one of listed [node_length, bar_width] variants.
 #include <cmath>
 
-#include "scene/Builders.hpp"
-#include "scene/SceneReading.hpp"
+#include "scene/FrameObject.hpp"
 #include "scene/Truss.hpp"
 
 namespace trellis {
 
 namespace {
 
-const std::vector<std::string> kStyles = {"orthogonal", "crossed", "x_braced"};
+// `single_diagonal` says what `crossed` always meant (one diagonal per braced face); `crossed`
+// stays accepted, as files written before the new word still mean the same truss.
+const std::vector<std::string> kStyles = {"orthogonal", "single_diagonal", "crossed", "x_braced"};
 
-class TrussObject : public ObjectTemplate {
+class TrussObject : public FrameObject {
  public:
-  PoseParam pose;
   Param nx, ny, nz, nodeLength, barWidth;
   std::vector<std::pair<double, double>> variants;  // [node length, bar width], picked uniformly
   TextParam style;
@@ -22,14 +22,14 @@ class TrussObject : public ObjectTemplate {
   bool joints = true;
   Profile profile;        // kind; its size follows the bar width
   double thickness = 0;   // walls of hollow profiles; 0 = a tenth of the bar width
-  Surface surface;
 
-  bool random() const override {
-    return pose.random() || nx.random() || ny.random() || nz.random() || nodeLength.random() ||
-           barWidth.random() || variants.size() > 1 || style.random();
+ protected:
+  bool shapeRandom() const override {
+    return nx.random() || ny.random() || nz.random() || nodeLength.random() || barWidth.random() ||
+           variants.size() > 1 || style.random();
   }
 
-  void draw(Scene& scene, Drawer& drawer, const DrawState&) const override {
+  FrameGeometry drawGeometry(Drawer& drawer, Pose& frame) const override {
     TrussSpec spec;
     spec.nx = static_cast<int>(drawer(nx, "cells.x"));
     spec.ny = static_cast<int>(drawer(ny, "cells.y"));
@@ -46,33 +46,37 @@ class TrussObject : public ObjectTemplate {
       spec.barWidth = variants[i].second;
     }
     const std::string& kind = drawer(style, "style");
-    spec.bracing = kind == "crossed" ? Bracing::kDiagonal : kind == "x_braced" ? Bracing::kX : Bracing::kNone;
+    spec.bracing = kind == "crossed" || kind == "single_diagonal" ? Bracing::kDiagonal
+                   : kind == "x_braced"                           ? Bracing::kX
+                                                                  : Bracing::kNone;
     spec.outerFacesOnly = outerFacesOnly;
-    const Pose frame = pose.draw(drawer);
+    frame = pose.draw(drawer);
     Profile bar = profile;
     bar.width = bar.depth = spec.barWidth;
     bar.thickness = std::min(thickness > 0 ? thickness : 0.1 * spec.barWidth, 0.45 * spec.barWidth);
-    const TrussGeometry g = trussGeometry(spec);
-    for (const auto& b : g.bars) {
-      Surface own = surface;
-      own.part = b.part;
-      addMember(scene, frame * b.from, frame * b.to, bar, 0.0, own);
+    const TrussGeometry t = trussGeometry(spec);
+    FrameGeometry g;
+    for (const auto& b : t.bars) {
+      MemberSpec m;
+      m.from = b.from;
+      m.to = b.to;
+      m.profile = bar;
+      m.part = b.part;
+      g.members.push_back(m);
     }
-    if (!joints) return;
-    for (const auto& j : g.joints) {
-      Surface own = surface;
-      own.part = static_cast<std::uint32_t>(Part::kJoint);
-      addJoint(scene, frame * j, spec.barWidth, frame.linear(), own);
-    }
+    if (joints)
+      for (const auto& j : t.joints) g.joints.push_back({j, spec.barWidth});
+    return g;
   }
 };
 
 }  // namespace
 
-std::unique_ptr<ObjectTemplate> readTruss(YamlMap& map, const ReadContext&) {
+std::unique_ptr<ObjectTemplate> readTruss(YamlMap& map, const ReadContext& context) {
   auto t = std::make_unique<TrussObject>();
-  map.expectOnly({"type", "style", "cells", "node_length", "bar_width", "variants", "braced_faces", "joints",
-                  "profile", "position", "rotation_deg", "rotation", "class", "reflectivity"});
+  map.expectOnly({"type", "name", "style", "cells", "node_length", "bar_width", "variants", "braced_faces",
+                  "joints", "profile", "position", "rotation_deg", "rotation", "class", "reflectivity",
+                  "on_ground", "feet"});
   t->style = textParam(map, "style", "orthogonal", kStyles);
   const YAML::Node cells = map.child("cells");
   if (cells) {
@@ -120,7 +124,8 @@ std::unique_ptr<ObjectTemplate> readTruss(YamlMap& map, const ReadContext&) {
   }
   t->pose = readPose(map);
   t->surface = {readClass(map, SemanticClass::kStructure), 0, readReflectivity(map, 0.45), 0};
-  map.finish({"type"});
+  readFrameGround(map, context, *t);
+  map.finish({"type", "name"});
   return t;
 }
 
