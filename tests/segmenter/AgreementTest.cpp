@@ -24,8 +24,11 @@ SegmentResult segmentWith(Implementation implementation, const std::string& name
   config.implementation = implementation;
   SegmentResult result = makeSegmenter(config)->segment(cloud);
   EXPECT_EQ(result.structure.size(), cloud.points.size());
-  for (std::size_t i = 0; i < cloud.points.size(); ++i)
-    if (!cloud.hasReturn(i)) EXPECT_EQ(result.structure[i], 0) << name << " labels a no-return pixel";
+  for (std::size_t i = 0; i < cloud.points.size(); ++i) {
+    if (!cloud.hasReturn(i)) {
+      EXPECT_EQ(result.structure[i], 0) << name << " labels a no-return pixel";
+    }
+  }
   EXPECT_GT(result.totalMs, 0);
   return result;
 }
@@ -53,4 +56,4 @@ TEST_P(Agreement, FastAndReferenceLabelTheSamePoints) {
 }
 
 INSTANTIATE_TEST_SUITE_P(ShippedConfigs, Agreement, ::testing::ValuesIn(shippedConfigs()),
-                         [](const ::testing::TestParamInfo<std::string>& info) { return info.param; });
+                         [](const ::testing::TestParamInfo<std::string>& param) { return param.param; });
