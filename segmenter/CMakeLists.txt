@@ -10,6 +10,7 @@ add_library(trellis_segmenter
   ScanGrid.cpp
   reference/ReferenceBackend.cpp
   fast/NeighbourSearch.cpp
+  fast/ExactKnn.cpp
   fast/VoxelCentroids.cpp
   fast/FastBackend.cpp)
 # Headers are included as "segmenter/...".

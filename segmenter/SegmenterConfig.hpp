@@ -106,7 +106,8 @@ struct DensityConfig {
   int columns = 0;           // column count for the spacing; 0 = the cloud's width (organized)
 };
 
-// The fast implementation's shared neighbourhood on organized scans (range-image windows).
+// The fast implementation's shared neighbourhood on organized scans (range-image windows) and
+// whether the fine stage's neighbours are exact.
 struct FastConfig {
   double nearestHalfDeg = 2.1;  // half window for k-nearest queries (~13 x 7 pixels at 512 cols)
   double radiusHalfDeg = 6.0;   // largest half window a radius count may scan
@@ -114,9 +115,11 @@ struct FastConfig {
   // column spacing at the point's range) away (depth edges are cut, surfaces kept).
   double distanceColumns = 3.0;
   double minDistance = 0.1;  // m
-  // The fine stage's neighbours: the 3D-nearest of a doubled window answer, nearest first (true,
-  // ~3x the normals' cost; without_coarse needs it), or the first in angular order (false).
-  bool exactNeighbours = false;
+  // The fine stage's neighbours (normals' k, region growing's first `neighbours` of them): the
+  // exact k nearest within the near-ground points, nearest first - pcl::KdTree's answer, so the
+  // fine stage labels what the reference does (true) - or the first k of the k-nearest window in
+  // angular order (false: about half the fine stage's time, not PCL's neighbourhoods).
+  bool exactNeighbours = true;
   // Dense (unorganized) clouds: projected onto their scan grid and searched like a range image
   // (true), or one kd-tree over the returns (false: for point sets that are not one lidar scan).
   bool projectDense = true;

@@ -23,3 +23,6 @@ density:
   enabled: true
   radius: 0.1                 # m
   min_neighbours: 5
+fast:
+  exact_neighbours: true      # the fine stage's neighbours are PCL's exact k nearest (the default), so
+                              # fast labels what reference does; false: the window's first k, faster

@@ -24,7 +24,5 @@ density:
   radius: 0.1                 # m
   min_neighbours: 5
 fast:
-  # Region growing over the whole cloud is sensitive to which 30 neighbours a normal uses: the
-  # fast path takes the 3D-nearest of twice as many window pixels, as PCL's kNN would (within
-  # 0.005 F1 of the reference; ~3x the normals' cost).
-  exact_neighbours: true
+  exact_neighbours: true      # the fine stage's neighbours are PCL's exact k nearest (the default), so
+                              # fast labels what reference does; false: the window's first k, faster

@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "segmenter/LocalShape.hpp"
+#include "segmenter/fast/ExactKnn.hpp"
 #include "segmenter/fast/VoxelCentroids.hpp"
 
 namespace trellis::segmenter::fast {
@@ -16,6 +17,11 @@ FineArrays& threadFineArrays() {
   // One per thread, reused across clouds: no allocation (and no page faults) per cloud.
   thread_local FineArrays arrays;
   return arrays;
+}
+
+ExactKnn& threadExactKnn() {
+  thread_local ExactKnn knn;  // as FineArrays: its buffers are reused across clouds
+  return knn;
 }
 
 // The near-ground points by ascending curvature: an LSD radix sort (3 x 11 bits) of the float
@@ -48,9 +54,8 @@ std::vector<int> orderByCurvature(const std::vector<int>& nearIds, const std::ve
 
 FastBackend::FastBackend(const LabelledCloud& cloud, const SegmenterConfig& config, const ScanGrid& grid,
                          const PointSets& sets)
-    : cloud_(cloud), config_(config), sets_(sets),
-      search_(grid.organized || config.fast.projectDense ? makeRangeImageNeighbours(cloud, grid, config.fast)
-                                                         : makeKdTreeNeighbours(cloud)),
+    : cloud_(cloud), config_(config), grid_(grid), sets_(sets), rangeImage_(grid.organized || config.fast.projectDense),
+      search_(rangeImage_ ? makeRangeImageNeighbours(cloud, grid, config.fast) : makeKdTreeNeighbours(cloud)),
       fine_(threadFineArrays()) {}
 
 std::vector<Eigen::Vector3f> FastBackend::voxels(const PointSets& sets, float leaf) const {
@@ -70,7 +75,8 @@ PlaneFit FastBackend::fitPlane(const std::vector<Eigen::Vector3f>& voxels, const
 }
 
 // Normals from the k nearest near-ground points; the first `neighbours` of the same list are kept
-// for region growing (PCL's two kNN searches answered by one).
+// for region growing (PCL's two kNN searches answered by one: a kd-tree's 10 nearest are the
+// first 10 of its 30 nearest).
 void FastBackend::normals(const PointSets& sets, const FineConfig& config) {
   const int k = config.normalsK;
   FineArrays& f = fine_;
@@ -82,14 +88,9 @@ void FastBackend::normals(const PointSets& sets, const FineConfig& config) {
   f.curvature.resize(n);
   f.neighbours.resize(n * static_cast<std::size_t>(f.stride));
   f.neighbourCount.resize(n);
-  // exact: the k 3D-nearest of twice as many window candidates, nearest first (closer to PCL's
-  // kNN, ~3x the cost); else the first k in angular order.
-  const bool exact = config_.fast.exactNeighbours;
-  const int pool = exact ? 2 * k : k;
-  std::vector<int> ids(static_cast<std::size_t>(pool));
-  for (int i : sets.nearIds) {
+  std::vector<int> ids(static_cast<std::size_t>(k));
+  const auto keep = [&](int i, int found) {
     const auto u = static_cast<std::size_t>(i);
-    const int found = std::min(k, search_->nearest(i, sets.nearGround.data(), pool, ids.data(), exact ? k : 0));
     const int kept = std::min(found, f.stride);
     std::copy(ids.begin(), ids.begin() + kept, f.neighbours.begin() + static_cast<std::ptrdiff_t>(i) * f.stride);
     f.neighbourCount[u] = static_cast<std::uint8_t>(kept);
@@ -97,8 +98,19 @@ void FastBackend::normals(const PointSets& sets, const FineConfig& config) {
     // seeds last and never grows.
     f.normals[u].setZero();
     f.curvature[u] = std::numeric_limits<float>::infinity();
-    if (found < 3) continue;
-    localNormal(cloud_.points, ids.data(), found, f.normals[u], f.curvature[u]);
+    if (found >= 3) localNormal(cloud_.points, ids.data(), found, f.normals[u], f.curvature[u]);
+  };
+  if (rangeImage_ && config_.fast.exactNeighbours) {
+    // PCL's neighbourhoods: the exact k nearest within the subset, nearest first, so the
+    // covariance also adds up in NormalEstimation's order.
+    ExactKnn& knn = threadExactKnn();
+    knn.index(cloud_.points, grid_, sets.nearIds);
+    for (int i : knn.order()) keep(i, knn.nearest(i, k, ids.data()));
+  } else {
+    // The kd-tree answers exactly, nearest first; the range image's window gives its first k in
+    // angular order.
+    for (int i : sets.nearIds)
+      keep(i, std::min(k, search_->nearest(i, sets.nearGround.data(), k, ids.data(), rangeImage_ ? 0 : k)));
   }
 }
 

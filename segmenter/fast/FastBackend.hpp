@@ -1,8 +1,9 @@
 #pragma once
 // The fast backend of the pipeline (Pipeline.hpp): flat per-pixel arrays and ONE neighbour
-// structure per cloud (the range image of an organized scan, a kd-tree otherwise) that every
-// stage queries with its own mask. The k-nearest list computed for the normals is reused (its
-// first entries) by region growing.
+// structure per cloud (the range image of the scan, a dense cloud projected onto its grid; a
+// kd-tree with fast.project_dense off) that every stage queries with its own mask. The fine
+// stage's exact k nearest (ExactKnn, on the same grid) are computed once for the normals and
+// their first entries reused by region growing.
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -41,7 +42,9 @@ class FastBackend {
  private:
   const LabelledCloud& cloud_;
   const SegmenterConfig& config_;
+  const ScanGrid& grid_;
   const PointSets& sets_;
+  const bool rangeImage_;  // search_ walks the range image (else it is a kd-tree)
   std::unique_ptr<NeighbourSearch> search_;
   FineArrays& fine_;
 };

@@ -1,6 +1,9 @@
 // reference (PCL classes) and fast (shared range-image neighbourhood) label the same points: every
-// shipped config (found by listing segmenter/configs/) on an organized scan, point by point.
+// shipped config (found by listing segmenter/configs/) on organized scans and on a dense cloud
+// (projected onto its grid by the fast path), point by point.
+#include <algorithm>
 #include <filesystem>
+#include <random>
 
 #include <gtest/gtest.h>
 
@@ -16,6 +19,26 @@ std::vector<std::string> shippedConfigs() {
     if (entry.path().extension() == ".yaml") names.push_back(entry.path().stem().string());
   std::sort(names.begin(), names.end());
   return names;
+}
+
+// The scan's returns as a dense (height 1) cloud in shuffled order, as the authors' files are.
+trellis::LabelledCloud shuffledDense(const trellis::LabelledCloud& scan) {
+  std::vector<std::size_t> returns;
+  for (std::size_t i = 0; i < scan.points.size(); ++i)
+    if (scan.hasReturn(i)) returns.push_back(i);
+  std::shuffle(returns.begin(), returns.end(), std::mt19937(3));
+  trellis::LabelledCloud dense = scan;
+  dense.points.clear();
+  dense.classes.clear();
+  dense.instances.clear();
+  for (std::size_t i : returns) {
+    dense.points.push_back(scan.points[i]);
+    dense.classes.push_back(scan.classes[i]);
+    if (!scan.instances.empty()) dense.instances.push_back(scan.instances[i]);
+  }
+  dense.width = static_cast<std::uint32_t>(returns.size());
+  dense.height = 1;
+  return dense;
 }
 
 SegmentResult segmentWith(Implementation implementation, const std::string& name, const trellis::LabelledCloud& cloud) {
@@ -37,7 +60,8 @@ SegmentResult segmentWith(Implementation implementation, const std::string& name
 class Agreement : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(Agreement, FastAndReferenceLabelTheSamePoints) {
-  for (const trellis::LabelledCloud& cloud : {trellis::test::scanBarsOnGround(), trellis::test::scanBarsAndCrowns()}) {
+  const trellis::LabelledCloud crowns = trellis::test::scanBarsAndCrowns();
+  for (const trellis::LabelledCloud& cloud : {trellis::test::scanBarsOnGround(), crowns, shuffledDense(crowns)}) {
     const SegmentResult reference = segmentWith(Implementation::kReference, GetParam(), cloud);
     const SegmentResult fast = segmentWith(Implementation::kFast, GetParam(), cloud);
     std::size_t returns = 0, same = 0;
