@@ -27,13 +27,29 @@ class RangeImageNeighbours final : public NeighbourSearch {
         // bound from its angle is off by up to that much (plus a centimetre of round-off).
         originSlack_(static_cast<float>(grid.lidarHeight + grid.beamRadius + 0.01)) {
     const double colDeg = 360.0 / width_;
-    nearest_ = offsets(window.nearestHalfDeg, colDeg, grid.rowStep / kDeg, false);
+    nearest_ = offsets(window.nearestHalfDeg, colDeg, grid.rowStep / kDeg, 0.0);
     // A neighbour may be this many column spacings (at the point's range) away in 3D.
     distanceFactor_ = static_cast<float>(window.distanceColumns * colDeg * kDeg);
     minDistance_ = static_cast<float>(window.minDistance);
     // The closest rows bound the angle a pixel pair spans from below, so the early exit of
-    // countWithin stays exact; half a pixel is given away for destaggering round-off.
-    radius_ = offsets(window.radiusHalfDeg, colDeg, grid.minRowStep / kDeg, true);
+    // countWithin stays exact; half a pixel is given away for destaggering round-off, a whole one
+    // when points were projected (each may sit half a pixel off its pixel's centre).
+    radius_ = offsets(window.radiusHalfDeg, colDeg, grid.minRowStep / kDeg, grid.organized ? 0.5 : 1.0);
+    if (!grid.organized) {
+      // Every point of a pixel, not just the one holding it: the density count of a dense cloud
+      // must see the points that share a pixel (over a thousand of a scan's returns do).
+      pixelStart_.assign(grid.pointAt.size() + 1, 0);
+      for (int pixel : grid.pixelOf)
+        if (pixel >= 0) ++pixelStart_[static_cast<std::size_t>(pixel) + 1];
+      for (std::size_t q = 1; q < pixelStart_.size(); ++q) pixelStart_[q] += pixelStart_[q - 1];
+      pixelPoints_.resize(static_cast<std::size_t>(pixelStart_.back()));
+      std::vector<int> fill(pixelStart_.begin(), pixelStart_.end() - 1);
+      for (std::size_t i = 0; i < grid.pixelOf.size(); ++i) {
+        if (grid.pixelOf[i] < 0) continue;
+        int& slot = fill[static_cast<std::size_t>(grid.pixelOf[i])];
+        pixelPoints_[static_cast<std::size_t>(slot++)] = static_cast<int>(i);
+      }
+    }
     ranges_.resize(points_.size());
     xs_.resize(points_.size());
     ys_.resize(points_.size());
@@ -130,9 +146,19 @@ class RangeImageNeighbours final : public NeighbourSearch {
       if (rr < 0 || rr >= height_) continue;
       int cc = c + o.dc;
       cc += cc < 0 ? width_ : (cc >= width_ ? -width_ : 0);
-      const int j = pointAt(rr * width_ + cc);
-      if (j < 0 || j == i || !mask[j]) continue;
-      if ((points_[static_cast<std::size_t>(j)] - p).squaredNorm() <= r2 && ++count >= enough) break;
+      const int pixelAt = rr * width_ + cc;
+      if (pixelStart_.empty()) {
+        const int j = pixelAt;
+        if (j == i || !mask[j]) continue;
+        if ((points_[static_cast<std::size_t>(j)] - p).squaredNorm() <= r2 && ++count >= enough) break;
+      } else {
+        const auto at = static_cast<std::size_t>(pixelAt);
+        for (int m = pixelStart_[at]; m < pixelStart_[at + 1]; ++m) {
+          const int j = pixelPoints_[static_cast<std::size_t>(m)];
+          if (j == i || !mask[j]) continue;
+          if ((points_[static_cast<std::size_t>(j)] - p).squaredNorm() <= r2 && ++count >= enough) return count;
+        }
+      }
     }
     return count;
   }
@@ -143,16 +169,16 @@ class RangeImageNeighbours final : public NeighbourSearch {
   int pixelOf(int point) const { return pixelOf_ ? pixelOf_[point] : point; }
   int pointAt(int pixel) const { return pointAt_ ? pointAt_[pixel] : pixel; }
 
-  // The window's pixel offsets in order of angle; with `lowerBound`, the angle is the smallest
-  // the pixel pair can span (for early exits), else the nominal one (for the spiral order).
-  std::vector<Offset> offsets(double halfDeg, double colDeg, double rowDeg, bool lowerBound) const {
+  // The window's pixel offsets in order of angle: the nominal one (slack 0, for the spiral order),
+  // or the smallest a pixel pair can span when each point may be `slack` pixels off (for early
+  // exits).
+  std::vector<Offset> offsets(double halfDeg, double colDeg, double rowDeg, double slack) const {
     const int halfRows = std::max(1, static_cast<int>(std::lround(halfDeg / rowDeg)));
     const int halfCols = std::min(width_ / 2 - 1,
                                   std::max(1, static_cast<int>(std::lround(halfDeg / colDeg))));
     std::vector<Offset> list;
     for (int dr = -halfRows; dr <= halfRows; ++dr)
       for (int dc = -halfCols; dc <= halfCols; ++dc) {
-        const double slack = lowerBound ? 0.5 : 0.0;
         const double a = std::max(0.0, std::abs(dr) - slack) * rowDeg;
         const double b = std::max(0.0, std::abs(dc) - slack) * colDeg;
         list.push_back({dr, dc, static_cast<float>(std::min(89.0, std::hypot(a, b)) * kDeg)});
@@ -173,6 +199,7 @@ class RangeImageNeighbours final : public NeighbourSearch {
   std::vector<float> dist2_;  // squared distances of the current nearest() answer
   std::vector<int> nearestDelta_;
   int nearestRows_ = 0, nearestCols_ = 0;
+  std::vector<int> pixelStart_, pixelPoints_;  // dense clouds: each pixel's points (empty: organized)
 };
 
 class KdTreeNeighbours final : public NeighbourSearch {

@@ -2,8 +2,11 @@
 // The fast path's one neighbour structure per cloud, shared by normals, region growing, the
 // improved floods and the density filter. Queries take a mask so each stage searches only its own subset
 // (near-ground points, structure candidates) without building a structure per subset.
-//   RangeImageNeighbours - organized scans: the pixel window around a point, 3D distances.
-//   KdTreeNeighbours     - dense (height 1) clouds: one kd-tree over all returns.
+//   RangeImageNeighbours - organized scans, and dense clouds projected onto their grid (every
+//                          point of a shared pixel counted): the pixel window around a point,
+//                          3D distances.
+//   KdTreeNeighbours     - any cloud (fast.project_dense off): one kd-tree over all returns.
+// The fine stage's exact k nearest within a subset are ExactKnn's (ExactKnn.hpp).
 #include <cstdint>
 #include <memory>
 #include <utility>
