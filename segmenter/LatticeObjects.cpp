@@ -73,6 +73,17 @@ constexpr double kSurfaceFlatShare = 0.8;
 // A surface's fringe (markFringe): about a member width from it.
 constexpr float kFringe = 0.1f;  // m
 
+// 3D cells of side `leaf`, keyed for an open-addressing table (21 bits per axis).
+using Cell = std::array<std::int64_t, 3>;
+Cell cellOf(const Eigen::Vector3f& p, float leaf) {
+  return {static_cast<std::int64_t>(std::floor(p.x() / leaf)), static_cast<std::int64_t>(std::floor(p.y() / leaf)),
+          static_cast<std::int64_t>(std::floor(p.z() / leaf))};
+}
+std::uint64_t cellKey(std::int64_t x, std::int64_t y, std::int64_t z) {
+  return (static_cast<std::uint64_t>(x & 0x1FFFFF) << 42) | (static_cast<std::uint64_t>(y & 0x1FFFFF) << 21) |
+         static_cast<std::uint64_t>(z & 0x1FFFFF);
+}
+
 class LatticeVote {
  public:
   LatticeVote(const LabelledCloud& cloud, const ScanGrid& grid, const std::vector<std::uint8_t>& candidate,
@@ -315,16 +326,6 @@ class LatticeVote {
   // cut off with it, and on its own could look slender. Points within about kFringe of a surface
   // (in the same or a neighbouring kFringe cell) are its fringe: they vote wide.
   void markFringe() {
-    const float leaf = kFringe;
-    const auto cellOf = [leaf](const Eigen::Vector3f& p) {
-      return std::array<std::int64_t, 3>{static_cast<std::int64_t>(std::floor(p.x() / leaf)),
-                                         static_cast<std::int64_t>(std::floor(p.y() / leaf)),
-                                         static_cast<std::int64_t>(std::floor(p.z() / leaf))};
-    };
-    const auto key = [](std::int64_t x, std::int64_t y, std::int64_t z) {
-      return (static_cast<std::uint64_t>(x & 0x1FFFFF) << 42) | (static_cast<std::uint64_t>(y & 0x1FFFFF) << 21) |
-             static_cast<std::uint64_t>(z & 0x1FFFFF);
-    };
     const std::size_t n = cloud_.points.size();
     std::size_t count = 0;
     for (std::size_t i = 0; i < n; ++i) count += surface_[i];
@@ -341,19 +342,20 @@ class LatticeVote {
     };
     for (std::size_t i = 0; i < n; ++i) {
       if (!surface_[i]) continue;
-      const auto c = cellOf(cloud_.points[i]);
-      const std::uint64_t k = key(c[0], c[1], c[2]);
+      const Cell c = cellOf(cloud_.points[i], kFringe);
+      const std::uint64_t k = cellKey(c[0], c[1], c[2]);
       keys[slotOf(k)] = k;
     }
     for (std::size_t i = 0; i < n; ++i) {
       if (surface_[i] || !isCandidate(static_cast<int>(i))) continue;
-      const auto c = cellOf(cloud_.points[i]);
+      const Cell c = cellOf(cloud_.points[i], kFringe);
       for (std::int64_t dx = -1; dx <= 1 && !fringe_[i]; ++dx)
         for (std::int64_t dy = -1; dy <= 1 && !fringe_[i]; ++dy)
           for (std::int64_t dz = -1; dz <= 1 && !fringe_[i]; ++dz)
-            fringe_[i] = keys[slotOf(key(c[0] + dx, c[1] + dy, c[2] + dz))] != kFree;
+            fringe_[i] = keys[slotOf(cellKey(c[0] + dx, c[1] + dy, c[2] + dz))] != kFree;
     }
   }
+
 
   int root(int a) {
     while (parent_[static_cast<std::size_t>(a)] != a)
@@ -373,10 +375,6 @@ class LatticeVote {
   template <typename Take, typename Join>
   void joinInSpace(Take take, Join join) {
     const float leaf = static_cast<float>(config_.joinDistance);
-    const auto key = [](std::int64_t x, std::int64_t y, std::int64_t z) {
-      return (static_cast<std::uint64_t>(x & 0x1FFFFF) << 42) | (static_cast<std::uint64_t>(y & 0x1FFFFF) << 21) |
-             static_cast<std::uint64_t>(z & 0x1FFFFF);
-    };
     std::size_t count = 0;
     for (std::size_t i = 0; i < cloud_.points.size(); ++i) count += take(static_cast<int>(i));
     std::size_t slots = 64;
@@ -389,14 +387,11 @@ class LatticeVote {
       while (keys[s] != kFree && keys[s] != k) s = (s + 1) & (slots - 1);
       return s;
     };
-    std::vector<std::array<std::int64_t, 3>> cells;
+    std::vector<Cell> cells;
     for (std::size_t i = 0; i < cloud_.points.size(); ++i) {
       if (!take(static_cast<int>(i))) continue;
-      const Eigen::Vector3f& p = cloud_.points[i];
-      const std::array<std::int64_t, 3> cell = {static_cast<std::int64_t>(std::floor(p.x() / leaf)),
-                                                static_cast<std::int64_t>(std::floor(p.y() / leaf)),
-                                                static_cast<std::int64_t>(std::floor(p.z() / leaf))};
-      const std::uint64_t k = key(cell[0], cell[1], cell[2]);
+      const Cell cell = cellOf(cloud_.points[i], leaf);
+      const std::uint64_t k = cellKey(cell[0], cell[1], cell[2]);
       const std::size_t s = slotOf(k);
       if (keys[s] == kFree) {
         keys[s] = k;
@@ -407,11 +402,11 @@ class LatticeVote {
       }
     }
     for (const auto& cell : cells) {
-      const int here = holder[slotOf(key(cell[0], cell[1], cell[2]))];
+      const int here = holder[slotOf(cellKey(cell[0], cell[1], cell[2]))];
       for (std::int64_t dx = -1; dx <= 1; ++dx)
         for (std::int64_t dy = -1; dy <= 1; ++dy)
           for (std::int64_t dz = -1; dz <= 1; ++dz) {
-            const std::size_t s = slotOf(key(cell[0] + dx, cell[1] + dy, cell[2] + dz));
+            const std::size_t s = slotOf(cellKey(cell[0] + dx, cell[1] + dy, cell[2] + dz));
             if (keys[s] != kFree) join(here, holder[s]);
           }
     }
