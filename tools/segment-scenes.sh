@@ -6,6 +6,7 @@
 # per_cloud.csv), false positives by class and the segmenter's p50 ms per cloud.
 # Usage: tools/segment-scenes.sh [--config NAME|FILE] [--implementation fast|reference]
 #                                [--count N] [--seed S] [--threads T] [--out DIR]
+#                                [--sensor FILE]   (sensors/..., from the repository root)
 #                                [--scenes "a b ..."] [--suite validation|holdout]
 # --scenes takes scene names (pylon = scenes/pylon.yaml), paths to scene YAML files
 # (scenes/validation/mast_square_x.yaml) and folders (every *.yaml directly inside, not
@@ -22,7 +23,7 @@ caller="$PWD"
 cd "$(dirname "$0")/.."
 root="$PWD"
 
-config=improved implementation=fast count=50 seed=99 threads=0 out=out/segment-scenes
+config=improved implementation=fast count=50 seed=99 threads=0 out=out/segment-scenes sensor=""
 words=()
 while [ $# -gt 0 ]; do
   [ $# -ge 2 ] || { echo "segment-scenes.sh: $1 needs a value (see the header of $0)" >&2; exit 2; }
@@ -33,6 +34,7 @@ while [ $# -gt 0 ]; do
     --seed) seed="$2"; shift 2 ;;
     --threads) threads="$2"; shift 2 ;;
     --out) out="$2"; shift 2 ;;
+    --sensor) sensor="$2"; shift 2 ;;
     --scenes) read -r -a more <<< "$2"; words+=("${more[@]}"); shift 2 ;;
     --suite)
       case "$2" in
@@ -94,11 +96,13 @@ mkdir -p "$out"
 for i in "${!keys[@]}"; do
   key=${keys[$i]} label=${labels[$i]} file=${paths[$i]}
   echo "segment-scenes.sh: $((i + 1))/${#keys[@]} $label" >&2
+  # Each sensor gets its own clouds (and predictions): the sensor's file stem tags the folders.
+  [ -z "$sensor" ] || key="$key@$(basename "${sensor%.*}")"
   data="$out/$key-$count-$seed"
   if ! { [ -f "$data/manifest.jsonl" ] && [ "$(wc -l < "$data/manifest.jsonl")" -ge "$count" ] &&
          ! [ "$file" -nt "$data/manifest.jsonl" ]; }; then
     "$trellis" generate --scene "$file" --count "$count" --seed "$seed" --out "$data" \
-      --threads "$threads" > /dev/null 2> "$out/generate-$key.log" || { cat "$out/generate-$key.log" >&2; exit 1; }
+      ${sensor:+--sensor "$sensor"} --threads "$threads" > /dev/null 2> "$out/generate-$key.log" || { cat "$out/generate-$key.log" >&2; exit 1; }
   fi
   "$trellis" segment --config "$config" --implementation "$implementation" --in "$data" \
     --out "$out/pred-$key" --threads "$threads" > /dev/null
@@ -136,6 +140,6 @@ left = {0, 8}
 for r in rows:
     print(" ".join(c.ljust(w[i]) if i in left else c.rjust(w[i]) for i, c in enumerate(r)).rstrip())
 '
-echo "($count clouds per scene, seed $seed, config $config, $implementation; str % = structure share of all"
+echo "($count clouds per scene, seed $seed, config $config, $implementation, sensor ${sensor:-the scene default}; str % = structure share of all"
 echo " returns; R<0.5 = clouds with recall < 0.5 / clouds whose structure is >= 1 % of their returns;"
 echo " reports under $out/eval-*/)"
