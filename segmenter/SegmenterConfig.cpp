@@ -168,6 +168,7 @@ void readFast(YamlMap& m, FastConfig& c) {
   c.minDistance = positive(m, "min_distance", c.minDistance);
   c.exactNeighbours = m.boolean("exact_neighbours", c.exactNeighbours);
   c.projectDense = m.boolean("project_dense", c.projectDense);
+  c.pclGround = m.boolean("pcl_ground", c.pclGround);
 }
 
 }  // namespace
@@ -268,7 +269,8 @@ std::string toYaml(const SegmenterConfig& c) {
       << "  distance_columns: " << c.fast.distanceColumns << "\n"
       << "  min_distance: " << c.fast.minDistance << "\n"
       << "  exact_neighbours: " << b(c.fast.exactNeighbours) << "\n"
-      << "  project_dense: " << b(c.fast.projectDense) << "\n";
+      << "  project_dense: " << b(c.fast.projectDense) << "\n"
+      << "  pcl_ground: " << b(c.fast.pclGround) << "\n";
   return out.str();
 }
 

@@ -127,6 +127,11 @@ struct FastConfig {
   // Dense (unorganized) clouds: projected onto their scan grid and searched like a range image
   // (true), or one kd-tree over the returns (false: for point sets that are not one lidar scan).
   bool projectDense = true;
+  // The coarse split (voxel grid + RANSAC) by PCL's own classes, as the reference runs it, so
+  // both implementations fit the same plane (true: the paper's configs, whose point is the same
+  // answers), or by Trellis's hash-table voxels and vectorised RANSAC (false: ~7 ms faster, own
+  // hypotheses - where the ground is ambiguous it can fit another plane than PCL).
+  bool pclGround = false;
 };
 
 struct SegmenterConfig {

@@ -29,7 +29,9 @@ PYTHON=/usr/bin/python3  # Debian's, which has numpy
 [[ -x "$TRELLIS" ]] || { echo "agreement.sh: $TRELLIS not built (tools/build.sh)" >&2; exit 1; }
 mkdir -p "$OUT"
 # The coarse split alone: without_fine.yaml with `name: split` and its density section off.
-sed -e 's/^name: .*/name: split/' -e '/^density:/,$d' segmenter/configs/without_fine.yaml > "$OUT/split.yaml"
+# (the density block is its unindented key and the indented lines after it)
+awk '/^[^ #]/ { skip = ($0 ~ /^density:/) } !skip' segmenter/configs/without_fine.yaml |
+  sed -e 's/^name: .*/name: split/' > "$OUT/split.yaml"
 printf 'density:\n  enabled: false\n' >> "$OUT/split.yaml"
 
 for config in "$OUT/split.yaml" "${CONFIGS[@]}"; do

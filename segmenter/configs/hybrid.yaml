@@ -26,3 +26,5 @@ density:
 fast:
   exact_neighbours: true      # the fine stage's neighbours are PCL's exact k nearest (the default), so
                               # fast labels what reference does; false: the window's first k, faster
+  pcl_ground: true            # the coarse split by PCL's VoxelGrid + SACSegmentation, as reference: the same
+                              # plane in both implementations; false: Trellis's own, ~7 ms faster

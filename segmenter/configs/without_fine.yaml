@@ -23,3 +23,6 @@ density:
   enabled: true
   radius: 0.1                 # m
   min_neighbours: 5
+fast:
+  pcl_ground: true            # the coarse split by PCL's VoxelGrid + SACSegmentation, as reference: the same
+                              # plane in both implementations; false: Trellis's own, ~7 ms faster

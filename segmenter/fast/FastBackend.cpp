@@ -8,6 +8,7 @@
 #include "segmenter/LocalShape.hpp"
 #include "segmenter/fast/ExactKnn.hpp"
 #include "segmenter/fast/VoxelCentroids.hpp"
+#include "segmenter/reference/ReferenceBackend.hpp"
 
 namespace trellis::segmenter::fast {
 
@@ -59,6 +60,7 @@ FastBackend::FastBackend(const LabelledCloud& cloud, const SegmenterConfig& conf
       fine_(threadFineArrays()) {}
 
 std::vector<Eigen::Vector3f> FastBackend::voxels(const PointSets& sets, float leaf) const {
+  if (config_.fast.pclGround) return reference::pclVoxelCentroids(cloud_.points, sets.validIds, leaf);
   std::vector<Eigen::Vector3f> out;
   if (leaf > 0) {
     voxelCentroids(cloud_.points, sets.validIds, leaf, out);
@@ -71,6 +73,7 @@ std::vector<Eigen::Vector3f> FastBackend::voxels(const PointSets& sets, float le
 
 PlaneFit FastBackend::fitPlane(const std::vector<Eigen::Vector3f>& voxels, const CoarseConfig& config,
                                double solidAngle) const {
+  if (config_.fast.pclGround) return reference::pclGroundPlane(voxels, config, solidAngle);
   return fitGroundPlane(voxels, config, solidAngle);
 }
 

@@ -63,22 +63,37 @@ XyzCloud::Ptr ReferenceBackend::subset(const std::vector<int>& ids) const {
   return out;
 }
 
-std::vector<Eigen::Vector3f> ReferenceBackend::voxels(const PointSets&, float leaf) const {
-  if (leaf <= 0) return asVectors(*returns_);
+std::vector<Eigen::Vector3f> pclVoxelCentroids(const std::vector<Eigen::Vector3f>& points, const std::vector<int>& ids,
+                                               float leaf) {
+  auto cloud = std::make_shared<XyzCloud>();
+  cloud->reserve(ids.size());
+  for (int i : ids) {
+    const Eigen::Vector3f& p = points[static_cast<std::size_t>(i)];
+    cloud->push_back(pcl::PointXYZ(p.x(), p.y(), p.z()));
+  }
+  if (leaf <= 0) return asVectors(*cloud);
   XyzCloud out;
   pcl::VoxelGrid<pcl::PointXYZ> grid;
   grid.setLeafSize(leaf, leaf, leaf);
-  grid.setInputCloud(returns_);
+  grid.setInputCloud(cloud);
   grid.filter(out);
   return asVectors(out);
 }
 
-PlaneFit ReferenceBackend::fitPlane(const std::vector<Eigen::Vector3f>& voxels, const CoarseConfig& config,
-                                    double solidAngle) const {
+PlaneFit pclGroundPlane(const std::vector<Eigen::Vector3f>& voxels, const CoarseConfig& config, double solidAngle) {
   XyzCloud cloud;
   cloud.reserve(voxels.size());
   for (const auto& p : voxels) cloud.push_back(pcl::PointXYZ(p.x(), p.y(), p.z()));
   return groundPlane(cloud, config, solidAngle);
+}
+
+std::vector<Eigen::Vector3f> ReferenceBackend::voxels(const PointSets& sets, float leaf) const {
+  return pclVoxelCentroids(cloud_.points, sets.validIds, leaf);
+}
+
+PlaneFit ReferenceBackend::fitPlane(const std::vector<Eigen::Vector3f>& voxels, const CoarseConfig& config,
+                                    double solidAngle) const {
+  return pclGroundPlane(voxels, config, solidAngle);
 }
 
 void ReferenceBackend::normals(const PointSets& sets, const FineConfig& config) {

@@ -25,6 +25,13 @@ using XyzCloud = pcl::PointCloud<pcl::PointXYZ>;
 // RANSAC (not in PCL). pixelSolidAngle: see fitGroundPlane.
 PlaneFit groundPlane(const XyzCloud& voxels, const CoarseConfig& config, double pixelSolidAngle);
 
+// pcl::VoxelGrid centroids of points[ids] (in PCL's order), and pcl::SACSegmentation (or the
+// improved score) on them: the reference's coarse split, which the fast backend can also take
+// (fast.pcl_ground) so that both implementations fit the same plane.
+std::vector<Eigen::Vector3f> pclVoxelCentroids(const std::vector<Eigen::Vector3f>& points, const std::vector<int>& ids,
+                                               float leaf);
+PlaneFit pclGroundPlane(const std::vector<Eigen::Vector3f>& voxels, const CoarseConfig& config, double solidAngle);
+
 class ReferenceBackend {
  public:
   ReferenceBackend(const LabelledCloud& cloud, const SegmenterConfig& config, const ScanGrid& grid,

@@ -88,7 +88,7 @@ TEST(SegmenterConfig, ResolvedYamlRoundTrips) {
   c.objects = {true, 0.35, 0.6, false, 2.5, 0.12, 0.25, 1024, 64, 33.0, 0.04, 0.02};
   c.feet = {true, 50.0, 25.0, 0.25, 9, 12};
   c.density = {false, 0.15, 4, true, 2.0, 2048};
-  c.fast = {2.5, 5.0, 2.5, 0.12, true, false};
+  c.fast = {2.5, 5.0, 2.5, 0.12, false, false, true};
   const SegmenterConfig b = loadSegmenterConfig(writeTemp("resolved.yaml", toYaml(c)));
   EXPECT_EQ(b.name, c.name);
   EXPECT_EQ(b.implementation, c.implementation);
@@ -123,7 +123,7 @@ TEST(SegmenterConfig, ResolvedYamlRoundTrips) {
             std::tie(c.density.enabled, c.density.radius, c.density.minNeighbours, c.density.rangeAdaptive,
                      c.density.rangeFactor, c.density.columns));
   EXPECT_EQ(std::tie(b.fast.nearestHalfDeg, b.fast.radiusHalfDeg, b.fast.distanceColumns, b.fast.minDistance,
-                     b.fast.exactNeighbours, b.fast.projectDense),
+                     b.fast.exactNeighbours, b.fast.projectDense, b.fast.pclGround),
             std::tie(c.fast.nearestHalfDeg, c.fast.radiusHalfDeg, c.fast.distanceColumns, c.fast.minDistance,
-                     c.fast.exactNeighbours, c.fast.projectDense));
+                     c.fast.exactNeighbours, c.fast.projectDense, c.fast.pclGround));
 }
