@@ -57,6 +57,7 @@ add_library(trellis_scene
   scene/HeightGrid.cpp
   scene/BoxObjects.cpp
   scene/LatticeObject.cpp
+  scene/FamilyObjects.cpp
   scene/FrameObject.cpp
   scene/PlacementRules.cpp
   scene/TrussObject.cpp
@@ -101,3 +102,10 @@ target_link_libraries(trellis PRIVATE trellis_raycast trellis_bench trellis_io t
   trellis_segment_run trellis_evaluation CLI11::CLI11 TBB::tbb trellis_warnings)
 target_compile_definitions(trellis PRIVATE TRELLIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   TRELLIS_VERSION="${PROJECT_VERSION}")
+
+# Pictures of drawn scenes (`trellis scene render`), ray cast through the scanner's Embree scene.
+add_library(trellis_render
+  render/SceneRender.cpp
+  render/PixelFont.cpp)
+target_link_libraries(trellis_render PUBLIC trellis_raycast trellis_io PRIVATE trellis_warnings)
+target_link_libraries(trellis PRIVATE trellis_render)

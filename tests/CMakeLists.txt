@@ -41,6 +41,7 @@ trellis_add_test(test_generate_cli SOURCES test_generate_cli.cpp LIBS trellis_io
 add_dependencies(test_generate_cli trellis)
 trellis_add_test(test_dataset SOURCES test_dataset.cpp LIBS trellis_dataset)
 trellis_add_test(test_scene_authoring SOURCES test_scene_authoring.cpp LIBS trellis_raycast)
+trellis_add_test(test_render SOURCES test_render.cpp LIBS trellis_render)
 trellis_add_test(test_scene_builders SOURCES test_scene_builders.cpp LIBS trellis_raycast)
 trellis_add_test(test_scene_cli SOURCES test_scene_cli.cpp LIBS trellis_core)
 add_dependencies(test_scene_cli trellis)

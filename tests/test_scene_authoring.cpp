@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <set>
 
 #include <gtest/gtest.h>
@@ -418,6 +419,108 @@ TEST(ProfileOrientation, WhichSizeWins) {
   EXPECT_TRUE(hasVertex(resized.meshes[0], {0, 0.03f, 0.03f})) << "the 0.02 wall kept at the new size";
   const Scene sized = oneMember("{from: [0, 0, 0], to: [1, 0, 0], profile: {type: hollow_box, size: [0.4, 0.4]}}", hollow);
   EXPECT_TRUE(hasVertex(sized.meshes[0], {0, 0.18f, 0.18f})) << "thickness inherited from the lattice's profile";
+}
+
+// ---- parametric families ----
+
+std::map<std::uint32_t, int> partCounts(const Scene& scene) {
+  std::map<std::uint32_t, int> counts;
+  for (const auto& m : scene.members) ++counts[m.part];
+  return counts;
+}
+
+Scene family(const std::string& object, const std::string& ground = "") {
+  static int n = 0;
+  return loadSceneFile(writeTemp("family" + std::to_string(n++) + ".yaml",
+                                 ground + "objects:\n  - " + object + "\nsensor: {region: {min: [40, 40, 9], max: [40, 40, 9]}}\n"));
+}
+
+TEST(Families, MastBracingsHaveTheirMembers) {
+  const int n = 6;
+  auto members = [&](const std::string& keys) {
+    return partCounts(family("{type: mast, panels: " + std::to_string(n) + ", " + keys + "}"));
+  };
+  // Square: 4 legs per panel, a strut per face at every panel top, braces per face and panel.
+  EXPECT_EQ(members("bracing: x"), (std::map<std::uint32_t, int>{{1, 4 * n}, {2, 4 * n}, {3, 8 * n}}));
+  EXPECT_EQ(members("bracing: zigzag, section: triangular"), (std::map<std::uint32_t, int>{{1, 3 * n}, {2, 3 * n}, {3, 3 * n}}));
+  EXPECT_EQ(members("bracing: k, horizontals: false"), (std::map<std::uint32_t, int>{{1, 4 * n}, {2, 4 * n}, {3, 8 * n}}))
+      << "K-bracing keeps the struts its braces meet";
+  EXPECT_EQ(members("bracing: diamond, horizontals: false"), (std::map<std::uint32_t, int>{{1, 4 * n}, {3, 16 * n}}));
+  EXPECT_EQ(members("bracing: none, arms: [{height: 9, reach: 3}]"),
+            (std::map<std::uint32_t, int>{{1, 4 * n}, {2, 4 * n}, {14, 8}}));
+}
+
+TEST(Families, MastTapersAndTurnsItsLegHeelsOutwards) {
+  const Scene tapered = family("{type: mast, base_width: 3, top_width: 1, height: 10, panels: 5}");
+  Eigen::AlignedBox3f top, bottom;
+  for (const auto& mesh : tapered.meshes)
+    for (const auto& v : mesh.vertices) (v.z() > 9.9f ? top : bottom).extend(v);
+  EXPECT_NEAR(top.max().x(), 0.5f, 0.12f);
+  EXPECT_NEAR(bottom.max().x(), 1.5f, 0.12f);
+  // A straight mast: the vertex of a leg farthest from the mast's axis is the heel, one half
+  // diagonal of the 0.1 m envelope beyond the leg's axis.
+  const Scene straight = family("{type: mast, base_width: 2, height: 6, panels: 2, bracing: none, horizontals: false}");
+  for (std::size_t i = 0; i < straight.members.size(); ++i) {
+    const Member& m = straight.members[i];
+    double farthest = 0;
+    for (const auto& v : straight.meshes[i].vertices) farthest = std::max(farthest, std::hypot(static_cast<double>(v.x()), static_cast<double>(v.y())));
+    EXPECT_NEAR(farthest, m.from.head<2>().norm() + 0.05 * std::sqrt(2.0), 1e-5) << "leg " << i;
+  }
+}
+
+TEST(Families, GirderPatternsBraceAsTheirNamesSay) {
+  const int n = 8;
+  const Scene warren = family("{type: truss_girder, pattern: warren, panels: 8, span: 16}");
+  EXPECT_EQ(partCounts(warren), (std::map<std::uint32_t, int>{{2, n}, {3, 4 * n}, {8, 2 * (n - 1)}, {9, 2 * n}, {10, n + 1 + 2 * n}}));
+  for (const std::string kind : {"pratt", "howe"}) {
+    const Scene g = family("{type: truss_girder, pattern: " + kind + ", panels: 8, span: 16, deck: false, top_bracing: false}");
+    EXPECT_EQ(partCounts(g), (std::map<std::uint32_t, int>{{1, 2 * (n + 1)}, {3, 2 * n}, {8, 2 * n}, {9, 2 * n}})) << kind;
+    for (const auto& m : g.members) {
+      if (m.part != 3) continue;
+      const Vec3 a = m.from, b = m.from + m.length * m.axes.col(0);
+      const Vec3& high = a.z() > b.z() ? a : b;
+      const Vec3& low = a.z() > b.z() ? b : a;
+      // Pratt's diagonals fall towards mid-span: their top end is the one nearer an abutment.
+      const bool topOutside = std::abs(high.x()) > std::abs(low.x());
+      EXPECT_EQ(topOutside, kind == "pratt") << kind << " at x " << 0.5 * (a.x() + b.x());
+    }
+  }
+  // Abutments: two blocks of class other under the chord ends, resting on the ground.
+  const Scene bridge = family("{type: truss_girder, span: 12, panels: 6, abutments: {size: [1, 3, 1.5]}, on_ground: true}",
+                              "ground: {type: terrain, size: [40, 40], cells: [80, 80], slope: [0.05, 0], amplitude: 0.2}\n");
+  int blocks = 0;
+  for (const auto& mesh : bridge.meshes) {
+    if (mesh.surface.part != static_cast<std::uint32_t>(Part::kAbutment)) continue;
+    ++blocks;
+    EXPECT_EQ(mesh.surface.semantic, SemanticClass::kOther);
+  }
+  EXPECT_EQ(blocks, 2);
+  EXPECT_NEAR(lowestOf(bridge, SemanticClass::kOther).gap, 0.0, 1e-3);
+}
+
+TEST(Families, ScaffoldHasStandardsLedgersTransomsBracesBoards) {
+  const int bays = 3, lifts = 4, across = 4;  // 1.0 m wide: four 0.225 m boards
+  const Scene s = family("{type: scaffold, bays: 3, lifts: 4, width: 1.0}");
+  EXPECT_EQ(partCounts(s), (std::map<std::uint32_t, int>{{1, 2 * (bays + 1) * lifts}, {2, 2 * bays * lifts},
+                                                         {3, bays * lifts}, {11, (bays + 1) * lifts},
+                                                         {12, across * bays * lifts}}));
+  EXPECT_EQ(partCounts(family("{type: scaffold, bays: 3, lifts: 4, boards: top, braces: false}"))[12], across * bays);
+}
+
+TEST(Families, EveryNumberMayBeDrawnPerCloud) {
+  const std::string path = writeTemp("family-random.yaml", R"(objects:
+  - {type: mast, panels: {uniform: [3, 9]}, height: {uniform: [8, 14]}, bracing: {choice: [x, k]}, section: {choice: [square, triangular]}}
+sensor: {region: {min: [40, 40, 9], max: [40, 40, 9]}}
+)");
+  const SceneTemplate t = loadSceneTemplate(path);
+  EXPECT_FALSE(t.isStatic());
+  std::set<std::size_t> sizes;
+  for (std::uint64_t cloud = 0; cloud < 20; ++cloud) {
+    const DrawnScene d = t.draw(1, cloud);
+    sizes.insert(d.scene.members.size());
+    EXPECT_NE(formatDrawnValues(d.values).find("\"objects[0].panels\""), std::string::npos);
+  }
+  EXPECT_GT(sizes.size(), 4u);
 }
 
 }  // namespace

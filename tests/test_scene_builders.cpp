@@ -136,7 +136,8 @@ TEST(Trees, SpeciesDifferAndCarryTreeLabels) {
 
 std::vector<std::string> shippedScenes() {
   return {"eval_reticular", "eval_reticular_bare", "terrain_reticular", "train_parallelepipeds", "train_successor",
-          "truss_orthogonal", "truss_crossed", "pylon", "climber_urdf"};
+          "truss_orthogonal", "truss_crossed", "pylon", "climber_urdf", "crane_mast", "transmission_tower",
+          "footbridge", "scaffolding"};
 }
 
 // Every triangle carries a class and an instance id; structure members have distinct ids.
@@ -166,7 +167,8 @@ TEST(ShippedScenes, GenerateCloudsWithTheirClasses) {
   const std::vector<std::pair<std::string, std::set<std::uint32_t>>> expected = {
       {"eval_reticular_bare", {1, 2}},  {"train_parallelepipeds", {1, 3, 4}}, {"truss_orthogonal", {1, 2, 4}},
       {"truss_crossed", {1, 2, 4}},     {"pylon", {1, 2, 4}},                 {"climber_urdf", {1, 2, 4, 5}},
-      {"eval_reticular", {1, 2, 4}},    {"train_successor", {1, 3, 4}}};
+      {"eval_reticular", {1, 2, 4}},    {"train_successor", {1, 3, 4}},       {"crane_mast", {1, 2, 4}},
+      {"transmission_tower", {1, 2, 3, 4}}, {"footbridge", {1, 2, 3, 4, 6}}, {"scaffolding", {1, 2, 3, 6}}};
   for (const auto& [name, classes] : expected) {
     const SceneTemplate t = loadSceneTemplate(kSource + "/scenes/" + name + ".yaml");
     DrawnScene d = t.draw(1, 0, false);

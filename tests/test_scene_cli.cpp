@@ -63,6 +63,25 @@ TEST(SceneGroundHeightCli, PrintsTheHeightUnderAPoint) {
   EXPECT_NE(run.err.find("none.yaml: the scene has no 'ground' to ask the height of"), std::string::npos) << run.err;
 }
 
+TEST(SceneRenderCli, WritesAPngAndRefusesBadOptionsInOneLine) {
+  const fs::path dir = sceneScratch("render");
+  const CliRun run = runTrellis("scene render scenes/footbridge.yaml --seed 2 --cloud 1 --color part --size 320x240 --out " +
+                                 (dir / "bridge.png").string(), dir);
+  ASSERT_EQ(run.exitCode, 0) << run.err;
+  EXPECT_NE(run.out.find("320x240, coloured by part"), std::string::npos) << run.out;
+  EXPECT_EQ(slurp(dir / "bridge.png").substr(0, 8), std::string("\x89PNG\r\n\x1a\n"));
+  for (const auto& [options, expected] : std::vector<std::pair<std::string, std::string>>{
+           {"--color kind", "--color must be class, instance or part, not 'kind'"},
+           {"--camera 1,2,3", "--camera must be six numbers EX,EY,EZ,TX,TY,TZ"},
+           {"--size 10x10", "--size must be WIDTHxHEIGHT, 16..8192 pixels each"}}) {
+    const CliRun bad = runTrellis("scene render scenes/footbridge.yaml " + options + " --out " + (dir / "x.png").string(), dir);
+    EXPECT_EQ(bad.exitCode, 1) << options;
+    EXPECT_NE(bad.err.find(expected), std::string::npos) << bad.err;
+    EXPECT_EQ(std::count(bad.err.begin(), bad.err.end(), '\n'), 1) << bad.err;
+    EXPECT_FALSE(fs::exists(dir / "x.png"));
+  }
+}
+
 TEST(GenerateCli, RandomScenesAreDrawnPerCloudAndReproducible) {
   const fs::path dir = sceneScratch("draws");
   const std::string base = "generate --scene scenes/train_parallelepipeds.yaml --count 3 --seed 5 ";

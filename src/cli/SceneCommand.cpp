@@ -10,7 +10,9 @@
 #include "cli/BenchClock.hpp"
 #include "cli/Commands.hpp"
 #include "core/Error.hpp"
+#include "io/AtomicFile.hpp"
 #include "raycast/EmbreeScene.hpp"
+#include "render/SceneRender.hpp"
 #include "scene/SceneExport.hpp"
 #include "scene/SceneFile.hpp"
 
@@ -27,7 +29,32 @@ struct SceneArgs {
   std::string out;
   bool values = false;
   double x = 0, y = 0;
+  std::string colour = "class";
+  std::string camera;  // "ex,ey,ez,tx,ty,tz"; empty: framed on the objects
+  double fovDeg = 45;
+  std::string size = "960x720";
+  bool noSensor = false;
+  bool noLegend = false;
 };
+
+std::vector<double> numbersOf(const std::string& text, const std::string& option) {
+  std::vector<double> out;
+  std::size_t at = 0;
+  while (at <= text.size()) {
+    const std::size_t comma = std::min(text.find(',', at), text.size());
+    try {
+      std::size_t used = 0;
+      const std::string item = text.substr(at, comma - at);
+      out.push_back(std::stod(item, &used));
+      if (used != item.size()) throw std::invalid_argument(item);
+    } catch (const std::exception&) {
+      throw Error(option + " must be numbers separated by commas, e.g. " +
+                  (option == "--camera" ? std::string("12,-16,9,0,0,3") : std::string("960x720")));
+    }
+    at = comma + 1;
+  }
+  return out;
+}
 
 void printSummary(const std::string& path, const SceneTemplate& t, const DrawnScene& d) {
   std::array<std::size_t, kClassCount> perClass{};
@@ -71,6 +98,45 @@ void runGroundHeight(const SceneArgs& args) {
   const DrawnScene d = t.draw(args.seed, args.cloud, false, false);
   if (!d.scene.groundHeight) throw Error(args.scene + ": the scene has no 'ground' to ask the height of");
   std::cout << std::setprecision(4) << std::fixed << d.scene.surfaceAt(args.x, args.y) << "\n";
+}
+
+void runRender(const SceneArgs& args) {
+  RenderOptions options;
+  if (args.colour == "class") options.colour = RenderColour::kClass;
+  else if (args.colour == "instance") options.colour = RenderColour::kInstance;
+  else if (args.colour == "part") options.colour = RenderColour::kPart;
+  else throw Error("--color must be class, instance or part, not '" + args.colour + "'");
+  const std::size_t x = args.size.find('x');
+  std::vector<double> size;
+  if (x != std::string::npos) size = numbersOf(args.size.substr(0, x) + "," + args.size.substr(x + 1), "--size");
+  if (size.size() != 2 || size[0] < 16 || size[1] < 16 || size[0] > 8192 || size[1] > 8192)
+    throw Error("--size must be WIDTHxHEIGHT, 16..8192 pixels each, e.g. 960x720");
+  const SceneTemplate t = loadSceneTemplate(args.scene);
+  const DrawnScene d = t.draw(args.seed, args.cloud, false, !args.noSensor);
+  const auto width = static_cast<std::uint32_t>(size[0]), height = static_cast<std::uint32_t>(size[1]);
+  options.camera = frameObjects(d.scene, width, height);
+  options.camera.fovDeg = args.fovDeg;
+  if (!(args.fovDeg > 1 && args.fovDeg < 170)) throw Error("--fov must be within 1..170 degrees");
+  if (!args.camera.empty()) {
+    const std::vector<double> v = numbersOf(args.camera, "--camera");
+    if (v.size() != 6) throw Error("--camera must be six numbers EX,EY,EZ,TX,TY,TZ: the eye and the point looked at");
+    options.camera.eye = Vec3(v[0], v[1], v[2]);
+    options.camera.target = Vec3(v[3], v[4], v[5]);
+    if ((options.camera.target - options.camera.eye).norm() < 1e-9) throw Error("--camera: the eye and the target must differ");
+    // Looking straight down or up: keep +y up on screen.
+    if ((options.camera.target - options.camera.eye).normalized().cross(Vec3::UnitZ()).norm() < 1e-6)
+      options.camera.up = Vec3::UnitY();
+  }
+  if (!args.noSensor) options.sensor = &d.sensorPose;
+  options.legend = !args.noLegend;
+  const EmbreeScene embree(d.scene);
+  const std::vector<std::uint8_t> png = encodePng(renderScene(embree, options));
+  writeFileAtomically(args.out, png.data(), png.size());
+  const Vec3& e = options.camera.eye;
+  const Vec3& c = options.camera.target;
+  std::cout << "wrote " << args.out << " (" << width << "x" << height << ", coloured by " << args.colour
+            << ", camera " << std::setprecision(2) << std::fixed << e.x() << "," << e.y() << "," << e.z() << ","
+            << c.x() << "," << c.y() << "," << c.z() << ")\n";
 }
 
 void runBench(const SceneArgs& args) {
@@ -123,7 +189,7 @@ void addSceneCommands(CLI::App& app) {
   validate->add_option("--draws", args->draws, "How many clouds' scenes to draw")->capture_default_str();
   validate->callback([args] { runValidate(*args); });
 
-  CLI::App* scene = app.add_subcommand("scene", "Scene tools: export a drawn scene as a labelled mesh, ask the ground height, bench draws.");
+  CLI::App* scene = app.add_subcommand("scene", "Scene tools: export a drawn scene as a labelled mesh, render it as a picture, ask the ground height, bench draws.");
   scene->require_subcommand(1);
   CLI::App* exporter = scene->add_subcommand(
       "export",
@@ -148,6 +214,25 @@ void addSceneCommands(CLI::App& app) {
   height->add_option("--seed", args->seed, "Seed, as given to trellis generate")->capture_default_str();
   height->add_option("--cloud", args->cloud, "Cloud index whose scene to draw")->capture_default_str();
   height->callback([args] { runGroundHeight(*args); });
+
+  CLI::App* render = scene->add_subcommand(
+      "render",
+      "Write a PNG of the scene of cloud --cloud at --seed: a perspective camera ray cast through the same Embree "
+      "scene the scanner sees, coloured by class, instance or part, the sensor pose marked (x red, y green, z blue), "
+      "with a legend. Without --camera the view frames every object but the ground.\n\nExample:\n"
+      "  trellis scene render scenes/pylon.yaml --seed 1 --color part --out pylon.png\n"
+      "  trellis scene render scenes/pylon.yaml --camera 30,-30,20,0,0,10 --fov 40 --out pylon.png");
+  render->add_option("FILE", args->scene, "Scene YAML")->required();
+  render->add_option("--out", args->out, "Output .png file")->required();
+  render->add_option("--seed", args->seed, "Seed, as given to trellis generate")->capture_default_str();
+  render->add_option("--cloud", args->cloud, "Cloud index whose scene to draw")->capture_default_str();
+  render->add_option("--color", args->colour, "class, instance or part")->capture_default_str();
+  render->add_option("--camera", args->camera, "EX,EY,EZ,TX,TY,TZ: the eye and the point it looks at (m)");
+  render->add_option("--fov", args->fovDeg, "Vertical field of view (degrees)")->capture_default_str();
+  render->add_option("--size", args->size, "WIDTHxHEIGHT in pixels")->capture_default_str();
+  render->add_flag("--no-sensor", args->noSensor, "Leave the sensor out (no placement, no marker)");
+  render->add_flag("--no-legend", args->noLegend, "Leave the legend out");
+  render->callback([args] { runRender(*args); });
 
   CLI::App* bench = scene->add_subcommand(
       "bench",

@@ -23,6 +23,8 @@ const std::vector<ObjectType>& objectTypes() {
   static const std::vector<ObjectType> types = {
       {"box", readBoxObject},   {"parallelepipeds", readParallelepipeds}, {"lattice", readLattice},
       {"truss", readTruss},     {"trees", readTrees},                     {"mesh", readMeshObject},
+      {"mast", readMast},       {"tower", readMast},                      {"truss_girder", readGirder},
+      {"scaffold", readScaffold},
   };
   return types;
 }

@@ -62,6 +62,9 @@ std::unique_ptr<ObjectTemplate> readBoxObject(YamlMap& map, const ReadContext& c
 std::unique_ptr<ObjectTemplate> readParallelepipeds(YamlMap& map, const ReadContext& context);
 std::unique_ptr<ObjectTemplate> readLattice(YamlMap& map, const ReadContext& context);
 std::unique_ptr<ObjectTemplate> readTruss(YamlMap& map, const ReadContext& context);
+std::unique_ptr<ObjectTemplate> readMast(YamlMap& map, const ReadContext& context);
+std::unique_ptr<ObjectTemplate> readGirder(YamlMap& map, const ReadContext& context);
+std::unique_ptr<ObjectTemplate> readScaffold(YamlMap& map, const ReadContext& context);
 std::unique_ptr<ObjectTemplate> readTrees(YamlMap& map, const ReadContext& context);
 std::unique_ptr<ObjectTemplate> readMeshObject(YamlMap& map, const ReadContext& context);
 std::unique_ptr<ObjectTemplate> readGround(YamlMap& map, const ReadContext& context);
