@@ -419,16 +419,19 @@ class LatticeVote {
   std::vector<std::uint8_t> keepLatticeObjects() {
     const std::size_t n = cloud_.points.size();
     std::vector<int> seen(n, 0), slender(n, 0), size(n, 0);
-    std::vector<std::uint8_t> cut(n, 0);  // the object reaches the top or bottom of the view
+    // The object reaches the top or bottom of the view, or a surface: its joints to the rest of
+    // its lattice may be out of view, or merged with the surface it touches (a ledger under a
+    // scaffold board).
+    std::vector<std::uint8_t> cut(n, 0);
     for (std::size_t i = 0; i < n; ++i) {
       if (!isCandidate(static_cast<int>(i)) || isSurface(static_cast<int>(i))) continue;
       const auto r = static_cast<std::size_t>(root(static_cast<int>(i)));
-      const bool isWide = wideDirections_[i] == 4 || fringe_[i], isSlender = slender_[i] && !isWide;
+      const bool isWide = wideDirections_[i] == 4 || (fringe_[i] && !slender_[i]), isSlender = slender_[i] && !isWide;
       seen[r] += isSlender || isWide;
       slender[r] += isSlender;
       ++size[r];
       const int row = image_.rowOf(static_cast<int>(i));
-      cut[r] |= row == 0 || row == image_.height - 1;
+      cut[r] |= row == 0 || row == image_.height - 1 || fringe_[i];
     }
     std::vector<std::uint8_t> lattice(n, 0);
     for (std::size_t r = 0; r < n; ++r)
@@ -446,8 +449,8 @@ class LatticeVote {
 
   // A lattice is members joined at nodes in more than one direction. An object whose points all
   // lie within a member's width of one line is one straight member on its own - a lamp post, a
-  // guy wire, a person, a pipe, a loose beam on the ground - and not a lattice. Unless the view
-  // cuts it: a lattice member running out of the field of view may be joined to the rest there.
+  // guy wire, a person, a pipe, a loose beam on the ground - and not a lattice. Unless it is cut
+  // (by the view, or by a surface it touches): it may be joined to the rest of a lattice there.
   void rejectLoneMembers(const std::vector<int>& size, const std::vector<std::uint8_t>& cut,
                          std::vector<std::uint8_t>& lattice) {
     const std::size_t n = cloud_.points.size();
