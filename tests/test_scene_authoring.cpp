@@ -355,6 +355,15 @@ sensor:
   const std::string path = writeTemp("stance-parts.yaml", head + "  members: {parts: [2], objects: [other]}\n");
   const DrawnScene d = loadSceneTemplate(path).draw(1, 0, false, false);
   for (std::uint64_t i = 0; i < 300; ++i) EXPECT_GT(sampleSensorPose(d.scene, 3, i).translation().x(), 5.0);
+  // A filter no member of this draw passes is one clear error, not a pose somewhere else.
+  const std::string none = writeTemp("stance-none.yaml", head + "  members: {parts: [7]}\n");
+  const DrawnScene e = loadSceneTemplate(none).draw(1, 0, false, false);
+  try {
+    sampleSensorPose(e.scene, 3, 0);
+    FAIL() << "expected an error";
+  } catch (const Error& error) {
+    EXPECT_NE(std::string(error.what()).find("no member matches the sensor's 'members'"), std::string::npos) << error.what();
+  }
 }
 
 // The orientation facts scenes/README.md states, each pinned on a member's mesh.
