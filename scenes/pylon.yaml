@@ -4,7 +4,9 @@
 # side for the conductors. Legs are 120 x 120 x 10 mm angles, struts and braces 80 x 80 x 6 mm,
 # arm chords 100 x 100 x 8 mm. Nodes are named <level><corner>: levels 0 (z 0) to 4 (z 22), corners
 # a (+x +y), b (-x +y), c (-x -y), d (+x -y); arm tips are arm_e (+x) and arm_w (-x). The sensor
-# rides a climbing robot on the members.
+# rides a climbing robot on the members. Each level's legs, struts and face bracing are written
+# once for corner a (or face a-b) and turned a quarter at a time to the other three (`repeat:
+# turn_deg`); this draws exactly the clouds of the member-by-member file it replaced.
 name: pylon
 ground:
   type: terrain
@@ -47,73 +49,21 @@ objects:
       arm_e: [6, 0, 18]
       arm_w: [-6, 0, 18]
     members:
-      # legs
-      - {from: 0a, to: 1a, profile: {type: l_angle, size: [0.12, 0.12], thickness: 0.01}}
-      - {from: 0b, to: 1b, profile: {type: l_angle, size: [0.12, 0.12], thickness: 0.01}}
-      - {from: 0c, to: 1c, profile: {type: l_angle, size: [0.12, 0.12], thickness: 0.01}}
-      - {from: 0d, to: 1d, profile: {type: l_angle, size: [0.12, 0.12], thickness: 0.01}}
-      - {from: 1a, to: 2a, profile: {type: l_angle, size: [0.12, 0.12], thickness: 0.01}}
-      - {from: 1b, to: 2b, profile: {type: l_angle, size: [0.12, 0.12], thickness: 0.01}}
-      - {from: 1c, to: 2c, profile: {type: l_angle, size: [0.12, 0.12], thickness: 0.01}}
-      - {from: 1d, to: 2d, profile: {type: l_angle, size: [0.12, 0.12], thickness: 0.01}}
-      - {from: 2a, to: 3a, profile: {type: l_angle, size: [0.12, 0.12], thickness: 0.01}}
-      - {from: 2b, to: 3b, profile: {type: l_angle, size: [0.12, 0.12], thickness: 0.01}}
-      - {from: 2c, to: 3c, profile: {type: l_angle, size: [0.12, 0.12], thickness: 0.01}}
-      - {from: 2d, to: 3d, profile: {type: l_angle, size: [0.12, 0.12], thickness: 0.01}}
-      - {from: 3a, to: 4a, profile: {type: l_angle, size: [0.12, 0.12], thickness: 0.01}}
-      - {from: 3b, to: 4b, profile: {type: l_angle, size: [0.12, 0.12], thickness: 0.01}}
-      - {from: 3c, to: 4c, profile: {type: l_angle, size: [0.12, 0.12], thickness: 0.01}}
-      - {from: 3d, to: 4d, profile: {type: l_angle, size: [0.12, 0.12], thickness: 0.01}}
-      # horizontal struts at every level above the ground
-      - {from: 1a, to: 1b}
-      - {from: 1b, to: 1c}
-      - {from: 1c, to: 1d}
-      - {from: 1d, to: 1a}
-      - {from: 2a, to: 2b}
-      - {from: 2b, to: 2c}
-      - {from: 2c, to: 2d}
-      - {from: 2d, to: 2a}
-      - {from: 3a, to: 3b}
-      - {from: 3b, to: 3c}
-      - {from: 3c, to: 3d}
-      - {from: 3d, to: 3a}
-      - {from: 4a, to: 4b}
-      - {from: 4b, to: 4c}
-      - {from: 4c, to: 4d}
-      - {from: 4d, to: 4a}
-      # X-bracing on each face of each panel
-      - {from: 0a, to: 1b}
-      - {from: 0b, to: 1a}
-      - {from: 0b, to: 1c}
-      - {from: 0c, to: 1b}
-      - {from: 0c, to: 1d}
-      - {from: 0d, to: 1c}
-      - {from: 0d, to: 1a}
-      - {from: 0a, to: 1d}
-      - {from: 1a, to: 2b}
-      - {from: 1b, to: 2a}
-      - {from: 1b, to: 2c}
-      - {from: 1c, to: 2b}
-      - {from: 1c, to: 2d}
-      - {from: 1d, to: 2c}
-      - {from: 1d, to: 2a}
-      - {from: 1a, to: 2d}
-      - {from: 2a, to: 3b}
-      - {from: 2b, to: 3a}
-      - {from: 2b, to: 3c}
-      - {from: 2c, to: 3b}
-      - {from: 2c, to: 3d}
-      - {from: 2d, to: 3c}
-      - {from: 2d, to: 3a}
-      - {from: 2a, to: 3d}
-      - {from: 3a, to: 4b}
-      - {from: 3b, to: 4a}
-      - {from: 3b, to: 4c}
-      - {from: 3c, to: 4b}
-      - {from: 3c, to: 4d}
-      - {from: 3d, to: 4c}
-      - {from: 3d, to: 4a}
-      - {from: 3a, to: 4d}
+      # legs: corner a of each panel, turned to b, c and d (a quarter turn each)
+      - {members: [{from: 0a, to: 1a, profile: &leg {type: l_angle, size: [0.12, 0.12], thickness: 0.01}}], repeat: {count: 4, turn_deg: 90}}
+      - {members: [{from: 1a, to: 2a, profile: *leg}], repeat: {count: 4, turn_deg: 90}}
+      - {members: [{from: 2a, to: 3a, profile: *leg}], repeat: {count: 4, turn_deg: 90}}
+      - {members: [{from: 3a, to: 4a, profile: *leg}], repeat: {count: 4, turn_deg: 90}}
+      # horizontal struts at every level above the ground: a-b, turned to b-c, c-d, d-a
+      - {members: [{from: 1a, to: 1b}], repeat: {count: 4, turn_deg: 90}}
+      - {members: [{from: 2a, to: 2b}], repeat: {count: 4, turn_deg: 90}}
+      - {members: [{from: 3a, to: 3b}], repeat: {count: 4, turn_deg: 90}}
+      - {members: [{from: 4a, to: 4b}], repeat: {count: 4, turn_deg: 90}}
+      # X-bracing on each face of each panel: the a-b face, turned to the other three
+      - {members: [{from: 0a, to: 1b}, {from: 0b, to: 1a}], repeat: {count: 4, turn_deg: 90}}
+      - {members: [{from: 1a, to: 2b}, {from: 1b, to: 2a}], repeat: {count: 4, turn_deg: 90}}
+      - {members: [{from: 2a, to: 3b}, {from: 2b, to: 3a}], repeat: {count: 4, turn_deg: 90}}
+      - {members: [{from: 3a, to: 4b}, {from: 3b, to: 4a}], repeat: {count: 4, turn_deg: 90}}
       # cross-arm: lower chords from the 18 m nodes, upper ties from the 22 m nodes
       - {from: 3a, to: arm_e, profile: {type: l_angle, size: [0.1, 0.1], thickness: 0.008}}
       - {from: 4a, to: arm_e, profile: {type: l_angle, size: [0.1, 0.1], thickness: 0.008}}

@@ -284,6 +284,23 @@ sensor: {region: {min: [9, 9, 1], max: [9, 9, 1]}}
   EXPECT_EQ(joints, 8u + 16u);
 }
 
+// A turned copy of a member is the very member written out: same vertices to the bit, so files
+// rewritten with repeat keep their clouds (scenes/pylon.yaml was).
+TEST(Repetition, TurnedCopiesEqualMembersWrittenOut) {
+  const std::string head = "objects:\n  - type: lattice\n    profile: {type: l_angle, size: [0.12, 0.1], thickness: 0.01}\n"
+                           "    nodes: {a: [3, 3, 0], b: [-3, 3, 0], c: [-3, -3, 0], d: [3, -3, 0], A: [2.2, 2.2, 6], B: [-2.2, 2.2, 6],"
+                           " C: [-2.2, -2.2, 6], D: [2.2, -2.2, 6]}\n    members:\n";
+  const std::string tail = "sensor: {region: {min: [9, 9, 9], max: [9, 9, 9]}}\n";
+  const Scene written = loadSceneFile(writeTemp("written.yaml", head +
+      "      - {from: a, to: A}\n      - {from: b, to: B}\n      - {from: c, to: C}\n      - {from: d, to: D}\n"
+      "      - {from: a, to: B}\n      - {from: b, to: C}\n      - {from: c, to: D}\n      - {from: d, to: A}\n" + tail));
+  const Scene turned = loadSceneFile(writeTemp("turned.yaml", head +
+      "      - {members: [{from: a, to: A}], repeat: {count: 4, turn_deg: 90}}\n"
+      "      - {members: [{from: a, to: B}], repeat: {count: 4, turn_deg: 90}}\n" + tail));
+  ASSERT_EQ(written.meshes.size(), turned.meshes.size());
+  for (std::size_t i = 0; i < written.meshes.size(); ++i) EXPECT_EQ(written.meshes[i].vertices, turned.meshes[i].vertices) << i;
+}
+
 TEST(Repetition, MergeKeysExpandAsYamlSays) {
   const std::string path = writeTemp("merge.yaml", R"(objects:
   - type: lattice

@@ -46,7 +46,9 @@ MemberSpec transformMember(const MemberSpec& m, const Eigen::Affine3d& t) {
       want.col(2) = -want.col(2);
     }
   }
-  out.rollDeg = rollForWidth(out.from, out.to, want.col(1));
+  // On a 1e-9 degree grid, as the ends: a quarter turn of a roll-0 member is roll 0 exactly, so a
+  // file rewritten with repeat draws the very same meshes as one written member by member.
+  out.rollDeg = std::round(rollForWidth(out.from, out.to, want.col(1)) * 1e9) / 1e9;
   return out;
 }
 
