@@ -1,4 +1,4 @@
-# The evaluation environment of Soler et al., ICINCO 2023 (DESIGN §4): one reticular structure of
+# The evaluation environment of Soler et al., ICINCO 2023 (ARCHITECTURE.md, "Scenes"): one reticular structure of
 # 21 bars 0.2 x 0.2 x 4 m - 9 vertical posts at x in {-1.9, 0, 1.9}, y in {-2.1, 0, 2.1} and 6 beams
 # along x plus 6 along y at z = 0 and 1.9 m in the model frame - with the model origin 0.79 m above
 # flat ground (the posts' lower 1.21 m are buried, as in the authors' world). The sensor stands

@@ -1,4 +1,4 @@
-# The training environments of Soler et al., ICINCO 2023 (DESIGN §4), drawn afresh for every cloud:
+# The training environments of Soler et al., ICINCO 2023 (ARCHITECTURE.md, "Scenes"), drawn afresh for every cloud:
 # 20 hollow boxes of random size and uniform-SO(3) orientation, pushed >= 0.5 m off the sensor (the
 # boxes stand in for structure: class parallelepiped, a positive class of the binary task); 3-7 oak
 # and 3-7 pine trees 10-40 m away; one rolling terrain about 64 x 100 m with z from about -2.7 to

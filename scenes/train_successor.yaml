@@ -1,4 +1,4 @@
-# The successor work's training environments (DESIGN §4), drawn afresh per cloud: 100 boxes
+# The successor work's training environments (ARCHITECTURE.md, "Scenes"), drawn afresh per cloud: 100 boxes
 # 0.4-3.0 m long with 0.05-0.3 m sections (solid, uniform-SO(3) orientation, not overlapping,
 # pushed >= 0.5 m off the sensor), 50 trees at scale 0.5-3 within +-50 m, the sensor 1-2 m above
 # rolling ground with any orientation.

@@ -1,4 +1,4 @@
-# The successor papers' orthogonal truss (DESIGN §4): 2 x 2 x 3 cubic cells, node length 2.0 m,
+# The successor papers' orthogonal truss (ARCHITECTURE.md, "Scenes"): 2 x 2 x 3 cubic cells, node length 2.0 m,
 # square bars 0.15 m wide, a joint cube of the bar width at every node (36 joints, 75 bars, each
 # with its own instance id; part ids 1 vertical, 2 horizontal, 4 joint). The other published
 # variants are node_length/bar_width 1.5/0.10 and 1.0/0.05 (see truss_crossed.yaml for drawing

@@ -1,5 +1,5 @@
 // `box` (one parallelepiped) and `parallelepipeds` (a randomized set of them, the paper's
-// training clutter: DESIGN §4).
+// training clutter: ARCHITECTURE.md, "Scenes").
 #include <cmath>
 
 #include "scene/Builders.hpp"

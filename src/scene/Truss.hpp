@@ -1,5 +1,5 @@
 #pragma once
-// Parametric trusses (the successor papers' test structures, DESIGN §4): nx x ny x nz cubic
+// Parametric trusses (the successor papers' test structures, ARCHITECTURE.md, "Scenes"): nx x ny x nz cubic
 // cells of side `nodeLength`, bars of square section `barWidth`, a joint cube of the bar width at
 // every node; `crossed` adds diagonal braces on the vertical faces.
 #include <vector>
