@@ -31,6 +31,18 @@ add_library(trellis_warnings INTERFACE)
 target_compile_options(trellis_warnings INTERFACE -Wall -Wextra -Wpedantic -Wconversion -Wshadow
   $<$<BOOL:${TRELLIS_WARNINGS_AS_ERRORS}>:-Werror>)
 
+# One include root with a project prefix: every header is included as "trellis/<library>/X.hpp".
+# The libraries stay where the layout puts them (src/<library>, segmenter/); the build tree links
+# them under include/trellis/.
+set(TRELLIS_INCLUDE_ROOT ${PROJECT_BINARY_DIR}/include)
+file(MAKE_DIRECTORY ${TRELLIS_INCLUDE_ROOT}/trellis)
+foreach(library core sensor scene raycast io dataset bench render cli)
+  file(CREATE_LINK ${PROJECT_SOURCE_DIR}/src/${library} ${TRELLIS_INCLUDE_ROOT}/trellis/${library} SYMBOLIC)
+endforeach()
+file(CREATE_LINK ${PROJECT_SOURCE_DIR}/segmenter ${TRELLIS_INCLUDE_ROOT}/trellis/segmenter SYMBOLIC)
+add_library(trellis_headers INTERFACE)
+target_include_directories(trellis_headers INTERFACE ${TRELLIS_INCLUDE_ROOT})
+
 add_subdirectory(src)
 add_subdirectory(segmenter)
 

@@ -12,8 +12,6 @@ add_library(trellis_segmenter
   fast/ExactKnn.cpp
   fast/VoxelCentroids.cpp
   fast/FastBackend.cpp)
-# Headers are included as "segmenter/...".
-target_include_directories(trellis_segmenter PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(trellis_segmenter
   PUBLIC trellis_core
   PRIVATE ${PCL_COMMON_LIBRARIES} ${PCL_KDTREE_LIBRARIES} ${PCL_SEARCH_LIBRARIES}

@@ -1,4 +1,4 @@
-#include "segmenter/ClusterShape.hpp"
+#include "trellis/segmenter/ClusterShape.hpp"
 
 #include <algorithm>
 #include <limits>

@@ -5,7 +5,7 @@
 
 #include <Eigen/Core>
 
-#include "segmenter/SegmenterConfig.hpp"
+#include "trellis/segmenter/SegmenterConfig.hpp"
 
 namespace trellis::segmenter {
 

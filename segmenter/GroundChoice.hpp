@@ -10,10 +10,10 @@
 
 #include <Eigen/Core>
 
-#include "core/LabelledCloud.hpp"
-#include "segmenter/GroundPlane.hpp"
-#include "segmenter/LatticeObjects.hpp"
-#include "segmenter/SegmenterConfig.hpp"
+#include "trellis/core/LabelledCloud.hpp"
+#include "trellis/segmenter/GroundPlane.hpp"
+#include "trellis/segmenter/LatticeObjects.hpp"
+#include "trellis/segmenter/SegmenterConfig.hpp"
 
 namespace trellis::segmenter {
 

@@ -1,4 +1,4 @@
-#include "segmenter/GroundPlane.hpp"
+#include "trellis/segmenter/GroundPlane.hpp"
 
 #include <algorithm>
 #include <cmath>

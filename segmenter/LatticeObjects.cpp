@@ -1,12 +1,12 @@
-#include "segmenter/LatticeObjects.hpp"
+#include "trellis/segmenter/LatticeObjects.hpp"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
 
-#include "core/Rng.hpp"
-#include "segmenter/ClusterShape.hpp"
+#include "trellis/core/Rng.hpp"
+#include "trellis/segmenter/ClusterShape.hpp"
 
 namespace trellis::segmenter {
 

@@ -9,9 +9,9 @@
 #include <cstdint>
 #include <vector>
 
-#include "core/LabelledCloud.hpp"
-#include "segmenter/ScanGrid.hpp"
-#include "segmenter/SegmenterConfig.hpp"
+#include "trellis/core/LabelledCloud.hpp"
+#include "trellis/segmenter/ScanGrid.hpp"
+#include "trellis/segmenter/SegmenterConfig.hpp"
 
 namespace trellis::segmenter {
 

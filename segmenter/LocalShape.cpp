@@ -1,4 +1,4 @@
-#include "segmenter/LocalShape.hpp"
+#include "trellis/segmenter/LocalShape.hpp"
 
 #include <pcl/common/eigen.h>
 

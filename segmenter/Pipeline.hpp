@@ -21,16 +21,16 @@
 
 #include <Eigen/Core>
 
-#include "core/LabelledCloud.hpp"
-#include "segmenter/ClusterShape.hpp"
-#include "segmenter/GroundChoice.hpp"
-#include "segmenter/GroundPlane.hpp"
-#include "segmenter/LatticeObjects.hpp"
-#include "segmenter/LocalShape.hpp"
-#include "segmenter/ScanGrid.hpp"
-#include "segmenter/Segmenter.hpp"
-#include "segmenter/SegmenterConfig.hpp"
-#include "segmenter/StageClock.hpp"
+#include "trellis/core/LabelledCloud.hpp"
+#include "trellis/segmenter/ClusterShape.hpp"
+#include "trellis/segmenter/GroundChoice.hpp"
+#include "trellis/segmenter/GroundPlane.hpp"
+#include "trellis/segmenter/LatticeObjects.hpp"
+#include "trellis/segmenter/LocalShape.hpp"
+#include "trellis/segmenter/ScanGrid.hpp"
+#include "trellis/segmenter/Segmenter.hpp"
+#include "trellis/segmenter/SegmenterConfig.hpp"
+#include "trellis/segmenter/StageClock.hpp"
 
 namespace trellis::segmenter {
 

@@ -1,4 +1,4 @@
-#include "segmenter/ScanGrid.hpp"
+#include "trellis/segmenter/ScanGrid.hpp"
 
 #include <algorithm>
 #include <cmath>

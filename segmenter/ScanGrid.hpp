@@ -7,8 +7,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "core/LabelledCloud.hpp"
-#include "segmenter/SegmenterConfig.hpp"
+#include "trellis/core/LabelledCloud.hpp"
+#include "trellis/segmenter/SegmenterConfig.hpp"
 
 namespace trellis::segmenter {
 

@@ -1,8 +1,8 @@
-#include "segmenter/Segmenter.hpp"
+#include "trellis/segmenter/Segmenter.hpp"
 
-#include "segmenter/Pipeline.hpp"
-#include "segmenter/fast/FastBackend.hpp"
-#include "segmenter/reference/ReferenceBackend.hpp"
+#include "trellis/segmenter/Pipeline.hpp"
+#include "trellis/segmenter/fast/FastBackend.hpp"
+#include "trellis/segmenter/reference/ReferenceBackend.hpp"
 
 namespace trellis::segmenter {
 

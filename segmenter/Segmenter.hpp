@@ -10,8 +10,8 @@
 
 #include <Eigen/Core>
 
-#include "core/LabelledCloud.hpp"
-#include "segmenter/SegmenterConfig.hpp"
+#include "trellis/core/LabelledCloud.hpp"
+#include "trellis/segmenter/SegmenterConfig.hpp"
 
 namespace trellis::segmenter {
 

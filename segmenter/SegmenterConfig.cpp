@@ -1,9 +1,9 @@
-#include "segmenter/SegmenterConfig.hpp"
+#include "trellis/segmenter/SegmenterConfig.hpp"
 
 #include <sstream>
 
-#include "core/Error.hpp"
-#include "core/Yaml.hpp"
+#include "trellis/core/Error.hpp"
+#include "trellis/core/Yaml.hpp"
 
 namespace trellis::segmenter {
 

@@ -2,7 +2,7 @@
 // Per-stage wall time on the monotonic clock, appended to a SegmentResult.
 #include <chrono>
 
-#include "segmenter/Segmenter.hpp"
+#include "trellis/segmenter/Segmenter.hpp"
 
 namespace trellis::segmenter {
 

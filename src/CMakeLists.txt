@@ -6,9 +6,8 @@ add_library(trellis_core
   core/LabelledCloud.cpp
   core/Percentile.cpp
   core/Yaml.cpp)
-target_include_directories(trellis_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(trellis_core SYSTEM PUBLIC ${PCL_INCLUDE_DIRS})
-target_link_libraries(trellis_core PUBLIC Eigen3::Eigen yaml-cpp ${PCL_COMMON_LIBRARIES}
+target_link_libraries(trellis_core PUBLIC trellis_headers Eigen3::Eigen yaml-cpp ${PCL_COMMON_LIBRARIES}
   PRIVATE trellis_warnings)
 
 add_library(trellis_sensor

@@ -1,7 +1,7 @@
 #pragma once
 // Small scenes and sensors built in code, shared by the generator's tests.
-#include "scene/Builders.hpp"
-#include "sensor/SensorSpec.hpp"
+#include "trellis/scene/Builders.hpp"
+#include "trellis/sensor/SensorSpec.hpp"
 
 namespace trellis::test {
 

@@ -9,9 +9,9 @@
 #include <gtest/gtest.h>
 
 #include "TempFolder.hpp"
-#include "core/Error.hpp"
-#include "dataset/DatasetRun.hpp"
-#include "dataset/PaperCut.hpp"
+#include "trellis/core/Error.hpp"
+#include "trellis/dataset/DatasetRun.hpp"
+#include "trellis/dataset/PaperCut.hpp"
 
 namespace trellis {
 namespace {

@@ -12,7 +12,7 @@
 #include <pcl/io/pcd_io.h>
 #include <pcl/point_types.h>
 
-#include "core/Point.hpp"
+#include "trellis/core/Point.hpp"
 
 namespace {
 

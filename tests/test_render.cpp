@@ -2,8 +2,8 @@
 // should be (class, instance or part), the sky behind, the sensor marked, a legend.
 #include <gtest/gtest.h>
 
-#include "render/SceneRender.hpp"
-#include "scene/Builders.hpp"
+#include "trellis/render/SceneRender.hpp"
+#include "trellis/scene/Builders.hpp"
 
 namespace trellis {
 namespace {

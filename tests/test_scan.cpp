@@ -6,7 +6,7 @@
 #include <tbb/global_control.h>
 
 #include "TestScenes.hpp"
-#include "raycast/Scanner.hpp"
+#include "trellis/raycast/Scanner.hpp"
 
 namespace trellis {
 namespace {

@@ -7,10 +7,10 @@
 
 #include <gtest/gtest.h>
 
-#include "core/Error.hpp"
-#include "core/Rng.hpp"
-#include "scene/SceneFile.hpp"
-#include "scene/SensorPlacement.hpp"
+#include "trellis/core/Error.hpp"
+#include "trellis/core/Rng.hpp"
+#include "trellis/scene/SceneFile.hpp"
+#include "trellis/scene/SensorPlacement.hpp"
 
 namespace trellis {
 namespace {

@@ -10,12 +10,12 @@
 
 #include <gtest/gtest.h>
 
-#include "core/Error.hpp"
-#include "raycast/EmbreeScene.hpp"
-#include "scene/Builders.hpp"
-#include "scene/PlacementRules.hpp"
-#include "scene/SceneFile.hpp"
-#include "scene/SensorPlacement.hpp"
+#include "trellis/core/Error.hpp"
+#include "trellis/raycast/EmbreeScene.hpp"
+#include "trellis/scene/Builders.hpp"
+#include "trellis/scene/PlacementRules.hpp"
+#include "trellis/scene/SceneFile.hpp"
+#include "trellis/scene/SensorPlacement.hpp"
 
 namespace trellis {
 namespace {

@@ -10,16 +10,16 @@
 
 #include <gtest/gtest.h>
 
-#include "core/Rng.hpp"
-#include "raycast/EmbreeScene.hpp"
-#include "scene/Builders.hpp"
-#include "scene/SceneExport.hpp"
-#include "scene/SceneFile.hpp"
-#include "scene/SensorPlacement.hpp"
-#include "scene/TreeMesh.hpp"
-#include "raycast/Scanner.hpp"
-#include "scene/Truss.hpp"
-#include "sensor/SensorFile.hpp"
+#include "trellis/core/Rng.hpp"
+#include "trellis/raycast/EmbreeScene.hpp"
+#include "trellis/scene/Builders.hpp"
+#include "trellis/scene/SceneExport.hpp"
+#include "trellis/scene/SceneFile.hpp"
+#include "trellis/scene/SensorPlacement.hpp"
+#include "trellis/scene/TreeMesh.hpp"
+#include "trellis/raycast/Scanner.hpp"
+#include "trellis/scene/Truss.hpp"
+#include "trellis/sensor/SensorFile.hpp"
 
 namespace trellis {
 namespace {

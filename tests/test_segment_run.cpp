@@ -10,14 +10,14 @@
 #include <gtest/gtest.h>
 
 #include "CliRunner.hpp"
-#include "core/Error.hpp"
-#include "core/Percentile.hpp"
-#include "io/AtomicFile.hpp"
-#include "io/DatasetFolder.hpp"
-#include "io/PredictionFolder.hpp"
-#include "segmenter/run/SegmentRun.hpp"
-#include "sensor/SensorFile.hpp"
-#include "sensor/SensorSpec.hpp"
+#include "trellis/core/Error.hpp"
+#include "trellis/core/Percentile.hpp"
+#include "trellis/io/AtomicFile.hpp"
+#include "trellis/io/DatasetFolder.hpp"
+#include "trellis/io/PredictionFolder.hpp"
+#include "trellis/segmenter/run/SegmentRun.hpp"
+#include "trellis/sensor/SensorFile.hpp"
+#include "trellis/sensor/SensorSpec.hpp"
 
 using namespace trellis;
 using namespace trellis::segmenter;

@@ -6,9 +6,9 @@
 
 #include <gtest/gtest.h>
 
-#include "core/Error.hpp"
-#include "sensor/BeamTable.hpp"
-#include "sensor/SensorFile.hpp"
+#include "trellis/core/Error.hpp"
+#include "trellis/sensor/BeamTable.hpp"
+#include "trellis/sensor/SensorFile.hpp"
 
 namespace trellis {
 namespace {

@@ -12,7 +12,5 @@ add_library(trellis_evaluation
   ResultFiles.cpp
   HtmlReport.cpp
   EvaluationOutputs.cpp)
-# Included as "segmenter/evaluation/X.hpp", which cannot collide with src/'s "core/", "io/", ...
-target_include_directories(trellis_evaluation PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(trellis_evaluation PUBLIC trellis_core trellis_io
   PRIVATE TBB::tbb trellis_warnings)

@@ -1,12 +1,12 @@
-#include "segmenter/evaluation/Evaluation.hpp"
+#include "trellis/segmenter/evaluation/Evaluation.hpp"
 
 #include <algorithm>
 #include <exception>
 
 #include <tbb/parallel_for.h>
 
-#include "core/Error.hpp"
-#include "io/CloudReader.hpp"
+#include "trellis/core/Error.hpp"
+#include "trellis/io/CloudReader.hpp"
 
 namespace trellis::eval {
 

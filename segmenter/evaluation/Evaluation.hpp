@@ -7,9 +7,9 @@
 
 #include <Eigen/Core>
 
-#include "segmenter/evaluation/EvaluationInputs.hpp"
-#include "segmenter/evaluation/Metrics.hpp"
-#include "segmenter/evaluation/Timing.hpp"
+#include "trellis/segmenter/evaluation/EvaluationInputs.hpp"
+#include "trellis/segmenter/evaluation/Metrics.hpp"
+#include "trellis/segmenter/evaluation/Timing.hpp"
 
 namespace trellis::eval {
 

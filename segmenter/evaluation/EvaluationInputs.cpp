@@ -1,9 +1,9 @@
-#include "segmenter/evaluation/EvaluationInputs.hpp"
+#include "trellis/segmenter/evaluation/EvaluationInputs.hpp"
 
 #include <filesystem>
 
-#include "core/Error.hpp"
-#include "io/DatasetFolder.hpp"
+#include "trellis/core/Error.hpp"
+#include "trellis/io/DatasetFolder.hpp"
 
 namespace fs = std::filesystem;
 

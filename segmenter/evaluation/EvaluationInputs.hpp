@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "io/PredictionFolder.hpp"
-#include "segmenter/evaluation/Metrics.hpp"
-#include "segmenter/evaluation/Timing.hpp"
+#include "trellis/io/PredictionFolder.hpp"
+#include "trellis/segmenter/evaluation/Metrics.hpp"
+#include "trellis/segmenter/evaluation/Timing.hpp"
 
 namespace trellis::eval {
 

@@ -1,4 +1,4 @@
-#include "segmenter/evaluation/EvaluationOutputs.hpp"
+#include "trellis/segmenter/evaluation/EvaluationOutputs.hpp"
 
 #include <filesystem>
 #include <fstream>
@@ -7,10 +7,10 @@
 
 #include <unistd.h>
 
-#include "core/Error.hpp"
-#include "segmenter/evaluation/HtmlReport.hpp"
-#include "segmenter/evaluation/OutcomePictures.hpp"
-#include "segmenter/evaluation/ResultFiles.hpp"
+#include "trellis/core/Error.hpp"
+#include "trellis/segmenter/evaluation/HtmlReport.hpp"
+#include "trellis/segmenter/evaluation/OutcomePictures.hpp"
+#include "trellis/segmenter/evaluation/ResultFiles.hpp"
 
 namespace fs = std::filesystem;
 

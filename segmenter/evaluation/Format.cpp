@@ -1,4 +1,4 @@
-#include "segmenter/evaluation/Format.hpp"
+#include "trellis/segmenter/evaluation/Format.hpp"
 
 #include <cmath>
 #include <cstdio>

@@ -3,7 +3,7 @@
 // the caller's chosen text (empty cell, null, "n/a"); nothing here can produce "nan".
 #include <string>
 
-#include "segmenter/evaluation/Metrics.hpp"
+#include "trellis/segmenter/evaluation/Metrics.hpp"
 
 namespace trellis::eval {
 

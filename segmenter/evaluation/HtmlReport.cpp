@@ -1,12 +1,12 @@
-#include "segmenter/evaluation/HtmlReport.hpp"
+#include "trellis/segmenter/evaluation/HtmlReport.hpp"
 
 #include <algorithm>
 #include <sstream>
 
-#include "segmenter/evaluation/Format.hpp"
-#include "segmenter/evaluation/OutcomePictures.hpp"
-#include "segmenter/evaluation/ResultFiles.hpp"
-#include "segmenter/evaluation/SvgCharts.hpp"
+#include "trellis/segmenter/evaluation/Format.hpp"
+#include "trellis/segmenter/evaluation/OutcomePictures.hpp"
+#include "trellis/segmenter/evaluation/ResultFiles.hpp"
+#include "trellis/segmenter/evaluation/SvgCharts.hpp"
 
 namespace trellis::eval {
 

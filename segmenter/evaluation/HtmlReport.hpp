@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "segmenter/evaluation/Evaluation.hpp"
+#include "trellis/segmenter/evaluation/Evaluation.hpp"
 
 namespace trellis::eval {
 

@@ -1,11 +1,11 @@
-#include "segmenter/evaluation/Metrics.hpp"
+#include "trellis/segmenter/evaluation/Metrics.hpp"
 
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <sstream>
 
-#include "core/Error.hpp"
+#include "trellis/core/Error.hpp"
 
 namespace trellis::eval {
 

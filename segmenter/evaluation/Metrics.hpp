@@ -10,7 +10,7 @@
 
 #include <Eigen/Core>
 
-#include "core/Types.hpp"
+#include "trellis/core/Types.hpp"
 
 namespace trellis::eval {
 

@@ -1,4 +1,4 @@
-#include "segmenter/evaluation/OutcomePictures.hpp"
+#include "trellis/segmenter/evaluation/OutcomePictures.hpp"
 
 namespace trellis::eval {
 

@@ -8,8 +8,8 @@
 
 #include <Eigen/Core>
 
-#include "io/RgbImage.hpp"
-#include "segmenter/evaluation/Metrics.hpp"
+#include "trellis/io/RgbImage.hpp"
+#include "trellis/segmenter/evaluation/Metrics.hpp"
 
 namespace trellis::eval {
 

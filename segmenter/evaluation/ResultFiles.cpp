@@ -1,9 +1,9 @@
-#include "segmenter/evaluation/ResultFiles.hpp"
+#include "trellis/segmenter/evaluation/ResultFiles.hpp"
 
 #include <sstream>
 
-#include "io/Json.hpp"
-#include "segmenter/evaluation/Format.hpp"
+#include "trellis/io/Json.hpp"
+#include "trellis/segmenter/evaluation/Format.hpp"
 
 namespace trellis::eval {
 

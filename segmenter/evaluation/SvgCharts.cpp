@@ -1,10 +1,10 @@
-#include "segmenter/evaluation/SvgCharts.hpp"
+#include "trellis/segmenter/evaluation/SvgCharts.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <sstream>
 
-#include "segmenter/evaluation/Format.hpp"
+#include "trellis/segmenter/evaluation/Format.hpp"
 
 namespace trellis::eval {
 

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "segmenter/evaluation/Metrics.hpp"
+#include "trellis/segmenter/evaluation/Metrics.hpp"
 
 namespace trellis::eval {
 

@@ -1,4 +1,4 @@
-#include "segmenter/evaluation/Timing.hpp"
+#include "trellis/segmenter/evaluation/Timing.hpp"
 
 #include <algorithm>
 #include <numeric>

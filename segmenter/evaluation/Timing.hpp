@@ -5,8 +5,8 @@
 #include <optional>
 #include <vector>
 
-#include "core/Percentile.hpp"
-#include "io/PredictionFolder.hpp"
+#include "trellis/core/Percentile.hpp"
+#include "trellis/io/PredictionFolder.hpp"
 
 namespace trellis::eval {
 

@@ -1,4 +1,4 @@
-#include "segmenter/fast/ExactKnn.hpp"
+#include "trellis/segmenter/fast/ExactKnn.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -21,7 +21,7 @@
 
 #include <Eigen/Core>
 
-#include "segmenter/ScanGrid.hpp"
+#include "trellis/segmenter/ScanGrid.hpp"
 
 namespace trellis::segmenter {
 

@@ -1,14 +1,14 @@
-#include "segmenter/fast/FastBackend.hpp"
+#include "trellis/segmenter/fast/FastBackend.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <limits>
 
-#include "segmenter/LocalShape.hpp"
-#include "segmenter/fast/ExactKnn.hpp"
-#include "segmenter/fast/VoxelCentroids.hpp"
-#include "segmenter/reference/ReferenceBackend.hpp"
+#include "trellis/segmenter/LocalShape.hpp"
+#include "trellis/segmenter/fast/ExactKnn.hpp"
+#include "trellis/segmenter/fast/VoxelCentroids.hpp"
+#include "trellis/segmenter/reference/ReferenceBackend.hpp"
 
 namespace trellis::segmenter::fast {
 

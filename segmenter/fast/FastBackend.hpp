@@ -10,12 +10,12 @@
 
 #include <Eigen/Core>
 
-#include "core/LabelledCloud.hpp"
-#include "segmenter/GroundPlane.hpp"
-#include "segmenter/Pipeline.hpp"
-#include "segmenter/ScanGrid.hpp"
-#include "segmenter/SegmenterConfig.hpp"
-#include "segmenter/fast/NeighbourSearch.hpp"
+#include "trellis/core/LabelledCloud.hpp"
+#include "trellis/segmenter/GroundPlane.hpp"
+#include "trellis/segmenter/Pipeline.hpp"
+#include "trellis/segmenter/ScanGrid.hpp"
+#include "trellis/segmenter/SegmenterConfig.hpp"
+#include "trellis/segmenter/fast/NeighbourSearch.hpp"
 
 namespace trellis::segmenter::fast {
 

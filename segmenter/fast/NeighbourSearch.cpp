@@ -1,4 +1,4 @@
-#include "segmenter/fast/NeighbourSearch.hpp"
+#include "trellis/segmenter/fast/NeighbourSearch.hpp"
 
 #include <algorithm>
 #include <cmath>

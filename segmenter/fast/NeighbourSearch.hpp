@@ -14,9 +14,9 @@
 
 #include <Eigen/Core>
 
-#include "core/LabelledCloud.hpp"
-#include "segmenter/ScanGrid.hpp"
-#include "segmenter/SegmenterConfig.hpp"
+#include "trellis/core/LabelledCloud.hpp"
+#include "trellis/segmenter/ScanGrid.hpp"
+#include "trellis/segmenter/SegmenterConfig.hpp"
 
 namespace trellis::segmenter {
 

@@ -1,4 +1,4 @@
-#include "segmenter/fast/VoxelCentroids.hpp"
+#include "trellis/segmenter/fast/VoxelCentroids.hpp"
 
 #include <cmath>
 #include <cstdint>

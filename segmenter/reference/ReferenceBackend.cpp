@@ -1,4 +1,4 @@
-#include "segmenter/reference/ReferenceBackend.hpp"
+#include "trellis/segmenter/reference/ReferenceBackend.hpp"
 
 #include <pcl/features/normal_3d.h>
 #include <pcl/filters/radius_outlier_removal.h>
@@ -9,7 +9,7 @@
 #include <pcl/segmentation/region_growing.h>
 #include <pcl/segmentation/sac_segmentation.h>
 
-#include "segmenter/LocalShape.hpp"
+#include "trellis/segmenter/LocalShape.hpp"
 
 namespace trellis::segmenter::reference {
 

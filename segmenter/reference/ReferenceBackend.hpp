@@ -11,11 +11,11 @@
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 
-#include "core/LabelledCloud.hpp"
-#include "segmenter/GroundPlane.hpp"
-#include "segmenter/Pipeline.hpp"
-#include "segmenter/ScanGrid.hpp"
-#include "segmenter/SegmenterConfig.hpp"
+#include "trellis/core/LabelledCloud.hpp"
+#include "trellis/segmenter/GroundPlane.hpp"
+#include "trellis/segmenter/Pipeline.hpp"
+#include "trellis/segmenter/ScanGrid.hpp"
+#include "trellis/segmenter/SegmenterConfig.hpp"
 
 namespace trellis::segmenter::reference {
 

@@ -1,4 +1,4 @@
-#include "segmenter/run/SegmentRun.hpp"
+#include "trellis/segmenter/run/SegmentRun.hpp"
 
 #include <algorithm>
 #include <filesystem>
@@ -9,14 +9,14 @@
 #include <tbb/task_arena.h>
 #include <tbb/task_group.h>
 
-#include "core/Error.hpp"
-#include "core/Percentile.hpp"
-#include "io/AtomicFile.hpp"
-#include "io/CloudReader.hpp"
-#include "io/DatasetFolder.hpp"
-#include "io/PredictionFolder.hpp"
-#include "sensor/SensorFile.hpp"
-#include "sensor/ScanGeometryOf.hpp"
+#include "trellis/core/Error.hpp"
+#include "trellis/core/Percentile.hpp"
+#include "trellis/io/AtomicFile.hpp"
+#include "trellis/io/CloudReader.hpp"
+#include "trellis/io/DatasetFolder.hpp"
+#include "trellis/io/PredictionFolder.hpp"
+#include "trellis/sensor/SensorFile.hpp"
+#include "trellis/sensor/ScanGeometryOf.hpp"
 
 namespace fs = std::filesystem;
 

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "core/LabelledCloud.hpp"
-#include "segmenter/Segmenter.hpp"
+#include "trellis/core/LabelledCloud.hpp"
+#include "trellis/segmenter/Segmenter.hpp"
 
 namespace trellis::segmenter {
 

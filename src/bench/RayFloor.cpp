@@ -1,4 +1,4 @@
-#include "bench/RayFloor.hpp"
+#include "trellis/bench/RayFloor.hpp"
 
 #include <atomic>
 

@@ -6,7 +6,7 @@
 
 #include <embree3/rtcore.h>
 
-#include "raycast/Scanner.hpp"
+#include "trellis/raycast/Scanner.hpp"
 
 namespace trellis {
 

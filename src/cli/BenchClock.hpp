@@ -3,7 +3,7 @@
 // one percentile definition (trellis::median, core/Percentile.hpp).
 #include <chrono>
 
-#include "core/Percentile.hpp"
+#include "trellis/core/Percentile.hpp"
 
 namespace trellis::cli {
 

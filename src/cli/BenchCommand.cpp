@@ -15,16 +15,16 @@
 
 #include <tbb/global_control.h>
 
-#include "cli/BenchClock.hpp"
-#include "cli/Commands.hpp"
-#include "cli/Paths.hpp"
-#include "core/Error.hpp"
-#include "dataset/CloudFactory.hpp"
-#include "io/PcdFile.hpp"
-#include "bench/RayFloor.hpp"
-#include "scene/SceneFile.hpp"
-#include "scene/SensorPlacement.hpp"
-#include "sensor/SensorFile.hpp"
+#include "trellis/cli/BenchClock.hpp"
+#include "trellis/cli/Commands.hpp"
+#include "trellis/cli/Paths.hpp"
+#include "trellis/core/Error.hpp"
+#include "trellis/dataset/CloudFactory.hpp"
+#include "trellis/io/PcdFile.hpp"
+#include "trellis/bench/RayFloor.hpp"
+#include "trellis/scene/SceneFile.hpp"
+#include "trellis/scene/SensorPlacement.hpp"
+#include "trellis/sensor/SensorFile.hpp"
 
 namespace trellis::cli {
 

@@ -5,13 +5,13 @@
 
 #include <pcl/conversions.h>
 
-#include "cli/Commands.hpp"
-#include "core/Error.hpp"
-#include "dataset/DatasetRun.hpp"
-#include "dataset/PaperCut.hpp"
-#include "io/DatasetFolder.hpp"
-#include "io/PcdFile.hpp"
-#include "io/RawPcd.hpp"
+#include "trellis/cli/Commands.hpp"
+#include "trellis/core/Error.hpp"
+#include "trellis/dataset/DatasetRun.hpp"
+#include "trellis/dataset/PaperCut.hpp"
+#include "trellis/io/DatasetFolder.hpp"
+#include "trellis/io/PcdFile.hpp"
+#include "trellis/io/RawPcd.hpp"
 
 namespace trellis::cli {
 

@@ -5,11 +5,11 @@
 #include <memory>
 #include <string>
 
-#include "cli/Commands.hpp"
-#include "core/Error.hpp"
-#include "segmenter/evaluation/Evaluation.hpp"
-#include "segmenter/evaluation/EvaluationOutputs.hpp"
-#include "segmenter/evaluation/Format.hpp"
+#include "trellis/cli/Commands.hpp"
+#include "trellis/core/Error.hpp"
+#include "trellis/segmenter/evaluation/Evaluation.hpp"
+#include "trellis/segmenter/evaluation/EvaluationOutputs.hpp"
+#include "trellis/segmenter/evaluation/Format.hpp"
 
 namespace trellis::cli {
 

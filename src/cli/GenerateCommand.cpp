@@ -1,9 +1,9 @@
 // trellis generate: the options; the run itself is in GenerateRun.cpp.
 #include <memory>
 
-#include "cli/Commands.hpp"
-#include "cli/GenerateRun.hpp"
-#include "cli/Paths.hpp"
+#include "trellis/cli/Commands.hpp"
+#include "trellis/cli/GenerateRun.hpp"
+#include "trellis/cli/Paths.hpp"
 
 namespace trellis::cli {
 

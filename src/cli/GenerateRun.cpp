@@ -1,4 +1,4 @@
-#include "cli/GenerateRun.hpp"
+#include "trellis/cli/GenerateRun.hpp"
 
 #include <unistd.h>
 
@@ -13,13 +13,13 @@
 
 #include <tbb/global_control.h>
 
-#include "core/Error.hpp"
-#include "dataset/CloudFactory.hpp"
-#include "io/AtomicFile.hpp"
-#include "io/DatasetFolder.hpp"
-#include "io/Manifest.hpp"
-#include "scene/SceneFile.hpp"
-#include "sensor/SensorFile.hpp"
+#include "trellis/core/Error.hpp"
+#include "trellis/dataset/CloudFactory.hpp"
+#include "trellis/io/AtomicFile.hpp"
+#include "trellis/io/DatasetFolder.hpp"
+#include "trellis/io/Manifest.hpp"
+#include "trellis/scene/SceneFile.hpp"
+#include "trellis/sensor/SensorFile.hpp"
 
 namespace trellis::cli {
 

@@ -7,14 +7,14 @@
 #include <iostream>
 #include <memory>
 
-#include "cli/BenchClock.hpp"
-#include "cli/Commands.hpp"
-#include "core/Error.hpp"
-#include "io/AtomicFile.hpp"
-#include "raycast/EmbreeScene.hpp"
-#include "render/SceneRender.hpp"
-#include "scene/SceneExport.hpp"
-#include "scene/SceneFile.hpp"
+#include "trellis/cli/BenchClock.hpp"
+#include "trellis/cli/Commands.hpp"
+#include "trellis/core/Error.hpp"
+#include "trellis/io/AtomicFile.hpp"
+#include "trellis/raycast/EmbreeScene.hpp"
+#include "trellis/render/SceneRender.hpp"
+#include "trellis/scene/SceneExport.hpp"
+#include "trellis/scene/SceneFile.hpp"
 
 namespace trellis::cli {
 

@@ -6,10 +6,10 @@
 #include <sstream>
 #include <string>
 
-#include "cli/Commands.hpp"
-#include "cli/Paths.hpp"
-#include "segmenter/Segmenter.hpp"
-#include "segmenter/run/SegmentRun.hpp"
+#include "trellis/cli/Commands.hpp"
+#include "trellis/cli/Paths.hpp"
+#include "trellis/segmenter/Segmenter.hpp"
+#include "trellis/segmenter/run/SegmentRun.hpp"
 
 namespace trellis::cli {
 

@@ -3,8 +3,8 @@
 
 #include <pcl/console/print.h>
 
-#include "cli/Commands.hpp"
-#include "core/Error.hpp"
+#include "trellis/cli/Commands.hpp"
+#include "trellis/core/Error.hpp"
 
 int main(int argc, char** argv) {
   // PCL prints its own diagnostics; every failure reaches the user once, as our own error line.

@@ -1,4 +1,4 @@
-#include "core/LabelledCloud.hpp"
+#include "trellis/core/LabelledCloud.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "core/Percentile.hpp"
+#include "trellis/core/Percentile.hpp"
 
 #include <algorithm>
 #include <cmath>

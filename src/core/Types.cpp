@@ -1,4 +1,4 @@
-#include "core/Types.hpp"
+#include "trellis/core/Types.hpp"
 
 #include <cstring>
 

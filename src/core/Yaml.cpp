@@ -1,9 +1,9 @@
-#include "core/Yaml.hpp"
+#include "trellis/core/Yaml.hpp"
 
 #include <algorithm>
 #include <fstream>
 
-#include "core/Error.hpp"
+#include "trellis/core/Error.hpp"
 
 namespace trellis {
 

@@ -1,4 +1,4 @@
-#include "dataset/CloudFactory.hpp"
+#include "trellis/dataset/CloudFactory.hpp"
 
 namespace trellis {
 

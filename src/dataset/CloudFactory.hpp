@@ -6,9 +6,9 @@
 #include <memory>
 #include <vector>
 
-#include "dataset/DatasetRun.hpp"
-#include "raycast/Scanner.hpp"
-#include "scene/SceneTemplate.hpp"
+#include "trellis/dataset/DatasetRun.hpp"
+#include "trellis/raycast/Scanner.hpp"
+#include "trellis/scene/SceneTemplate.hpp"
 
 namespace trellis {
 

@@ -1,4 +1,4 @@
-#include "dataset/DatasetRun.hpp"
+#include "trellis/dataset/DatasetRun.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -9,11 +9,11 @@
 #include <sstream>
 #include <thread>
 
-#include "core/Error.hpp"
-#include "io/AtomicFile.hpp"
-#include "dataset/KittiFiles.hpp"
-#include "dataset/Previews.hpp"
-#include "dataset/Sha256.hpp"
+#include "trellis/core/Error.hpp"
+#include "trellis/io/AtomicFile.hpp"
+#include "trellis/dataset/KittiFiles.hpp"
+#include "trellis/dataset/Previews.hpp"
+#include "trellis/dataset/Sha256.hpp"
 
 namespace trellis {
 

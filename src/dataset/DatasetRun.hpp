@@ -9,11 +9,11 @@
 #include <string>
 #include <vector>
 
-#include "core/Point.hpp"
-#include "core/Types.hpp"
-#include "io/DatasetFolder.hpp"
-#include "io/Manifest.hpp"
-#include "io/PcdFile.hpp"
+#include "trellis/core/Point.hpp"
+#include "trellis/core/Types.hpp"
+#include "trellis/io/DatasetFolder.hpp"
+#include "trellis/io/Manifest.hpp"
+#include "trellis/io/PcdFile.hpp"
 
 namespace trellis {
 

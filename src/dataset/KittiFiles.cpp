@@ -1,9 +1,9 @@
-#include "dataset/KittiFiles.hpp"
+#include "trellis/dataset/KittiFiles.hpp"
 
 #include <cmath>
 #include <vector>
 
-#include "io/AtomicFile.hpp"
+#include "trellis/io/AtomicFile.hpp"
 
 namespace trellis {
 

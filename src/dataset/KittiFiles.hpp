@@ -3,7 +3,7 @@
 // labels/NNNNNN.label (uint32: class in the low 16 bits, instance in the high 16).
 #include <string>
 
-#include "core/Point.hpp"
+#include "trellis/core/Point.hpp"
 
 namespace trellis {
 

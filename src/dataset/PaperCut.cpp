@@ -1,11 +1,11 @@
-#include "dataset/PaperCut.hpp"
+#include "trellis/dataset/PaperCut.hpp"
 
 #include <cmath>
 #include <numeric>
 #include <vector>
 
-#include "core/Rng.hpp"
-#include "core/Types.hpp"
+#include "trellis/core/Rng.hpp"
+#include "trellis/core/Types.hpp"
 
 namespace trellis {
 

@@ -4,7 +4,7 @@
 // (ARCHITECTURE.md, "Scenes"): Trellis's own datasets keep the full scan.
 #include <cstdint>
 
-#include "core/Point.hpp"
+#include "trellis/core/Point.hpp"
 
 namespace trellis {
 

@@ -1,9 +1,9 @@
-#include "dataset/Previews.hpp"
+#include "trellis/dataset/Previews.hpp"
 
 #include <array>
 #include <cmath>
 
-#include "core/Types.hpp"
+#include "trellis/core/Types.hpp"
 
 namespace trellis {
 

@@ -4,8 +4,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "core/Point.hpp"
-#include "io/RgbImage.hpp"
+#include "trellis/core/Point.hpp"
+#include "trellis/io/RgbImage.hpp"
 
 namespace trellis {
 

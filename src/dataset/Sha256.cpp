@@ -1,4 +1,4 @@
-#include "dataset/Sha256.hpp"
+#include "trellis/dataset/Sha256.hpp"
 
 #include <cstdio>
 #include <fstream>
@@ -7,7 +7,7 @@
 
 #include <openssl/evp.h>
 
-#include "core/Error.hpp"
+#include "trellis/core/Error.hpp"
 
 namespace trellis {
 

@@ -1,4 +1,4 @@
-#include "io/AtomicFile.hpp"
+#include "trellis/io/AtomicFile.hpp"
 
 #include <cerrno>
 #include <cstdio>
@@ -7,7 +7,7 @@
 
 #include <unistd.h>
 
-#include "core/Error.hpp"
+#include "trellis/core/Error.hpp"
 
 namespace trellis {
 

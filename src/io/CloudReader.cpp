@@ -1,10 +1,10 @@
-#include "io/CloudReader.hpp"
+#include "trellis/io/CloudReader.hpp"
 
 #include <filesystem>
 
-#include "core/Error.hpp"
-#include "core/Types.hpp"
-#include "io/RawPcd.hpp"
+#include "trellis/core/Error.hpp"
+#include "trellis/core/Types.hpp"
+#include "trellis/io/RawPcd.hpp"
 
 namespace trellis {
 

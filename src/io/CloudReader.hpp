@@ -4,7 +4,7 @@
 // label in intensity; 0 = ground/environment, > 0 = structure face id).
 #include <string>
 
-#include "core/LabelledCloud.hpp"
+#include "trellis/core/LabelledCloud.hpp"
 
 namespace trellis {
 

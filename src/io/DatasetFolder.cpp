@@ -1,14 +1,14 @@
-#include "io/DatasetFolder.hpp"
+#include "trellis/io/DatasetFolder.hpp"
 
 #include <algorithm>
 #include <cerrno>
 #include <cstdlib>
 #include <tuple>
 
-#include "core/Error.hpp"
-#include "core/Yaml.hpp"
-#include "io/AtomicFile.hpp"
-#include "io/Json.hpp"
+#include "trellis/core/Error.hpp"
+#include "trellis/core/Yaml.hpp"
+#include "trellis/io/AtomicFile.hpp"
+#include "trellis/io/Json.hpp"
 
 namespace fs = std::filesystem;
 

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "core/Types.hpp"
+#include "trellis/core/Types.hpp"
 
 namespace trellis {
 

@@ -1,4 +1,4 @@
-#include "io/Json.hpp"
+#include "trellis/io/Json.hpp"
 
 #include <cmath>
 #include <cstdio>

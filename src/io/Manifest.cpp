@@ -1,11 +1,11 @@
-#include "io/Manifest.hpp"
+#include "trellis/io/Manifest.hpp"
 
 #include <cmath>
 
 #include <yaml-cpp/yaml.h>
 
-#include "core/Error.hpp"
-#include "io/Json.hpp"
+#include "trellis/core/Error.hpp"
+#include "trellis/io/Json.hpp"
 
 namespace trellis {
 

@@ -9,8 +9,8 @@
 #include <utility>
 #include <vector>
 
-#include "core/Point.hpp"
-#include "core/Types.hpp"
+#include "trellis/core/Point.hpp"
+#include "trellis/core/Types.hpp"
 
 namespace trellis {
 

@@ -1,12 +1,12 @@
-#include "io/PcdFile.hpp"
+#include "trellis/io/PcdFile.hpp"
 
 #include <filesystem>
 #include <system_error>
 
 #include <pcl/io/pcd_io.h>
 
-#include "core/Error.hpp"
-#include "io/AtomicFile.hpp"
+#include "trellis/core/Error.hpp"
+#include "trellis/io/AtomicFile.hpp"
 
 namespace trellis {
 

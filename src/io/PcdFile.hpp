@@ -3,7 +3,7 @@
 // folder is renamed into place, so an interrupted or failed write never leaves a partial cloud.
 #include <string>
 
-#include "core/Point.hpp"
+#include "trellis/core/Point.hpp"
 
 namespace trellis {
 

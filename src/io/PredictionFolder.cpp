@@ -1,4 +1,4 @@
-#include "io/PredictionFolder.hpp"
+#include "trellis/io/PredictionFolder.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -9,9 +9,9 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "core/Error.hpp"
-#include "io/AtomicFile.hpp"
-#include "io/RawPcd.hpp"
+#include "trellis/core/Error.hpp"
+#include "trellis/io/AtomicFile.hpp"
+#include "trellis/io/RawPcd.hpp"
 
 namespace fs = std::filesystem;
 

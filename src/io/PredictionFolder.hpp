@@ -15,7 +15,7 @@
 #include <utility>
 #include <vector>
 
-#include "core/LabelledCloud.hpp"
+#include "trellis/core/LabelledCloud.hpp"
 
 namespace trellis {
 

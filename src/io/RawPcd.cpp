@@ -1,4 +1,4 @@
-#include "io/RawPcd.hpp"
+#include "trellis/io/RawPcd.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -8,7 +8,7 @@
 #include <pcl/common/io.h>
 #include <pcl/io/pcd_io.h>
 
-#include "core/Error.hpp"
+#include "trellis/core/Error.hpp"
 
 namespace trellis {
 

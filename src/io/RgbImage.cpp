@@ -1,4 +1,4 @@
-#include "io/RgbImage.hpp"
+#include "trellis/io/RgbImage.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 
 #include <png.h>
 
-#include "core/Error.hpp"
+#include "trellis/core/Error.hpp"
 
 namespace trellis {
 

@@ -1,9 +1,9 @@
-#include "raycast/EmbreeScene.hpp"
+#include "trellis/raycast/EmbreeScene.hpp"
 
 #include <cstring>
 #include <string>
 
-#include "core/Error.hpp"
+#include "trellis/core/Error.hpp"
 
 namespace trellis {
 

@@ -10,7 +10,7 @@
 
 #include <embree3/rtcore.h>
 
-#include "scene/Scene.hpp"
+#include "trellis/scene/Scene.hpp"
 
 namespace trellis {
 

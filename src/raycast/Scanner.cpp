@@ -1,4 +1,4 @@
-#include "raycast/Scanner.hpp"
+#include "trellis/raycast/Scanner.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -10,7 +10,7 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
-#include "core/Rng.hpp"
+#include "trellis/core/Rng.hpp"
 
 namespace trellis {
 

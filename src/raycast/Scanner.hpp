@@ -5,10 +5,10 @@
 // (seed, cloud, row, column), so the scan is identical whatever the thread count.
 #include <cstdint>
 
-#include "core/Point.hpp"
-#include "raycast/EmbreeScene.hpp"
-#include "sensor/BeamTable.hpp"
-#include "sensor/SensorSpec.hpp"
+#include "trellis/core/Point.hpp"
+#include "trellis/raycast/EmbreeScene.hpp"
+#include "trellis/sensor/BeamTable.hpp"
+#include "trellis/sensor/SensorSpec.hpp"
 
 namespace trellis {
 

@@ -1,4 +1,4 @@
-#include "render/PixelFont.hpp"
+#include "trellis/render/PixelFont.hpp"
 
 #include <cctype>
 #include <map>

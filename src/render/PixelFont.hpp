@@ -3,7 +3,7 @@
 // lower-case letters are drawn as capitals.
 #include <string>
 
-#include "io/RgbImage.hpp"
+#include "trellis/io/RgbImage.hpp"
 
 namespace trellis {
 

@@ -1,12 +1,12 @@
-#include "render/SceneRender.hpp"
+#include "trellis/render/SceneRender.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <map>
 
-#include "core/Error.hpp"
-#include "render/PixelFont.hpp"
-#include "scene/LatticeParts.hpp"
+#include "trellis/core/Error.hpp"
+#include "trellis/render/PixelFont.hpp"
+#include "trellis/scene/LatticeParts.hpp"
 
 namespace trellis {
 

@@ -5,8 +5,8 @@
 #include <cstdint>
 #include <string>
 
-#include "io/RgbImage.hpp"
-#include "raycast/EmbreeScene.hpp"
+#include "trellis/io/RgbImage.hpp"
+#include "trellis/raycast/EmbreeScene.hpp"
 
 namespace trellis {
 

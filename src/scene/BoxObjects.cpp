@@ -2,9 +2,9 @@
 // training clutter: ARCHITECTURE.md, "Scenes").
 #include <cmath>
 
-#include "scene/Builders.hpp"
-#include "scene/PlacementRules.hpp"
-#include "scene/SceneReading.hpp"
+#include "trellis/scene/Builders.hpp"
+#include "trellis/scene/PlacementRules.hpp"
+#include "trellis/scene/SceneReading.hpp"
 
 namespace trellis {
 

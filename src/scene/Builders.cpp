@@ -1,9 +1,9 @@
-#include "scene/Builders.hpp"
+#include "trellis/scene/Builders.hpp"
 
 #include <cmath>
 
-#include "core/Error.hpp"
-#include "core/Rng.hpp"
+#include "trellis/core/Error.hpp"
+#include "trellis/core/Rng.hpp"
 
 namespace trellis {
 

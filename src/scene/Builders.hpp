@@ -3,8 +3,8 @@
 #include <vector>
 
 // Geometry builders. Each appends meshes (and solids) to a Scene and hands out instance ids.
-#include "scene/Profiles.hpp"
-#include "scene/Scene.hpp"
+#include "trellis/scene/Profiles.hpp"
+#include "trellis/scene/Scene.hpp"
 
 namespace trellis {
 

@@ -4,8 +4,8 @@
 // (standards, ledgers, transoms, braces, boards). Members carry part ids by role (Scene.hpp).
 #include <cmath>
 
-#include "scene/Builders.hpp"
-#include "scene/FrameObject.hpp"
+#include "trellis/scene/Builders.hpp"
+#include "trellis/scene/FrameObject.hpp"
 
 namespace trellis {
 

@@ -1,4 +1,4 @@
-#include "scene/FrameObject.hpp"
+#include "trellis/scene/FrameObject.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,8 +6,8 @@
 #include <map>
 #include <tuple>
 
-#include "scene/Builders.hpp"
-#include "scene/LatticeParts.hpp"
+#include "trellis/scene/Builders.hpp"
+#include "trellis/scene/LatticeParts.hpp"
 
 namespace trellis {
 

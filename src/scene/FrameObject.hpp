@@ -4,9 +4,9 @@
 // meets the ground per cloud (resting on it, feet extended down to it).
 #include <vector>
 
-#include "scene/Profiles.hpp"
-#include "scene/SceneReading.hpp"
-#include "scene/SceneTemplate.hpp"
+#include "trellis/scene/Profiles.hpp"
+#include "trellis/scene/SceneReading.hpp"
+#include "trellis/scene/SceneTemplate.hpp"
 
 namespace trellis {
 

@@ -4,11 +4,11 @@
 #include <cmath>
 #include <functional>
 
-#include "core/Error.hpp"
-#include "scene/Builders.hpp"
-#include "scene/HeightGrid.hpp"
-#include "scene/MeshFile.hpp"
-#include "scene/SceneReading.hpp"
+#include "trellis/core/Error.hpp"
+#include "trellis/scene/Builders.hpp"
+#include "trellis/scene/HeightGrid.hpp"
+#include "trellis/scene/MeshFile.hpp"
+#include "trellis/scene/SceneReading.hpp"
 
 namespace trellis {
 

@@ -1,10 +1,10 @@
-#include "scene/HeightGrid.hpp"
+#include "trellis/scene/HeightGrid.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-#include "core/Error.hpp"
+#include "trellis/core/Error.hpp"
 
 namespace trellis {
 

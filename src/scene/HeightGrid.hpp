@@ -3,7 +3,7 @@
 // centre), so "is the sensor above the ground here?" stays a lookup for any terrain mesh.
 #include <vector>
 
-#include "scene/Scene.hpp"
+#include "trellis/scene/Scene.hpp"
 
 namespace trellis {
 

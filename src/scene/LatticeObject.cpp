@@ -5,9 +5,9 @@
 #include <cmath>
 #include <map>
 
-#include "scene/Builders.hpp"
-#include "scene/FrameObject.hpp"
-#include "scene/LatticeParts.hpp"
+#include "trellis/scene/Builders.hpp"
+#include "trellis/scene/FrameObject.hpp"
+#include "trellis/scene/LatticeParts.hpp"
 
 namespace trellis {
 

@@ -3,7 +3,7 @@
 #include <string>
 #include <vector>
 
-#include "core/Types.hpp"
+#include "trellis/core/Types.hpp"
 
 namespace trellis {
 

@@ -1,4 +1,4 @@
-#include "scene/MeshFile.hpp"
+#include "trellis/scene/MeshFile.hpp"
 
 #include <filesystem>
 #include <map>
@@ -8,7 +8,7 @@
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
-#include "core/Error.hpp"
+#include "trellis/core/Error.hpp"
 
 namespace trellis {
 

@@ -4,7 +4,7 @@
 #include <memory>
 #include <string>
 
-#include "scene/Scene.hpp"
+#include "trellis/scene/Scene.hpp"
 
 namespace trellis {
 

@@ -1,4 +1,4 @@
-#include "scene/Param.hpp"
+#include "trellis/scene/Param.hpp"
 
 #include <algorithm>
 #include <cmath>

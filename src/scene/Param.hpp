@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "core/Rng.hpp"
-#include "core/Types.hpp"
-#include "core/Yaml.hpp"
+#include "trellis/core/Rng.hpp"
+#include "trellis/core/Types.hpp"
+#include "trellis/core/Yaml.hpp"
 
 namespace trellis {
 

@@ -3,11 +3,11 @@
 // draw only moves Embree instances.
 #include <cmath>
 
-#include "core/Error.hpp"
-#include "scene/MeshFile.hpp"
-#include "scene/PlacementRules.hpp"
-#include "scene/SceneReading.hpp"
-#include "scene/TreeMesh.hpp"
+#include "trellis/core/Error.hpp"
+#include "trellis/scene/MeshFile.hpp"
+#include "trellis/scene/PlacementRules.hpp"
+#include "trellis/scene/SceneReading.hpp"
+#include "trellis/scene/TreeMesh.hpp"
 
 namespace trellis {
 

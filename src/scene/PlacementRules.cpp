@@ -1,4 +1,4 @@
-#include "scene/PlacementRules.hpp"
+#include "trellis/scene/PlacementRules.hpp"
 
 #include <cmath>
 

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "scene/SceneReading.hpp"
+#include "trellis/scene/SceneReading.hpp"
 
 namespace trellis {
 

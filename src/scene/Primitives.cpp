@@ -1,4 +1,4 @@
-#include "scene/Primitives.hpp"
+#include "trellis/scene/Primitives.hpp"
 
 #include <array>
 #include <cmath>

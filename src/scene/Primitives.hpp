@@ -1,7 +1,7 @@
 #pragma once
 // Closed primitive solids appended to a mesh: trees and robot visuals are built from them.
-#include "core/Rng.hpp"
-#include "scene/Scene.hpp"
+#include "trellis/core/Rng.hpp"
+#include "trellis/scene/Scene.hpp"
 
 namespace trellis {
 

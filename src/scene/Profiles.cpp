@@ -1,4 +1,4 @@
-#include "scene/Profiles.hpp"
+#include "trellis/scene/Profiles.hpp"
 
 #include <array>
 #include <cmath>

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "scene/Scene.hpp"
+#include "trellis/scene/Scene.hpp"
 
 namespace trellis {
 

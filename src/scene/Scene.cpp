@@ -1,4 +1,4 @@
-#include "scene/Scene.hpp"
+#include "trellis/scene/Scene.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,9 +1,9 @@
-#include "scene/SceneExport.hpp"
+#include "trellis/scene/SceneExport.hpp"
 
 #include <cstring>
 #include <fstream>
 
-#include "core/Error.hpp"
+#include "trellis/core/Error.hpp"
 
 namespace trellis {
 

@@ -4,7 +4,7 @@
 // instance and part.
 #include <string>
 
-#include "scene/Scene.hpp"
+#include "trellis/scene/Scene.hpp"
 
 namespace trellis {
 

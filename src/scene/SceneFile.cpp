@@ -1,14 +1,14 @@
-#include "scene/SceneFile.hpp"
+#include "trellis/scene/SceneFile.hpp"
 
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
 
-#include "core/Error.hpp"
-#include "core/Yaml.hpp"
-#include "scene/LatticeParts.hpp"
-#include "scene/SceneReading.hpp"
-#include "scene/UrdfMount.hpp"
+#include "trellis/core/Error.hpp"
+#include "trellis/core/Yaml.hpp"
+#include "trellis/scene/LatticeParts.hpp"
+#include "trellis/scene/SceneReading.hpp"
+#include "trellis/scene/UrdfMount.hpp"
 
 namespace trellis {
 

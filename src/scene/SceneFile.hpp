@@ -3,7 +3,7 @@
 // trellis::Error.
 #include <string>
 
-#include "scene/SceneTemplate.hpp"
+#include "trellis/scene/SceneTemplate.hpp"
 
 namespace trellis {
 

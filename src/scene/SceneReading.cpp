@@ -1,9 +1,9 @@
-#include "scene/SceneReading.hpp"
+#include "trellis/scene/SceneReading.hpp"
 
 #include <cmath>
 #include <filesystem>
 
-#include "scene/SensorPlacement.hpp"
+#include "trellis/scene/SensorPlacement.hpp"
 
 namespace trellis {
 

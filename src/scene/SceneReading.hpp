@@ -4,10 +4,10 @@
 #include <memory>
 #include <string>
 
-#include "core/Yaml.hpp"
-#include "scene/Param.hpp"
-#include "scene/Profiles.hpp"
-#include "scene/SceneTemplate.hpp"
+#include "trellis/core/Yaml.hpp"
+#include "trellis/scene/Param.hpp"
+#include "trellis/scene/Profiles.hpp"
+#include "trellis/scene/SceneTemplate.hpp"
 
 namespace trellis {
 

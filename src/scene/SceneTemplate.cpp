@@ -1,9 +1,9 @@
-#include "scene/SceneTemplate.hpp"
+#include "trellis/scene/SceneTemplate.hpp"
 
 #include <sstream>
 
-#include "core/Error.hpp"
-#include "scene/SensorPlacement.hpp"
+#include "trellis/core/Error.hpp"
+#include "trellis/scene/SensorPlacement.hpp"
 
 namespace trellis {
 

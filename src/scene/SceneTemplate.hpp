@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "scene/Param.hpp"
-#include "scene/Scene.hpp"
+#include "trellis/scene/Param.hpp"
+#include "trellis/scene/Scene.hpp"
 
 namespace trellis {
 

@@ -1,10 +1,10 @@
-#include "scene/SensorPlacement.hpp"
+#include "trellis/scene/SensorPlacement.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-#include "core/Error.hpp"
-#include "core/Rng.hpp"
+#include "trellis/core/Error.hpp"
+#include "trellis/core/Rng.hpp"
 
 namespace trellis {
 

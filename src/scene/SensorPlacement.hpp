@@ -2,7 +2,7 @@
 // Seeded sensor poses: a pure function of (scene, seed, cloud index).
 #include <cstdint>
 
-#include "scene/Scene.hpp"
+#include "trellis/scene/Scene.hpp"
 
 namespace trellis {
 

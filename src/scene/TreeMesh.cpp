@@ -1,11 +1,11 @@
-#include "scene/TreeMesh.hpp"
+#include "trellis/scene/TreeMesh.hpp"
 
 #include <array>
 #include <cmath>
 #include <map>
 
-#include "core/Rng.hpp"
-#include "scene/Primitives.hpp"
+#include "trellis/core/Rng.hpp"
+#include "trellis/scene/Primitives.hpp"
 
 namespace trellis {
 

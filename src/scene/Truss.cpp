@@ -1,6 +1,6 @@
-#include "scene/Truss.hpp"
+#include "trellis/scene/Truss.hpp"
 
-#include "scene/Scene.hpp"
+#include "trellis/scene/Scene.hpp"
 
 namespace trellis {
 

@@ -4,7 +4,7 @@
 // every node; `crossed` adds diagonal braces on the vertical faces.
 #include <vector>
 
-#include "core/Types.hpp"
+#include "trellis/core/Types.hpp"
 
 namespace trellis {
 

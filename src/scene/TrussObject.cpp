@@ -2,8 +2,8 @@
 // may each be drawn afresh per cloud; or one of listed [node_length, bar_width] variants.
 #include <cmath>
 
-#include "scene/FrameObject.hpp"
-#include "scene/Truss.hpp"
+#include "trellis/scene/FrameObject.hpp"
+#include "trellis/scene/Truss.hpp"
 
 namespace trellis {
 

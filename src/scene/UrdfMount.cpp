@@ -1,14 +1,14 @@
-#include "scene/UrdfMount.hpp"
+#include "trellis/scene/UrdfMount.hpp"
 
 #include <filesystem>
 #include <map>
 
 #include <urdf_parser/urdf_parser.h>
 
-#include "core/Error.hpp"
-#include "scene/Builders.hpp"
-#include "scene/MeshFile.hpp"
-#include "scene/Primitives.hpp"
+#include "trellis/core/Error.hpp"
+#include "trellis/scene/Builders.hpp"
+#include "trellis/scene/MeshFile.hpp"
+#include "trellis/scene/Primitives.hpp"
 
 namespace trellis {
 

@@ -4,8 +4,8 @@
 // limits; the robot's visual geometry joins the scene, labelled robot.
 #include <memory>
 
-#include "core/Yaml.hpp"
-#include "scene/SceneReading.hpp"
+#include "trellis/core/Yaml.hpp"
+#include "trellis/scene/SceneReading.hpp"
 
 namespace trellis {
 

@@ -1,4 +1,4 @@
-#include "sensor/BeamTable.hpp"
+#include "trellis/sensor/BeamTable.hpp"
 
 #include <cmath>
 

@@ -7,7 +7,7 @@
 
 #include <Eigen/Core>
 
-#include "sensor/SensorSpec.hpp"
+#include "trellis/sensor/SensorSpec.hpp"
 
 namespace trellis {
 

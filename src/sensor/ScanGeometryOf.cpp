@@ -1,4 +1,4 @@
-#include "sensor/ScanGeometryOf.hpp"
+#include "trellis/sensor/ScanGeometryOf.hpp"
 
 namespace trellis {
 

@@ -1,9 +1,9 @@
 #pragma once
 // What a segmenter needs to know of the sensor that made a cloud (core/LabelledCloud.hpp's
 // ScanGeometry), from the sensor's spec and the frame the cloud's points are in.
-#include "core/LabelledCloud.hpp"
-#include "core/Types.hpp"
-#include "sensor/SensorSpec.hpp"
+#include "trellis/core/LabelledCloud.hpp"
+#include "trellis/core/Types.hpp"
+#include "trellis/sensor/SensorSpec.hpp"
 
 namespace trellis {
 

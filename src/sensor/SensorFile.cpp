@@ -1,12 +1,12 @@
-#include "sensor/SensorFile.hpp"
+#include "trellis/sensor/SensorFile.hpp"
 
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <functional>
 
-#include "core/Error.hpp"
-#include "core/Yaml.hpp"
+#include "trellis/core/Error.hpp"
+#include "trellis/core/Yaml.hpp"
 
 namespace trellis {
 

@@ -5,7 +5,7 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "sensor/SensorSpec.hpp"
+#include "trellis/sensor/SensorSpec.hpp"
 
 namespace trellis {
 

@@ -1,9 +1,9 @@
-#include "sensor/SensorSpec.hpp"
+#include "trellis/sensor/SensorSpec.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-#include "core/Error.hpp"
+#include "trellis/core/Error.hpp"
 
 namespace trellis {
 

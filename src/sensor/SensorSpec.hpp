@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "core/Types.hpp"
+#include "trellis/core/Types.hpp"
 
 namespace trellis {
 

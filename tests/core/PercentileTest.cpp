@@ -2,7 +2,7 @@
 // count's median is the mean of the middle two wherever Trellis reports one.
 #include <gtest/gtest.h>
 
-#include "core/Percentile.hpp"
+#include "trellis/core/Percentile.hpp"
 
 using namespace trellis;
 

@@ -5,9 +5,9 @@
 #include <gtest/gtest.h>
 
 #include "EvaluationTestData.hpp"
-#include "core/Error.hpp"
-#include "segmenter/evaluation/Evaluation.hpp"
-#include "segmenter/evaluation/EvaluationOutputs.hpp"
+#include "trellis/core/Error.hpp"
+#include "trellis/segmenter/evaluation/Evaluation.hpp"
+#include "trellis/segmenter/evaluation/EvaluationOutputs.hpp"
 
 using namespace trellis;
 using namespace trellis::eval;

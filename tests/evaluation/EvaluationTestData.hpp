@@ -9,8 +9,8 @@
 #include <vector>
 
 #include "TempFolder.hpp"
-#include "core/Point.hpp"  // first: it sets PCL_NO_PRECOMPILE for the custom point type
-#include "io/PredictionFolder.hpp"
+#include "trellis/core/Point.hpp"  // first: it sets PCL_NO_PRECOMPILE for the custom point type
+#include "trellis/io/PredictionFolder.hpp"
 #include <pcl/io/pcd_io.h>
 #include <pcl/point_types.h>
 

@@ -6,8 +6,8 @@
 
 #include <gtest/gtest.h>
 
-#include "core/Error.hpp"
-#include "segmenter/evaluation/Metrics.hpp"
+#include "trellis/core/Error.hpp"
+#include "trellis/segmenter/evaluation/Metrics.hpp"
 
 using namespace trellis;
 using namespace trellis::eval;

@@ -7,10 +7,10 @@
 #include <gtest/gtest.h>
 
 #include "EvaluationTestData.hpp"
-#include "segmenter/evaluation/EvaluationOutputs.hpp"
-#include "segmenter/evaluation/HtmlReport.hpp"
-#include "segmenter/evaluation/OutcomePictures.hpp"
-#include "segmenter/evaluation/SvgCharts.hpp"
+#include "trellis/segmenter/evaluation/EvaluationOutputs.hpp"
+#include "trellis/segmenter/evaluation/HtmlReport.hpp"
+#include "trellis/segmenter/evaluation/OutcomePictures.hpp"
+#include "trellis/segmenter/evaluation/SvgCharts.hpp"
 
 using namespace trellis;
 using namespace trellis::eval;

@@ -6,8 +6,8 @@
 #include <gtest/gtest.h>
 
 #include "TempFolder.hpp"
-#include "core/Error.hpp"
-#include "segmenter/evaluation/Timing.hpp"
+#include "trellis/core/Error.hpp"
+#include "trellis/segmenter/evaluation/Timing.hpp"
 
 using namespace trellis;
 using namespace trellis::eval;

@@ -5,9 +5,9 @@
 #include <gtest/gtest.h>
 
 #include "TempFolder.hpp"
-#include "core/Error.hpp"
-#include "io/AtomicFile.hpp"
-#include "io/DatasetFolder.hpp"
+#include "trellis/core/Error.hpp"
+#include "trellis/io/AtomicFile.hpp"
+#include "trellis/io/DatasetFolder.hpp"
 
 using namespace trellis;
 namespace fs = std::filesystem;

@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
-#include "io/Json.hpp"
+#include "trellis/io/Json.hpp"
 
 using namespace trellis;
 

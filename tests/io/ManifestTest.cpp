@@ -2,8 +2,8 @@
 // record, field by field, and is JSON any reader takes (escapes, numbers, order kept).
 #include <gtest/gtest.h>
 
-#include "core/Error.hpp"
-#include "io/Manifest.hpp"
+#include "trellis/core/Error.hpp"
+#include "trellis/io/Manifest.hpp"
 
 using namespace trellis;
 

@@ -9,9 +9,9 @@
 #include <pcl/point_types.h>
 
 #include "TempFolder.hpp"
-#include "core/Error.hpp"
-#include "io/AtomicFile.hpp"
-#include "io/PredictionFolder.hpp"
+#include "trellis/core/Error.hpp"
+#include "trellis/io/AtomicFile.hpp"
+#include "trellis/io/PredictionFolder.hpp"
 
 using namespace trellis;
 namespace fs = std::filesystem;

@@ -8,7 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "SyntheticClouds.hpp"
-#include "segmenter/Segmenter.hpp"
+#include "trellis/segmenter/Segmenter.hpp"
 
 using namespace trellis::segmenter;
 

@@ -5,9 +5,9 @@
 
 #include <gtest/gtest.h>
 
-#include "segmenter/Pipeline.hpp"
-#include "segmenter/fast/FastBackend.hpp"
-#include "segmenter/reference/ReferenceBackend.hpp"
+#include "trellis/segmenter/Pipeline.hpp"
+#include "trellis/segmenter/fast/FastBackend.hpp"
+#include "trellis/segmenter/reference/ReferenceBackend.hpp"
 
 namespace trellis::test {
 

@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "segmenter/ClusterShape.hpp"
+#include "trellis/segmenter/ClusterShape.hpp"
 
 using namespace trellis::segmenter;
 

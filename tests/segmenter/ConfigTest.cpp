@@ -9,8 +9,8 @@
 
 #include <gtest/gtest.h>
 
-#include "core/Error.hpp"
-#include "segmenter/SegmenterConfig.hpp"
+#include "trellis/core/Error.hpp"
+#include "trellis/segmenter/SegmenterConfig.hpp"
 
 using namespace trellis::segmenter;
 

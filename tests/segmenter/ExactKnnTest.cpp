@@ -8,7 +8,7 @@
 #include <pcl/kdtree/kdtree_flann.h>
 
 #include "SyntheticClouds.hpp"
-#include "segmenter/fast/ExactKnn.hpp"
+#include "trellis/segmenter/fast/ExactKnn.hpp"
 
 using namespace trellis::segmenter;
 

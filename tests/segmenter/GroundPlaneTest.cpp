@@ -5,8 +5,8 @@
 
 #include <gtest/gtest.h>
 
-#include "segmenter/GroundPlane.hpp"
-#include "segmenter/reference/ReferenceBackend.hpp"
+#include "trellis/segmenter/GroundPlane.hpp"
+#include "trellis/segmenter/reference/ReferenceBackend.hpp"
 
 using namespace trellis::segmenter;
 

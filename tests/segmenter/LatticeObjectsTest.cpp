@@ -7,8 +7,8 @@
 #include <gtest/gtest.h>
 
 #include "SyntheticClouds.hpp"
-#include "segmenter/LatticeObjects.hpp"
-#include "segmenter/Segmenter.hpp"
+#include "trellis/segmenter/LatticeObjects.hpp"
+#include "trellis/segmenter/Segmenter.hpp"
 #include "Backends.hpp"
 
 using namespace trellis::segmenter;

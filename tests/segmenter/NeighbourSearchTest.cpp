@@ -7,7 +7,7 @@
 #include <pcl/kdtree/kdtree_flann.h>
 
 #include "SyntheticClouds.hpp"
-#include "segmenter/fast/NeighbourSearch.hpp"
+#include "trellis/segmenter/fast/NeighbourSearch.hpp"
 
 using namespace trellis::segmenter;
 

@@ -9,7 +9,7 @@
 
 #include <Eigen/Core>
 
-#include "core/LabelledCloud.hpp"
+#include "trellis/core/LabelledCloud.hpp"
 
 namespace trellis::test {
 
