@@ -18,7 +18,7 @@ add_library(trellis_sensor
 target_link_libraries(trellis_sensor PUBLIC trellis_core PRIVATE trellis_warnings)
 
 # One module per on-disk contract (dataset folder, manifest, prediction folder, JSON), readers
-# beside writers; PNG pictures for the previews and the report.
+# beside writers.
 add_library(trellis_io
   io/PcdFile.cpp
   io/AtomicFile.cpp
@@ -27,10 +27,14 @@ add_library(trellis_io
   io/Json.cpp
   io/DatasetFolder.cpp
   io/Manifest.cpp
-  io/PredictionFolder.cpp
-  io/RgbImage.cpp)
+  io/PredictionFolder.cpp)
+target_link_libraries(trellis_io PUBLIC trellis_core ${PCL_IO_LIBRARIES} PRIVATE trellis_warnings)
+
+# Pictures: RGB images of clouds (range images, bird's-eye views) and their PNG encoding, for the
+# dataset previews, the evaluation report and scene renders.
+add_library(trellis_picture picture/RgbImage.cpp)
 find_package(PNG REQUIRED)
-target_link_libraries(trellis_io PUBLIC trellis_core ${PCL_IO_LIBRARIES} PRIVATE PNG::PNG trellis_warnings)
+target_link_libraries(trellis_picture PUBLIC trellis_core PRIVATE PNG::PNG trellis_warnings)
 
 if(TRELLIS_SEGMENTER_ONLY)
   return()
@@ -86,7 +90,7 @@ add_library(trellis_dataset
   dataset/PaperCut.cpp
   dataset/Previews.cpp
   dataset/Sha256.cpp)
-target_link_libraries(trellis_dataset PUBLIC trellis_core trellis_io trellis_raycast PRIVATE OpenSSL::Crypto trellis_warnings)
+target_link_libraries(trellis_dataset PUBLIC trellis_core trellis_io trellis_picture trellis_raycast PRIVATE OpenSSL::Crypto trellis_warnings)
 
 add_executable(trellis
   cli/main.cpp
@@ -106,5 +110,5 @@ target_compile_definitions(trellis PRIVATE TRELLIS_SOURCE_DIR="${PROJECT_SOURCE_
 add_library(trellis_render
   render/SceneRender.cpp
   render/PixelFont.cpp)
-target_link_libraries(trellis_render PUBLIC trellis_raycast trellis_io PRIVATE trellis_warnings)
+target_link_libraries(trellis_render PUBLIC trellis_raycast trellis_picture PRIVATE trellis_warnings)
 target_link_libraries(trellis PRIVATE trellis_render)

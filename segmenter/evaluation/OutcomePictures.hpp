@@ -8,7 +8,7 @@
 
 #include <Eigen/Core>
 
-#include "trellis/io/RgbImage.hpp"
+#include "trellis/picture/RgbImage.hpp"
 #include "trellis/segmenter/evaluation/Metrics.hpp"
 
 namespace trellis::eval {

@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "trellis/core/Point.hpp"
-#include "trellis/io/RgbImage.hpp"
+#include "trellis/picture/RgbImage.hpp"
 
 namespace trellis {
 

@@ -3,7 +3,7 @@
 // lower-case letters are drawn as capitals.
 #include <string>
 
-#include "trellis/io/RgbImage.hpp"
+#include "trellis/picture/RgbImage.hpp"
 
 namespace trellis {
 

@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <string>
 
-#include "trellis/io/RgbImage.hpp"
+#include "trellis/picture/RgbImage.hpp"
 #include "trellis/raycast/EmbreeScene.hpp"
 
 namespace trellis {

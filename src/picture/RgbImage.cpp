@@ -1,4 +1,4 @@
-#include "trellis/io/RgbImage.hpp"
+#include "trellis/picture/RgbImage.hpp"
 
 #include <algorithm>
 #include <cmath>
