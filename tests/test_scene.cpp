@@ -11,6 +11,7 @@
 #include "trellis/core/Rng.hpp"
 #include "trellis/scene/SceneFile.hpp"
 #include "trellis/scene/SensorPlacement.hpp"
+#include "TempFolder.hpp"
 
 namespace trellis {
 namespace {
@@ -18,8 +19,8 @@ namespace {
 const std::string kSource = TRELLIS_SOURCE_DIR;
 
 std::string writeTemp(const std::string& name, const std::string& text) {
-  const auto dir = std::filesystem::temp_directory_path() / "trellis-test-scene";
-  std::filesystem::create_directories(dir);
+  // One unique folder per test process (ctest -j runs many at once).
+  static const std::filesystem::path dir = test::uniqueTempFolder("test-scene");
   const auto path = dir / name;
   std::ofstream(path) << text;
   return path.string();

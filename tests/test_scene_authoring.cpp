@@ -16,6 +16,7 @@
 #include "trellis/scene/PlacementRules.hpp"
 #include "trellis/scene/SceneFile.hpp"
 #include "trellis/scene/SensorPlacement.hpp"
+#include "TempFolder.hpp"
 
 namespace trellis {
 namespace {
@@ -23,8 +24,8 @@ namespace {
 const std::string kSource = TRELLIS_SOURCE_DIR;
 
 std::string writeTemp(const std::string& name, const std::string& text) {
-  const auto dir = std::filesystem::temp_directory_path() / "trellis-test-authoring";
-  std::filesystem::create_directories(dir);
+  // One unique folder per test process (ctest -j runs many at once).
+  static const std::filesystem::path dir = test::uniqueTempFolder("test-authoring");
   const auto path = dir / name;
   std::ofstream(path) << text;
   return path.string();

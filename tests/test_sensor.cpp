@@ -9,6 +9,7 @@
 #include "trellis/core/Error.hpp"
 #include "trellis/sensor/BeamTable.hpp"
 #include "trellis/sensor/SensorFile.hpp"
+#include "TempFolder.hpp"
 
 namespace trellis {
 namespace {
@@ -16,8 +17,8 @@ namespace {
 const std::string kSource = TRELLIS_SOURCE_DIR;
 
 std::string writeTemp(const std::string& name, const std::string& text) {
-  const auto dir = std::filesystem::temp_directory_path() / "trellis-test-sensor";
-  std::filesystem::create_directories(dir);
+  // One unique folder per test process (ctest -j runs many at once).
+  static const std::filesystem::path dir = test::uniqueTempFolder("test-sensor");
   const auto path = dir / name;
   std::ofstream(path) << text;
   return path.string();
