@@ -20,7 +20,6 @@ namespace trellis::segmenter {
 struct GroundChoice {
   PlaneFit fit;          // fit.found = false when no plane was accepted
   float band = 0;        // near-ground half band, m
-  int facesRejected = 0;
 };
 
 // fitPlane(voxels) -> PlaneFit: the implementation's RANSAC.
@@ -39,7 +38,6 @@ GroundChoice chooseGround(const LabelledCloud& cloud, const ScanGrid& grid, std:
       for (std::size_t i = 0; i < cloud.points.size(); ++i)
         inBand[i] = cloud.hasReturn(i) && std::fabs(height(cloud.points[i])) <= band;
       if (slenderShare(cloud, grid, inBand, objects) > objects.minSlenderFraction) {
-        ++choice.facesRejected;
         const float drop = scoreBand(coarse);
         std::vector<Eigen::Vector3f> rest;
         for (const auto& v : voxels)

@@ -3,7 +3,7 @@
 // split and the minimum-size rules. The two implementations are backends that differ only in how
 // they find neighbours and which code computes the paper's stages (small_gicp's policy style):
 //
-//   Backend(cloud, config, sets)          prepare: the backend's neighbour structure ("prepare")
+//   Backend(cloud, config, grid, sets)    prepare: the backend's neighbour structure ("prepare")
 //   voxels(sets, leaf)                    RANSAC input: voxel centroids of the returns
 //   fitPlane(voxels, coarse, solidAngle)  the RANSAC plane
 //   normals(sets, fine)                   normals of the near-ground points

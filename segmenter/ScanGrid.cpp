@@ -54,7 +54,7 @@ void project(const LabelledCloud& cloud, ScanGrid& grid) {
     const Eigen::Vector3f& p = cloud.points[i];
     const double elevation = std::atan2(p.z() - grid.lidarHeight, std::hypot(p.x(), p.y()) - grid.beamRadius);
     uv[i] = {(std::atan2(p.y(), p.x()) + M_PI) / (2 * M_PI) * grid.columns,
-             (0.5 * grid.verticalFov - elevation) / grid.rowStep};
+             (grid.topElevation - elevation) / grid.rowStep};
     for (int a = 0; a < 2; ++a) {
       sinSum[a] += std::sin(2 * M_PI * uv[i][a]);
       cosSum[a] += std::cos(2 * M_PI * uv[i][a]);
@@ -112,6 +112,10 @@ ScanGrid scanGridOf(const LabelledCloud& cloud, const ObjectConfig& fallback) {
     grid.columns = static_cast<int>(cloud.width);
   }
   grid.colStep = 2.0 * M_PI / grid.columns;
+  const auto& table = cloud.scan.elevationsDeg;
+  grid.topElevation = cloud.scan.known() && !table.empty()
+                          ? *std::max_element(table.begin(), table.end()) * M_PI / 180.0
+                          : 0.5 * grid.verticalFov;
   if (!grid.organized) project(cloud, grid);
   grid.minRowStep = cloud.scan.elevationsDeg.size() == static_cast<std::size_t>(grid.rows) && grid.rows > 1
                         ? minimumSpacing(cloud.scan.elevationsDeg)

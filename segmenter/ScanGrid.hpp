@@ -19,6 +19,7 @@ struct ScanGrid {
   double rowStep = 0;         // rad between rows (mean over the field of view)
   double minRowStep = 0;      // rad: the closest two rows come (beams are not evenly spaced)
   double verticalFov = 0;     // rad spanned by the beams, first row to last
+  double topElevation = 0;    // rad: the first row's elevation (tables are rarely centred on 0)
   double lidarHeight = 0;     // m: the beams' origin above the cloud frame's origin
   double beamRadius = 0;      // m: ...and off the rotation axis
   // A dense cloud's projection onto the grid (both empty when organized): the pixel of each

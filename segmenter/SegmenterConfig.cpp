@@ -156,7 +156,7 @@ void readDensity(YamlMap& m, DensityConfig& c) {
   const YAML::Node cols = m.child("columns");
   if (cols) {
     const long long v = m.asInteger(cols, "columns");
-    if (v < 0 || v > 100000) m.fail(cols, "'columns' must be 0 (the cloud's width) or a column count");
+    if (v < 0 || v > 100000) m.fail(cols, "'columns' must be 0 (the scan grid's) or a column count");
     c.columns = static_cast<int>(v);
   }
 }

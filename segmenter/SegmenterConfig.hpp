@@ -66,7 +66,8 @@ struct ObjectConfig {
   double linkPixels = 3.0;
   double minLink = 0.1;               // m
   double joinDistance = 0.3;          // m; pieces of one object split by occlusion joined in 3D
-  // Dense (unorganized) clouds are projected onto the sensor's grid first.
+  // Clouds whose sensor is unknown (no dataset.yaml): the grid a dense one is projected onto,
+  // and (lidar_height, beam_radius) where the beams start, for organized ones too.
   int columns = 512;
   int rows = 128;
   double verticalFovDeg = 45.0;       // rows spread evenly over +-fov/2
@@ -107,7 +108,7 @@ struct DensityConfig {
   // so the filter means "isolated in the scan" at every range instead of gating at ~8 m.
   bool rangeAdaptive = false;
   double rangeFactor = 2.5;  // multiples of the sensor's column spacing at the point's range
-  int columns = 0;           // column count for the spacing; 0 = the cloud's width (organized)
+  int columns = 0;           // column count for the spacing; 0 = the scan grid's (ScanGrid.hpp)
 };
 
 // The fast implementation's shared neighbourhood on organized scans (range-image windows) and

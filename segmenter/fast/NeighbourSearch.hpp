@@ -31,7 +31,8 @@ class NeighbourSearch {
   virtual int countWithin(int i, const std::uint8_t* mask, float radius, int enough) = 0;
 };
 
-// For an organized cloud (height > 1, row-major, NaN = no return). Columns wrap around (360 deg).
+// Over the scan grid: an organized cloud (row-major, NaN = no return) or a dense one projected
+// onto its grid (ScanGrid). Columns wrap around (360 deg).
 std::unique_ptr<NeighbourSearch> makeRangeImageNeighbours(const LabelledCloud& cloud, const ScanGrid& grid,
                                                           const FastConfig& window);
 // For any cloud; the tree holds every return once.
