@@ -14,8 +14,8 @@ add_library(trellis_sensor
   sensor/SensorSpec.cpp
   sensor/SensorFile.cpp
   sensor/BeamTable.cpp
-  sensor/ScanGeometryOf.cpp)
-target_link_libraries(trellis_sensor PUBLIC trellis_core PRIVATE trellis_warnings)
+  sensor/ScanGeometryOf.cpp
+  sensor/OusterMetadataWriter.cpp)
 
 # One module per on-disk contract (dataset folder, manifest, prediction folder, JSON), readers
 # beside writers.
@@ -27,8 +27,11 @@ add_library(trellis_io
   io/Json.cpp
   io/DatasetFolder.cpp
   io/Manifest.cpp
-  io/PredictionFolder.cpp)
+  io/PredictionFolder.cpp
+  io/PlyFile.cpp)
 target_link_libraries(trellis_io PUBLIC trellis_core ${PCL_IO_LIBRARIES} PRIVATE trellis_warnings)
+# The sensor writes its Ouster metadata JSON through io's one JSON writer.
+target_link_libraries(trellis_sensor PUBLIC trellis_core PRIVATE trellis_io trellis_warnings)
 
 # Pictures: RGB images of clouds (range images, bird's-eye views) and their PNG encoding, for the
 # dataset previews, the evaluation report and scene renders.
@@ -88,19 +91,22 @@ add_library(trellis_dataset
   dataset/DatasetRun.cpp
   dataset/KittiFiles.cpp
   dataset/PaperCut.cpp
+  dataset/SensorMetadataFile.cpp
   dataset/Previews.cpp
   dataset/Sha256.cpp)
 target_link_libraries(trellis_dataset PUBLIC trellis_core trellis_io trellis_picture trellis_raycast PRIVATE OpenSSL::Crypto trellis_warnings)
 
 add_executable(trellis
   cli/main.cpp
+  cli/AppSetup.cpp
   cli/GenerateCommand.cpp
   cli/GenerateRun.cpp
   cli/SegmentCommand.cpp
   cli/EvaluateCommand.cpp
   cli/BenchCommand.cpp
   cli/SceneCommand.cpp
-  cli/DatasetCommand.cpp)
+  cli/DatasetCommand.cpp
+  cli/ExportCommand.cpp)
 target_link_libraries(trellis PRIVATE trellis_raycast trellis_bench trellis_io trellis_dataset trellis_segmenter
   trellis_segment_run trellis_evaluation CLI11::CLI11 TBB::tbb trellis_warnings)
 target_compile_definitions(trellis PRIVATE TRELLIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -48,3 +48,12 @@ add_dependencies(test_scene_cli trellis)
 # `trellis segment` (and evaluate) from the CLI on generated and authors'-layout clouds.
 trellis_add_test(test_segment_cli SOURCES test_segment_cli.cpp LIBS trellis_io)
 add_dependencies(test_segment_cli trellis)
+# The manifest pose, SemanticKITTI layout and Ouster metadata of generated datasets.
+trellis_add_test(test_pose_cli SOURCES test_pose_cli.cpp LIBS trellis_io)
+add_dependencies(test_pose_cli trellis)
+trellis_add_test(OusterMetadataWriterTest SOURCES sensor/OusterMetadataWriterTest.cpp LIBS trellis_sensor)
+add_dependencies(OusterMetadataWriterTest trellis)
+trellis_add_test(test_kitti_cli SOURCES test_kitti_cli.cpp LIBS trellis_io)
+add_dependencies(test_kitti_cli trellis)
+trellis_add_test(test_export_cli SOURCES test_export_cli.cpp LIBS trellis_io)
+add_dependencies(test_export_cli trellis)

@@ -58,6 +58,9 @@ DatasetOptions options(const fs::path& out, std::uint64_t count) {
   o.kitti = true;
   o.previews = true;
   o.dataset.seed = 1;
+  // The KITTI layout places dense returns with the sensor's beam table; the bundled OS1 serves.
+  o.dataset.sensorPath = "sensors/os1-128.yaml";
+  o.dataset.sensorFile = slurp(fs::path(TRELLIS_SOURCE_DIR) / "sensors/os1-128.yaml");
   return o;
 }
 
@@ -84,16 +87,23 @@ TEST(DatasetRun, ManifestListsEveryCloudWithItsHash) {
 TEST(DatasetRun, KittiFilesHoldTheReturnsAndPackedLabels) {
   const fs::path out = scratch("kitti");
   runDataset(options(out, 1), fakeCloud, nullptr);
-  const std::string bin = slurp(out / "velodyne" / "000000.bin");
-  const std::string labels = slurp(out / "labels" / "000000.label");
+  const std::string bin = slurp(out / "sequences/00/velodyne/000000.bin");
+  const std::string labels = slurp(out / "sequences/00/labels/000000.label");
+  const std::string pixels = slurp(out / "sequences/00/rowcol/000000.bin");
   const Cloud cloud = fakeCloud(0, 0).cloud;
   std::size_t returns = 0;
   for (const auto& p : cloud.points) returns += std::isfinite(p.x) ? 1 : 0;
   ASSERT_EQ(bin.size(), returns * 16);
   ASSERT_EQ(labels.size(), returns * 4);
+  ASSERT_EQ(pixels.size(), returns * 4);
   std::size_t k = 0;
-  for (const auto& p : cloud.points) {
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    const OusterPoint& p = cloud[i];
     if (!std::isfinite(p.x)) continue;
+    std::uint16_t rowColumn[2];
+    std::memcpy(rowColumn, pixels.data() + 4 * k, 4);
+    EXPECT_EQ(rowColumn[0], i / cloud.width);
+    EXPECT_EQ(rowColumn[1], i % cloud.width);
     std::uint32_t packed;
     float xyzr[4];
     std::memcpy(&packed, labels.data() + 4 * k, 4);
@@ -104,6 +114,10 @@ TEST(DatasetRun, KittiFilesHoldTheReturnsAndPackedLabels) {
     EXPECT_FLOAT_EQ(xyzr[3], 0.2f);
     ++k;
   }
+  EXPECT_EQ(slurp(out / "sequences/00/poses.txt"),
+            "1.000000000e+00 0.000000000e+00 0.000000000e+00 0.000000000e+00 0.000000000e+00 1.000000000e+00 "
+            "0.000000000e+00 0.000000000e+00 0.000000000e+00 0.000000000e+00 1.000000000e+00 1.000000000e+00\n");
+  EXPECT_EQ(slurp(out / "sequences/00/times.txt"), "0.000000e+00\n");
 }
 
 TEST(DatasetRun, ShardsMergeToTheOneProcessRun) {

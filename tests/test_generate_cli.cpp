@@ -182,8 +182,8 @@ TEST(DatasetCli, KittiFilesReadBackWithNumpy) {
       "sys.path.insert(0, '')\n"
       "root = '" + (dir / "out").string() + "'\n"
       "for i in range(8):\n"
-      "    scan = np.fromfile(f'{root}/velodyne/{i:06d}.bin', dtype=np.float32).reshape(-1, 4)\n"
-      "    label = np.fromfile(f'{root}/labels/{i:06d}.label', dtype=np.uint32)\n"
+      "    scan = np.fromfile(f'{root}/sequences/00/velodyne/{i:06d}.bin', dtype=np.float32).reshape(-1, 4)\n"
+      "    label = np.fromfile(f'{root}/sequences/00/labels/{i:06d}.label', dtype=np.uint32)\n"
       "    assert len(scan) == len(label) > 1000, (len(scan), len(label))\n"
       "    assert set(np.unique(label & 0xFFFF)) <= {1, 3, 4}, np.unique(label & 0xFFFF)\n"
       "    assert np.isfinite(scan).all() and (scan[:, 3] >= 0).all() and (scan[:, 3] <= 1).all()\n"
@@ -199,7 +199,7 @@ TEST(DatasetCli, KittiFilesReadBackWithNumpy) {
     ASSERT_EQ(pcl::io::loadPCDFile((dir / "out" / "clouds" / (std::string(stem) + ".pcd")).string(), cloud), 0);
     std::size_t returns = 0;
     for (const auto& p : cloud.points) returns += std::isfinite(p.x) ? 1 : 0;
-    EXPECT_EQ(fs::file_size(dir / "out" / "labels" / (std::string(stem) + ".label")), 4 * returns);
+    EXPECT_EQ(fs::file_size(dir / "out" / "sequences/00/labels" / (std::string(stem) + ".label")), 4 * returns);
   }
 }
 

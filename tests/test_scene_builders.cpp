@@ -354,7 +354,7 @@ TEST(EmbreeInstances, LabelsAndNormalsComeThroughInstances) {
   EXPECT_EQ(embree.surface(rh.hit.instID[0], rh.hit.geomID).instance, 42u);
 }
 
-TEST(SceneExport, PlyHeaderNamesTheFaceLabels) {
+TEST(SceneExport, PlyHeaderNamesTheVertexAndFaceLabels) {
   const SceneTemplate t = loadSceneTemplate(kSource + "/scenes/eval_reticular_bare.yaml");
   const std::string path = writeTemp("eval.ply", "");
   writeScenePly(path, t.draw(0, 0).scene);
@@ -365,6 +365,11 @@ TEST(SceneExport, PlyHeaderNamesTheFaceLabels) {
   EXPECT_NE(header.find("property uint label"), std::string::npos);
   EXPECT_NE(header.find("property uint instance"), std::string::npos);
   EXPECT_NE(header.find("property uint part"), std::string::npos);
+  // CloudCompare loads vertex properties only: the labels must be on the vertices too.
+  EXPECT_NE(header.find("property float z\nproperty uint label\nproperty uint instance\nproperty uint part\n"
+                        "element face"),
+            std::string::npos)
+      << header;
 }
 
 // Mesh files of several formats load through assimp, scaled and placed, with their labels.

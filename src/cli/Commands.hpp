@@ -11,5 +11,6 @@ void addEvaluateCommand(CLI::App& app);
 void addBenchCommand(CLI::App& app);
 void addSceneCommands(CLI::App& app);  // validate, scene export, scene bench
 void addDatasetCommand(CLI::App& app);
+void addExportCommand(CLI::App& app);  // clouds as PLY
 
 }  // namespace trellis::cli

@@ -43,7 +43,8 @@ void addGenerateCommand(CLI::App& app) {
   cmd->add_flag("--contiguous", args->contiguous, "With --shard: contiguous index ranges instead of every N-th");
   cmd->add_flag("--resume", args->resume,
                 "Keep clouds whose files match their manifest record; make only what is missing or corrupt");
-  cmd->add_flag("--kitti", args->kitti, "Also write SemanticKITTI velodyne/*.bin and labels/*.label");
+  cmd->add_flag("--kitti", args->kitti, "Also write the SemanticKITTI layout: OUT/sequences/00/{velodyne,labels,rowcol}, poses.txt, "
+                "times.txt, calib.txt and OUT/semantic-kitti*.yaml for the semantic-kitti-api");
   cmd->add_flag("--previews", args->previews, "Also write previews/*-range.png and *-bev.png coloured by class");
   cmd->callback([args] { runGenerate(*args); });
 }

@@ -63,6 +63,8 @@ void addSegmentCommand(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "segment",
       "Segment clouds into structure (label 1) vs not (label 0) with the ICINCO 2023 pipeline.\n"
+      "Predictions are binary: 1 is structure here, while truth clouds use the class ids (structure\n"
+      "= 2); 'trellis evaluate' compares 1 with the truth's positive_classes.\n"
       "Reads IN/clouds/*.pcd (or IN/*.pcd): Trellis clouds, the authors' PointXYZL /\n"
       "PointXYZLNormal / PointXYZI clouds, or unlabelled x y z clouds. Writes OUT/clouds/<name>.pcd\n"
       "(binary, fields x y z label, same width/height/order as the input; no-return points keep\n"

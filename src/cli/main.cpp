@@ -3,6 +3,7 @@
 
 #include <pcl/console/print.h>
 
+#include "trellis/cli/AppSetup.hpp"
 #include "trellis/cli/Commands.hpp"
 #include "trellis/core/Error.hpp"
 
@@ -17,6 +18,7 @@ int main(int argc, char** argv) {
       "out/eval --out out/pred\n  trellis evaluate --truth out/eval --pred out/pred --out "
       "out/report",
       "trellis"};
+  trellis::cli::setUpApp(app, std::string("trellis ") + TRELLIS_VERSION);
   app.require_subcommand(1);
   trellis::cli::addGenerateCommand(app);
   trellis::cli::addSegmentCommand(app);
@@ -24,6 +26,7 @@ int main(int argc, char** argv) {
   trellis::cli::addBenchCommand(app);
   trellis::cli::addSceneCommands(app);
   trellis::cli::addDatasetCommand(app);
+  trellis::cli::addExportCommand(app);
 
   try {
     app.parse(argc, argv);
@@ -31,9 +34,12 @@ int main(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::CallForAllHelp& e) {
     return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
   } catch (const CLI::ParseError& e) {
     // One line, like every other error, instead of CLI11's two.
-    std::cerr << "trellis: " << e.what() << " (see --help)\n";
+    std::cerr << "trellis: " << e.what()
+              << trellis::cli::suggestionFor(app, std::vector<std::string>(argv + 1, argv + argc)) << " (see --help)\n";
     return e.get_exit_code();
   } catch (const trellis::Error& e) {
     std::cerr << "trellis: " << e.what() << "\n";

@@ -23,7 +23,10 @@ CloudProduct CloudFactory::make(std::uint64_t index, std::size_t worker) {
     embree->update(drawn.scene);
   CloudProduct product;
   product.cloud = scanner_.scan(*embree, drawn.sensorPose, seed_, index, options_);
-  product.sensorPose = drawn.sensorPose;
+  // The manifest's pose maps the cloud's own frame to the world (README, "Pose"): with
+  // --frame lidar that is the lidar frame, not the sensor frame the scene placed.
+  product.sensorPose = options_.frame == PointFrame::kLidar ? drawn.sensorPose * scanner_.spec().lidarToSensor
+                                                             : drawn.sensorPose;
   product.draws = drawRecords(drawn.values);
   return product;
 }

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <sstream>
 #include <thread>
 
@@ -13,6 +14,7 @@
 #include "trellis/io/AtomicFile.hpp"
 #include "trellis/dataset/KittiFiles.hpp"
 #include "trellis/dataset/Previews.hpp"
+#include "trellis/dataset/SensorMetadataFile.hpp"
 #include "trellis/dataset/Sha256.hpp"
 
 namespace trellis {
@@ -46,6 +48,12 @@ std::map<std::uint64_t, std::string> existingRecords(const fs::path& out) {
       lines[parseRecordLine(text, entry.path().string()).index] = text;
     }
   return lines;
+}
+
+std::vector<CloudRecord> parsedRecords(const std::map<std::uint64_t, std::string>& lines) {
+  std::vector<CloudRecord> records;
+  for (const auto& [index, line] : lines) records.push_back(parseRecordLine(line, "record"));
+  return records;
 }
 
 void writeManifest(const fs::path& out, const std::map<std::uint64_t, std::string>& lines) {
@@ -102,13 +110,15 @@ RunSummary runDataset(const DatasetOptions& options, const CloudMaker& maker,
                       const std::function<void(const RunProgress&)>& onProgress) {
   const fs::path& out = options.out;
   for (const char* folder : {kCloudsFolder, kRecords}) createFolder(out / folder);
+  std::optional<KittiSequenceWriter> kitti;
   if (options.kitti) {
-    createFolder(out / "velodyne");
-    createFolder(out / "labels");
+    kitti.emplace(options.dataset);
+    kitti->prepare(out);
   }
   if (options.previews) createFolder(out / "previews");
   removeTemporaries(out);
   writeDatasetYaml(out, options.dataset);
+  writeSensorMetadataFile(out, options.dataset);
 
   std::map<std::uint64_t, std::string> records = options.resume ? existingRecords(out)
                                                                 : std::map<std::uint64_t, std::string>{};
@@ -145,12 +155,9 @@ RunSummary runDataset(const DatasetOptions& options, const CloudMaker& maker,
         const std::string cloudFile = std::string(kCloudsFolder) + "/" + stem + ".pcd";
         writeCloud((out / cloudFile).string(), product.cloud, options.encoding);
         record.files.emplace_back(cloudFile, sha256OfFile((out / cloudFile).string()));
-        if (options.kitti) {
-          const std::string bin = "velodyne/" + stem + ".bin", label = "labels/" + stem + ".label";
-          writeKittiFiles((out / bin).string(), (out / label).string(), product.cloud);
-          record.files.emplace_back(bin, sha256OfFile((out / bin).string()));
-          record.files.emplace_back(label, sha256OfFile((out / label).string()));
-        }
+        if (kitti)
+          for (const std::string& file : kitti->writeCloud(out, stem, product.cloud))
+            record.files.emplace_back(file, sha256OfFile((out / file).string()));
         if (options.previews) {
           std::vector<std::pair<std::string, RgbImage>> pictures;
           if (product.cloud.height > 1) pictures.emplace_back("previews/" + stem + "-range.png", classRangeImage(product.cloud));
@@ -187,6 +194,7 @@ RunSummary runDataset(const DatasetOptions& options, const CloudMaker& maker,
   if (failure) std::rethrow_exception(failure);
 
   writeManifest(out, records);
+  if (kitti) kitti->finish(out, parsedRecords(records));
   fs::remove_all(out / kRecords);
   summary.progress.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return summary;
@@ -253,7 +261,14 @@ void mergeDatasets(const std::vector<fs::path>& shards, const fs::path& out) {
   // Copied as it is, like the clouds: equal shards' bytes are what a one-process run wrote, even
   // when an older Trellis wrote them.
   writeFileAtomically((out / kDatasetYamlFile).string(), readWholeFile(first.string()));
+  if (fs::is_regular_file(shards.front() / kSensorMetadataFile))
+    writeFileAtomically((out / kSensorMetadataFile).string(), readWholeFile((shards.front() / kSensorMetadataFile).string()));
   writeManifest(out, records);
+  if (dataset->kitti) {
+    const KittiSequenceWriter kitti(*dataset);
+    kitti.prepare(out);
+    kitti.finish(out, parsedRecords(records));
+  }
 }
 
 }  // namespace trellis

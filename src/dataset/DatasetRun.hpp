@@ -29,7 +29,7 @@ ShardSpec parseShard(const std::string& text, bool contiguous);
 
 struct CloudProduct {
   Cloud cloud;
-  Pose sensorPose = Pose::Identity();
+  Pose sensorPose = Pose::Identity();  // world from the cloud's frame (sensor or lidar) at sweep start
   std::vector<DrawRecord> draws;  // what the scene drew for this cloud, in draw order
 };
 // Called from several worker threads at once; `worker` is 0..workers-1 for per-worker state.
@@ -41,7 +41,7 @@ struct DatasetOptions {
   ShardSpec shard;
   bool resume = false;  // keep clouds whose files match their manifest record
   PcdEncoding encoding = PcdEncoding::kBinary;
-  bool kitti = false;     // also write velodyne/*.bin and labels/*.label
+  bool kitti = false;     // also write the SemanticKITTI sequence (dataset/KittiFiles.hpp)
   bool previews = false;  // also write previews/*-range.png and *-bev.png, coloured by class
   std::size_t workers = 1;
   DatasetInfo dataset;  // written to OUT/dataset.yaml

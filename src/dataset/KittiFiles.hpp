@@ -1,14 +1,44 @@
 #pragma once
-// SemanticKITTI layout: velodyne/NNNNNN.bin (float32 x y z remission per return) and
-// labels/NNNNNN.label (uint32: class in the low 16 bits, instance in the high 16).
+// SemanticKITTI's sequences layout (README, "SemanticKITTI layout"), one sequence per dataset:
+//   OUT/sequences/00/velodyne/NNNNNN.bin   float32 x y z remission per return
+//   OUT/sequences/00/labels/NNNNNN.label   uint32: class in the low 16 bits, instance in the high 16
+//   OUT/sequences/00/rowcol/NNNNNN.bin     uint16 row, uint16 column per return: its pixel in the
+//                                          organized cloud (row 0 = top beam, columns as the PCD's)
+//   OUT/sequences/00/poses.txt, times.txt, calib.txt
+//   OUT/semantic-kitti.yaml, OUT/semantic-kitti-all.yaml   configs for the semantic-kitti-api
+// Cloud files are made per cloud and listed in the manifest; the sequence files are remade from
+// the manifest records at the end of every run and merge, so shards merge to one run's bytes.
+#include <filesystem>
 #include <string>
+#include <vector>
 
 #include "trellis/core/Point.hpp"
+#include "trellis/io/DatasetFolder.hpp"
+#include "trellis/io/Manifest.hpp"
+#include "trellis/sensor/SensorSpec.hpp"
 
 namespace trellis {
 
-// Writes both files for the cloud's returns (no-return pixels are skipped), atomically.
-// Remission is the calibrated reflectivity scaled to 0..1 (reflectivity / 255).
-void writeKittiFiles(const std::string& binPath, const std::string& labelPath, const Cloud& cloud);
+inline constexpr const char* kKittiSequenceFolder = "sequences/00";
+
+class KittiSequenceWriter {
+ public:
+  // The sensor is rebuilt from the dataset's recorded sensor file (rows, columns, frame rate and
+  // pixel shifts place the returns of dense clouds); throws trellis::Error when none is recorded.
+  explicit KittiSequenceWriter(const DatasetInfo& dataset);
+
+  // Creates the sequence folders and writes calib.txt and the two API configs.
+  void prepare(const std::filesystem::path& out) const;
+  // Writes one cloud's velodyne, labels and rowcol files atomically (returns only; no-return
+  // pixels are skipped) and returns their paths relative to `out`, for the manifest.
+  std::vector<std::string> writeCloud(const std::filesystem::path& out, const std::string& stem,
+                                      const Cloud& cloud) const;
+  // poses.txt and times.txt, one line per record in index order.
+  void finish(const std::filesystem::path& out, const std::vector<CloudRecord>& records) const;
+
+ private:
+  DatasetInfo dataset_;
+  SensorSpec sensor_;
+};
 
 }  // namespace trellis

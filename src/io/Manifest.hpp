@@ -27,6 +27,8 @@ struct DrawRecord {
 struct CloudRecord {
   std::uint64_t index = 0;
   std::vector<std::pair<std::string, std::string>> files;  // path relative to the folder, sha256
+  // "sensor_pose": world from the frame the cloud's points are in (the Ouster sensor frame, or
+  // the lidar frame with --frame lidar), at the start of the sweep (README, "Pose").
   Pose sensorPose = Pose::Identity();
   std::vector<DrawRecord> draws;                          // in draw order
   std::uint64_t returns = 0;

@@ -13,6 +13,13 @@ void put(std::ofstream& out, T value) {
   // PLY binary_little_endian; every supported target is little-endian already.
   out.write(reinterpret_cast<const char*>(&value), sizeof(T));
 }
+// Each mesh has one surface, so its vertices carry its labels too: viewers that show only vertex
+// properties (CloudCompare loads no face properties) see them as scalar fields.
+void putLabels(std::ofstream& out, const Surface& surface) {
+  put<std::uint32_t>(out, static_cast<std::uint32_t>(surface.semantic));
+  put<std::uint32_t>(out, surface.instance);
+  put<std::uint32_t>(out, surface.part);
+}
 }  // namespace
 
 void writeScenePly(const std::string& path, const Scene& scene) {
@@ -29,6 +36,7 @@ void writeScenePly(const std::string& path, const Scene& scene) {
       << "comment label: 0 none 1 ground 2 structure 3 parallelepiped 4 tree 5 robot 6 other\n"
       << "comment part: 1 vertical 2 horizontal 3 diagonal 4 joint 5 trunk 6 branch 7 foliage\n"
       << "element vertex " << vertices << "\nproperty float x\nproperty float y\nproperty float z\n"
+      << "property uint label\nproperty uint instance\nproperty uint part\n"
       << "element face " << faces << "\nproperty list uchar int vertex_indices\n"
       << "property uint label\nproperty uint instance\nproperty uint part\nend_header\n";
   for (const auto& m : meshes)
@@ -36,15 +44,14 @@ void writeScenePly(const std::string& path, const Scene& scene) {
       put(out, v.x());
       put(out, v.y());
       put(out, v.z());
+      putLabels(out, m.surface);
     }
   std::int32_t base = 0;
   for (const auto& m : meshes) {
     for (const auto& t : m.triangles) {
       put<std::uint8_t>(out, 3);
       for (int k = 0; k < 3; ++k) put<std::int32_t>(out, base + t[k]);
-      put<std::uint32_t>(out, static_cast<std::uint32_t>(m.surface.semantic));
-      put<std::uint32_t>(out, m.surface.instance);
-      put<std::uint32_t>(out, m.surface.part);
+      putLabels(out, m.surface);
     }
     base += static_cast<std::int32_t>(m.vertices.size());
   }

@@ -1,7 +1,7 @@
 #pragma once
 // A built scene as one mesh file with per-face labels, to look at in CloudCompare or Blender:
-// binary little-endian PLY, vertex x y z (float), face vertex_indices plus uint label (class),
-// instance and part.
+// binary little-endian PLY, vertex x y z (float) plus uint label (class), instance and part, and
+// face vertex_indices with the same three labels (vertices of one mesh share its labels).
 #include <string>
 
 #include "trellis/scene/Scene.hpp"

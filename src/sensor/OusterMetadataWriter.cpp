@@ -1,0 +1,67 @@
+#include "trellis/sensor/OusterMetadataWriter.hpp"
+
+#include <charconv>
+#include <vector>
+
+#include "trellis/io/Json.hpp"
+
+namespace trellis {
+
+namespace {
+
+// Shortest text that reads back as exactly `value` (jsonNumber keeps only float precision).
+std::string exactNumber(double value) {
+  if (value == 0) return "0";  // never "-0"
+  char text[32];
+  const auto result = std::to_chars(text, text + sizeof text, value);
+  return std::string(text, result.ptr);
+}
+
+template <typename T>
+std::string numberList(const std::vector<T>& values) {
+  std::string json = "[";
+  for (std::size_t i = 0; i < values.size(); ++i)
+    json += (i ? ", " : "") + exactNumber(static_cast<double>(values[i]));
+  return json + "]";
+}
+
+// Ouster writes 4x4 transforms row-major with translations in millimetres.
+std::string vendorMatrix(const Pose& pose) {
+  Eigen::Matrix4d matrix = pose.matrix();
+  matrix.topRightCorner<3, 1>() *= 1e3;
+  std::vector<double> values;
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c) values.push_back(matrix(r, c));
+  return numberList(values);
+}
+
+}  // namespace
+
+std::string ousterMetadataJson(const SensorSpec& sensor, const std::string& generator) {
+  Pose beamToLidar = Pose::Identity();
+  beamToLidar.translation().x() = sensor.beamOriginM;
+  JsonWriter json;
+  json.beginObject();
+  json.beginObject("beam_intrinsics")
+      .raw("beam_altitude_angles", numberList(sensor.altitudeDeg))
+      .raw("beam_azimuth_angles", numberList(sensor.azimuthDeg))
+      .raw("beam_to_lidar_transform", vendorMatrix(beamToLidar))
+      .raw("lidar_origin_to_beam_origin_mm", exactNumber(sensor.beamOriginM * 1e3))
+      .end();
+  json.beginObject("config_params")
+      .raw("azimuth_window", "[0, 360000]")
+      .text("lidar_mode", std::to_string(sensor.columns) + "x" + exactNumber(sensor.frameRateHz))
+      .end();
+  json.beginObject("lidar_data_format")
+      .raw("column_window", "[0, " + std::to_string(sensor.columns - 1) + "]")
+      .count("columns_per_frame", static_cast<std::uint64_t>(sensor.columns))
+      .raw("pixel_shift_by_row", numberList(sensor.pixelShiftByRow))
+      .count("pixels_per_column", static_cast<std::uint64_t>(sensor.beams()))
+      .end();
+  json.beginObject("lidar_intrinsics").raw("lidar_to_sensor_transform", vendorMatrix(sensor.lidarToSensor)).end();
+  json.beginObject("sensor_info").text("build_rev", generator).text("prod_line", sensor.name).end();
+  json.end();
+  return json.str();
+}
+
+}  // namespace trellis
