@@ -35,7 +35,7 @@ target_link_libraries(trellis_sensor PUBLIC trellis_core PRIVATE trellis_io trel
 
 # Pictures: RGB images of clouds (range images, bird's-eye views) and their PNG encoding, for the
 # dataset previews, the evaluation report and scene renders.
-add_library(trellis_picture picture/RgbImage.cpp)
+add_library(trellis_picture picture/RgbImage.cpp picture/ClassColours.cpp picture/PixelFont.cpp picture/Legend.cpp)
 find_package(PNG REQUIRED)
 target_link_libraries(trellis_picture PUBLIC trellis_core PRIVATE PNG::PNG trellis_warnings)
 
@@ -91,7 +91,8 @@ add_library(trellis_dataset
   dataset/DatasetRun.cpp
   dataset/KittiFiles.cpp
   dataset/PaperCut.cpp
-  dataset/SensorMetadataFile.cpp
+  dataset/DatasetSensor.cpp
+  dataset/ScanPixels.cpp
   dataset/Previews.cpp
   dataset/Sha256.cpp)
 target_link_libraries(trellis_dataset PUBLIC trellis_core trellis_io trellis_picture trellis_raycast PRIVATE OpenSSL::Crypto trellis_warnings)
@@ -114,7 +115,6 @@ target_compile_definitions(trellis PRIVATE TRELLIS_SOURCE_DIR="${PROJECT_SOURCE_
 
 # Pictures of drawn scenes (`trellis scene render`), ray cast through the scanner's Embree scene.
 add_library(trellis_render
-  render/SceneRender.cpp
-  render/PixelFont.cpp)
+  render/SceneRender.cpp)
 target_link_libraries(trellis_render PUBLIC trellis_raycast trellis_picture PRIVATE trellis_warnings)
 target_link_libraries(trellis PRIVATE trellis_render)

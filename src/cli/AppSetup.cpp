@@ -26,35 +26,52 @@ std::size_t terminalWidth() {
   return 80;
 }
 
-// Re-flows each line of `text` to `width` columns. Lines that start with a space (examples,
-// commands to copy) are kept whole.
-std::string wrap(const std::string& text, std::size_t width) {
-  std::istringstream lines(text);
-  std::string line, out;
-  bool first = true;
-  while (std::getline(lines, line)) {
-    if (!first) out += '\n';
-    first = false;
-    if (line.empty() || line[0] == ' ' || line.size() <= width) {
-      out += line;
-      continue;
+// Greedy word wrap of one paragraph's words to `width` columns.
+std::string wrapWords(const std::string& words, std::size_t width) {
+  std::istringstream in(words);
+  std::string word, out;
+  std::size_t used = 0;
+  while (in >> word) {
+    if (used > 0 && used + 1 + word.size() > width) {
+      out += '\n';
+      used = 0;
+    } else if (used > 0) {
+      out += ' ';
+      ++used;
     }
-    std::istringstream words(line);
-    std::string word;
-    std::size_t used = 0;
-    while (words >> word) {
-      if (used > 0 && used + 1 + word.size() > width) {
-        out += '\n';
-        used = 0;
-      } else if (used > 0) {
-        out += ' ';
-        ++used;
-      }
-      out += word;
-      used += word.size();
-    }
+    out += word;
+    used += word.size();
   }
   return out;
+}
+
+// Re-flows `text` to `width` columns: consecutive plain lines are one paragraph (the help texts
+// break their lines by hand for 100 columns); blank lines and lines that start with a space
+// (examples, commands to copy) are kept as they are.
+std::string wrap(const std::string& text, std::size_t width) {
+  std::istringstream lines(text);
+  std::string line, paragraph, out;
+  auto flush = [&] {
+    if (!paragraph.empty()) out += wrapWords(paragraph, width) + '\n';
+    paragraph.clear();
+  };
+  while (std::getline(lines, line)) {
+    if (line.empty() || line[0] == ' ') {
+      flush();
+      out += line + '\n';
+    } else {
+      paragraph += (paragraph.empty() ? "" : " ") + line;
+    }
+  }
+  flush();
+  // CLI11's parts end with a newline only when they had one.
+  if (!out.empty() && (text.empty() || text.back() != '\n')) out.pop_back();
+  return out;
+}
+
+// A subcommand's first paragraph: its summary in the parent's list.
+std::string summaryOf(const std::string& description) {
+  return description.substr(0, description.find("\n\n"));
 }
 
 class WrappingFormatter : public CLI::Formatter {
@@ -71,7 +88,7 @@ class WrappingFormatter : public CLI::Formatter {
   }
   std::string make_subcommand(const CLI::App* sub) const override {
     std::stringstream out;
-    CLI::detail::format_help(out, sub->get_display_name(true), wrap(sub->get_description(), descriptionWidth()),
+    CLI::detail::format_help(out, sub->get_display_name(true), wrap(summaryOf(sub->get_description()), descriptionWidth()),
                              get_column_width());
     return out.str();
   }
@@ -117,7 +134,7 @@ std::string suggestionFor(const CLI::App& app, const std::vector<std::string>& a
       command = sub;
     } else {
       std::vector<std::string> names;
-      for (const CLI::App* sub : subs) names.push_back(sub->get_name());
+      for (const CLI::App* candidate : subs) names.push_back(candidate->get_name());
       const std::string nearest = nearestName(argument, names);
       return nearest.empty() ? "" : " (did you mean '" + nearest + "'?)";
     }

@@ -14,7 +14,7 @@
 #include "trellis/io/AtomicFile.hpp"
 #include "trellis/dataset/KittiFiles.hpp"
 #include "trellis/dataset/Previews.hpp"
-#include "trellis/dataset/SensorMetadataFile.hpp"
+#include "trellis/dataset/DatasetSensor.hpp"
 #include "trellis/dataset/Sha256.hpp"
 
 namespace trellis {
@@ -115,7 +115,11 @@ RunSummary runDataset(const DatasetOptions& options, const CloudMaker& maker,
     kitti.emplace(options.dataset);
     kitti->prepare(out);
   }
-  if (options.previews) createFolder(out / "previews");
+  std::optional<PreviewMaker> previews;
+  if (options.previews) {
+    previews.emplace(options.dataset);
+    createFolder(out / "previews");
+  }
   removeTemporaries(out);
   writeDatasetYaml(out, options.dataset);
   writeSensorMetadataFile(out, options.dataset);
@@ -158,11 +162,8 @@ RunSummary runDataset(const DatasetOptions& options, const CloudMaker& maker,
         if (kitti)
           for (const std::string& file : kitti->writeCloud(out, stem, product.cloud))
             record.files.emplace_back(file, sha256OfFile((out / file).string()));
-        if (options.previews) {
-          std::vector<std::pair<std::string, RgbImage>> pictures;
-          if (product.cloud.height > 1) pictures.emplace_back("previews/" + stem + "-range.png", classRangeImage(product.cloud));
-          pictures.emplace_back("previews/" + stem + "-bev.png", classBirdsEyeImage(product.cloud));
-          for (const auto& [file, image] : pictures) {
+        if (previews) {
+          for (const auto& [file, image] : previews->pictures(stem, product.cloud, product.sensorPose)) {
             const std::vector<std::uint8_t> png = encodePng(image);
             writeFileAtomically((out / file).string(), png.data(), png.size());
             record.files.emplace_back(file, sha256OfFile((out / file).string()));

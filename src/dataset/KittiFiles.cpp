@@ -6,9 +6,9 @@
 #include <vector>
 
 #include "trellis/core/Error.hpp"
-#include "trellis/dataset/Previews.hpp"
 #include "trellis/io/AtomicFile.hpp"
-#include "trellis/sensor/SensorFile.hpp"
+#include "trellis/picture/ClassColours.hpp"
+#include "trellis/dataset/DatasetSensor.hpp"
 
 namespace trellis {
 
@@ -73,10 +73,11 @@ std::string configTail(const std::vector<int>& learningOf, const std::vector<int
 
 }  // namespace
 
-KittiSequenceWriter::KittiSequenceWriter(const DatasetInfo& dataset) : dataset_(dataset) {
-  if (dataset.sensorFile.empty()) throw Error("the SemanticKITTI layout needs the dataset's sensor file");
-  sensor_ = sensorFromText(dataset.sensorFile, dataset.sensorPath, dataset.sensorMetadataFile);
-}
+KittiSequenceWriter::KittiSequenceWriter(const DatasetInfo& dataset)
+    : KittiSequenceWriter(dataset, recordedSensor(dataset)) {}
+
+KittiSequenceWriter::KittiSequenceWriter(const DatasetInfo& dataset, const SensorSpec& sensor)
+    : dataset_(dataset), frameRateHz_(sensor.frameRateHz), pixels_(sensor, dataset.columnOrder == "destaggered") {}
 
 void KittiSequenceWriter::prepare(const fs::path& out) const {
   const fs::path sequence = out / kKittiSequenceFolder;
@@ -117,8 +118,6 @@ void KittiSequenceWriter::prepare(const fs::path& out) const {
 
 std::vector<std::string> KittiSequenceWriter::writeCloud(const fs::path& out, const std::string& stem,
                                                          const Cloud& cloud) const {
-  const bool organized = cloud.height > 1;
-  const bool destaggered = dataset_.columnOrder == "destaggered";
   std::vector<float> scan;
   std::vector<std::uint32_t> labels;
   std::vector<std::uint16_t> pixels;
@@ -130,17 +129,8 @@ std::vector<std::string> KittiSequenceWriter::writeCloud(const fs::path& out, co
     if (!std::isfinite(p.x)) continue;
     scan.insert(scan.end(), {p.x, p.y, p.z, static_cast<float>(p.reflectivity) / 255.0f});
     labels.push_back((p.label & 0xFFFFu) | (p.instance << 16));
-    std::size_t row = p.ring, column = 0;
-    if (organized) {
-      row = i / cloud.width;
-      column = i % cloud.width;
-    } else {
-      // A dense cloud keeps ring and firing time: t is the measurement column's firing time.
-      const auto fired = static_cast<int>(std::lround(static_cast<double>(p.t) * sensor_.frameRateHz *
-                                                      sensor_.columns * 1e-9)) % sensor_.columns;
-      column = static_cast<std::size_t>(destaggered ? sensor_.destaggeredColumn(p.ring, fired) : fired);
-    }
-    pixels.insert(pixels.end(), {static_cast<std::uint16_t>(row), static_cast<std::uint16_t>(column)});
+    const auto [row, column] = pixels_.of(cloud, i);
+    pixels.insert(pixels.end(), {row, column});
   }
   const std::string folder = std::string(kKittiSequenceFolder) + "/";
   const std::vector<std::string> files = {folder + "velodyne/" + stem + ".bin", folder + "labels/" + stem + ".label",
@@ -157,7 +147,7 @@ void KittiSequenceWriter::finish(const fs::path& out, const std::vector<CloudRec
   for (const CloudRecord& record : records) {
     poses += kittiMatrixLine(record.sensorPose.matrix());
     // The clouds are independent draws, stamped as if scanned back to back.
-    std::snprintf(time, sizeof time, "%.6e\n", static_cast<double>(record.index) / sensor_.frameRateHz);
+    std::snprintf(time, sizeof time, "%.6e\n", static_cast<double>(record.index) / frameRateHz_);
     times += time;
   }
   const fs::path sequence = out / kKittiSequenceFolder;

@@ -13,9 +13,9 @@
 #include <vector>
 
 #include "trellis/core/Point.hpp"
+#include "trellis/dataset/ScanPixels.hpp"
 #include "trellis/io/DatasetFolder.hpp"
 #include "trellis/io/Manifest.hpp"
-#include "trellis/sensor/SensorSpec.hpp"
 
 namespace trellis {
 
@@ -37,8 +37,10 @@ class KittiSequenceWriter {
   void finish(const std::filesystem::path& out, const std::vector<CloudRecord>& records) const;
 
  private:
+  KittiSequenceWriter(const DatasetInfo& dataset, const SensorSpec& sensor);
   DatasetInfo dataset_;
-  SensorSpec sensor_;
+  double frameRateHz_;
+  ScanPixels pixels_;
 };
 
 }  // namespace trellis

@@ -3,49 +3,74 @@
 #include <array>
 #include <cmath>
 
-#include "trellis/core/Types.hpp"
+#include "trellis/dataset/DatasetSensor.hpp"
+#include "trellis/picture/Legend.hpp"
 
 namespace trellis {
 
 namespace {
-// Indexed by SemanticClass; structure is the one colour that must pop out.
-constexpr std::array<Rgb, kClassCount> kPalette = {{{236, 236, 236},  // none: light grey
-                                                    {166, 134, 94},   // ground: earth brown
-                                                    {220, 30, 30},    // structure: red
-                                                    {240, 150, 20},   // parallelepiped: orange
-                                                    {40, 140, 60},    // tree: green
-                                                    {40, 90, 200},    // robot: blue
-                                                    {130, 60, 160}}}; // other: purple
+
 // Bird's-eye painting order: ground first, structure last.
 constexpr std::array<std::uint32_t, 6> kPaintOrder = {1, 4, 6, 5, 3, 2};
+
+// One entry per class present among the returns, in class order.
+std::vector<LegendEntry> classesPresent(const Cloud& cloud) {
+  std::array<bool, kClassCount> present{};
+  for (const auto& p : cloud.points)
+    if (std::isfinite(p.x) && p.label < kClassCount) present[p.label] = true;
+  std::vector<LegendEntry> entries;
+  for (std::uint32_t c = 1; c < kClassCount; ++c)
+    if (present[c]) entries.push_back({classColour(c), className(static_cast<SemanticClass>(c))});
+  return entries;
+}
+
 }  // namespace
 
-Rgb classColour(std::uint32_t semanticClass) {
-  return semanticClass < kClassCount ? kPalette[semanticClass] : Rgb{0, 0, 0};
+RgbImage classRangeImage(const Cloud& cloud, const ScanPixels& pixels) {
+  const bool organized = cloud.height > 1;
+  const std::uint32_t width = organized ? cloud.width : static_cast<std::uint32_t>(pixels.columns());
+  const std::uint32_t height = organized ? cloud.height : static_cast<std::uint32_t>(pixels.rows());
+  std::vector<Rgb> colours(static_cast<std::size_t>(width) * height, classColour(SemanticClass::kNone));
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    if (!std::isfinite(cloud[i].x)) continue;
+    const auto [row, column] = pixels.of(cloud, i);
+    if (row < height && column < width) colours[static_cast<std::size_t>(row) * width + column] = classColour(cloud[i].label);
+  }
+  std::vector<LegendEntry> key = classesPresent(cloud);
+  key.push_back({classColour(SemanticClass::kNone), "no return"});
+  return withCaption(rangeImage(width, height, colours), key,
+                     std::to_string(height) + " beams (top row = top beam) x " + std::to_string(width) + " columns" +
+                         (organized ? "" : ", placed by ring and time"));
 }
 
-RgbImage classRangeImage(const Cloud& cloud) {
-  std::vector<Rgb> colours(cloud.size());
-  for (std::size_t i = 0; i < cloud.size(); ++i)
-    colours[i] = std::isfinite(cloud[i].x) ? classColour(cloud[i].label) : kPalette[0];
-  return rangeImage(cloud.width, cloud.height, colours);
-}
-
-RgbImage classBirdsEyeImage(const Cloud& cloud, std::uint32_t sizePx) {
+RgbImage classBirdsEyeImage(const Cloud& cloud, const Pose& worldFromCloud, std::uint32_t sizePx) {
   std::vector<PointLayer> layers;
   std::array<std::uint8_t, kClassCount> layerOfClass;
   layerOfClass.fill(255);
   for (std::size_t k = 0; k < kPaintOrder.size(); ++k) {
-    layers.push_back({kPalette[kPaintOrder[k]], kPaintOrder[k] == 1 ? 1 : 2});
+    layers.push_back({classColour(kPaintOrder[k]), kPaintOrder[k] == 1 ? 1 : 2});
     layerOfClass[kPaintOrder[k]] = static_cast<std::uint8_t>(k);
   }
+  // World axes around the sensor: only the rotation, so the sensor stays at the centre.
+  const Eigen::Matrix3f rotation = worldFromCloud.linear().cast<float>();
   std::vector<Eigen::Vector3f> points(cloud.size());
   std::vector<std::uint8_t> layerOf(cloud.size(), 255);
   for (std::size_t i = 0; i < cloud.size(); ++i) {
-    points[i] = cloud[i].getVector3fMap();
+    points[i] = rotation * cloud[i].getVector3fMap();
     if (std::isfinite(cloud[i].x) && cloud[i].label < kClassCount) layerOf[i] = layerOfClass[cloud[i].label];
   }
-  return birdsEyeImage(points, layerOf, layers, sizePx, 5.0);
+  RgbImage image = birdsEyeImage(points, layerOf, layers, sizePx, 5.0);
+  drawLegend(image, 6, 6, classesPresent(cloud));
+  return withCaption(image, {}, "top-down, world x right y up; sensor at the cross; rings every 5 m");
+}
+
+PreviewMaker::PreviewMaker(const DatasetInfo& dataset)
+    : pixels_(recordedSensor(dataset), dataset.columnOrder == "destaggered") {}
+
+std::vector<std::pair<std::string, RgbImage>> PreviewMaker::pictures(const std::string& stem, const Cloud& cloud,
+                                                                     const Pose& worldFromCloud) const {
+  return {{"previews/" + stem + "-range.png", classRangeImage(cloud, pixels_)},
+          {"previews/" + stem + "-bev.png", classBirdsEyeImage(cloud, worldFromCloud)}};
 }
 
 }  // namespace trellis

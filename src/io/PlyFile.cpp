@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <utility>
 #include <vector>
 
 #include <pcl/PCLPointField.h>
@@ -14,17 +15,18 @@ namespace trellis {
 
 namespace {
 
-const char* plyType(std::uint8_t datatype) {
+// PLY's name and the size of a PCD field type; {nullptr, 0} for a type PLY has no name for.
+std::pair<const char*, std::size_t> plyType(std::uint8_t datatype) {
   switch (datatype) {
-    case pcl::PCLPointField::INT8: return "char";
-    case pcl::PCLPointField::UINT8: return "uchar";
-    case pcl::PCLPointField::INT16: return "short";
-    case pcl::PCLPointField::UINT16: return "ushort";
-    case pcl::PCLPointField::INT32: return "int";
-    case pcl::PCLPointField::UINT32: return "uint";
-    case pcl::PCLPointField::FLOAT32: return "float";
-    case pcl::PCLPointField::FLOAT64: return "double";
-    default: return nullptr;
+    case pcl::PCLPointField::INT8: return {"char", 1};
+    case pcl::PCLPointField::UINT8: return {"uchar", 1};
+    case pcl::PCLPointField::INT16: return {"short", 2};
+    case pcl::PCLPointField::UINT16: return {"ushort", 2};
+    case pcl::PCLPointField::INT32: return {"int", 4};
+    case pcl::PCLPointField::UINT32: return {"uint", 4};
+    case pcl::PCLPointField::FLOAT32: return {"float", 4};
+    case pcl::PCLPointField::FLOAT64: return {"double", 8};
+    default: return {nullptr, 0};
   }
 }
 
@@ -44,9 +46,8 @@ void writeCloudPly(const std::string& path, const pcl::PCLPointCloud2& cloud, co
   std::vector<Property> properties;
   for (const pcl::PCLPointField& field : cloud.fields) {
     if (field.name == "_") continue;  // PCL's padding
-    const char* type = plyType(field.datatype);
+    const auto [type, size] = plyType(field.datatype);
     if (!type) throw Error(source + ": field '" + field.name + "' has a type PLY cannot hold");
-    const std::size_t size = pcl::getFieldSize(field.datatype);
     for (std::uint32_t k = 0; k < field.count; ++k)
       properties.push_back({field.count == 1 ? field.name : field.name + "_" + std::to_string(k), type,
                             field.offset + static_cast<std::uint32_t>(k * size), size});

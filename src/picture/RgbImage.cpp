@@ -7,6 +7,7 @@
 #include <png.h>
 
 #include "trellis/core/Error.hpp"
+#include "trellis/picture/PixelFont.hpp"
 
 namespace trellis {
 
@@ -14,6 +15,7 @@ namespace {
 
 constexpr Rgb kBackground{255, 255, 255};
 constexpr Rgb kRing{200, 218, 245};  // light blue, so rings never read as scan lines
+constexpr Rgb kRingLabel{70, 100, 170};
 // Light, so that the dark-red false negatives stand out in the sky of a range image too.
 constexpr Rgb kNoReturnPixel{236, 236, 236};
 
@@ -30,6 +32,17 @@ void drawRings(RgbImage& image, double halfExtent, double ringStep) {
         image.set(static_cast<std::uint32_t>(x), static_cast<std::uint32_t>(y), kRing);
       }
     }
+  }
+}
+
+// The scale: each ring's radius written just above where it crosses the +x axis.
+void labelRings(RgbImage& image, double halfExtent, double ringStep) {
+  const double centre = image.width / 2.0;
+  const double pxPerM = image.width / (2.0 * halfExtent);
+  for (double r = ringStep; r < halfExtent; r += ringStep) {
+    char text[16];
+    std::snprintf(text, sizeof text, "%g M", r);
+    drawText(image, static_cast<int>(centre + r * pxPerM) + 3, static_cast<int>(centre) - 13, text, kRingLabel);
   }
 }
 
@@ -81,6 +94,7 @@ RgbImage birdsEyeImage(const std::vector<Eigen::Vector3f>& points, const std::ve
       }
     }
   }
+  labelRings(image, halfExtent, ringStep);
   // The sensor: a small black cross at the origin.
   const std::uint32_t c = sizePx / 2;
   for (std::uint32_t d = 0; d < 9 && c + d >= 4; ++d) {

@@ -36,8 +36,9 @@ struct PointLayer {
   int dotPx = 1;
 };
 
-// Top-down view centred on the sensor, +x right, +y up, faint rings every ringStep m; the
-// half-extent covers 99 % of the points, rounded up to ringStep. layerOf[i] indexes `layers`;
+// Top-down view centred on the origin of `points` (the sensor), +x right, +y up, faint rings
+// every ringStep m, each labelled with its radius; the half-extent covers 99 % of the points,
+// rounded up to ringStep. layerOf[i] indexes `layers`;
 // points with layerOf[i] >= layers.size() are not drawn.
 RgbImage birdsEyeImage(const std::vector<Eigen::Vector3f>& points, const std::vector<std::uint8_t>& layerOf,
                        const std::vector<PointLayer>& layers, std::uint32_t sizePx = 800, double ringStep = 5.0);

@@ -5,24 +5,13 @@
 #include <map>
 
 #include "trellis/core/Error.hpp"
-#include "trellis/render/PixelFont.hpp"
+#include "trellis/picture/Legend.hpp"
+#include "trellis/picture/PixelFont.hpp"
 #include "trellis/scene/LatticeParts.hpp"
 
 namespace trellis {
 
 const Rgb kSky{214, 226, 238};
-
-Rgb classColour(SemanticClass semantic) {
-  switch (semantic) {
-    case SemanticClass::kGround: return {158, 140, 110};
-    case SemanticClass::kStructure: return {215, 48, 39};
-    case SemanticClass::kParallelepiped: return {49, 104, 214};
-    case SemanticClass::kTree: return {46, 150, 62};
-    case SemanticClass::kRobot: return {245, 170, 20};
-    case SemanticClass::kOther: return {140, 82, 180};
-    default: return {120, 120, 120};
-  }
-}
 
 Rgb idColour(std::uint32_t id) {
   // The part ids in use (and the first instances) get colours far apart; the rest golden-angle hues.
@@ -80,18 +69,12 @@ Rgb shade(Rgb c, double f) {
   return {s(c.r), s(c.g), s(c.b)};
 }
 
-void fill(RgbImage& image, int x0, int y0, int x1, int y1, Rgb c) {
-  for (int y = std::max(0, y0); y < std::min<int>(y1, static_cast<int>(image.height)); ++y)
-    for (int x = std::max(0, x0); x < std::min<int>(x1, static_cast<int>(image.width)); ++x)
-      image.set(static_cast<std::uint32_t>(x), static_cast<std::uint32_t>(y), c);
-}
-
 void line(RgbImage& image, double x0, double y0, double x1, double y1, Rgb c, int thickness) {
   const int steps = static_cast<int>(std::ceil(std::max(std::abs(x1 - x0), std::abs(y1 - y0)))) + 1;
   for (int i = 0; i <= steps && steps < 100000; ++i) {
     const double t = static_cast<double>(i) / steps;
     const int x = static_cast<int>(std::lround(x0 + t * (x1 - x0))), y = static_cast<int>(std::lround(y0 + t * (y1 - y0)));
-    fill(image, x - thickness / 2, y - thickness / 2, x - thickness / 2 + thickness, y - thickness / 2 + thickness, c);
+    fillRect(image, x - thickness / 2, y - thickness / 2, x - thickness / 2 + thickness, y - thickness / 2 + thickness, c);
   }
 }
 
@@ -182,8 +165,8 @@ RgbImage renderScene(const EmbreeScene& embree, const RenderOptions& options) {
         if (view.project(o + axis * options.sensor->linear().col(k), x1, y1)) line(image, x0, y0, x1, y1, colours[k], 3);
       }
       const int cx = static_cast<int>(std::lround(x0)), cy = static_cast<int>(std::lround(y0));
-      fill(image, cx - 5, cy - 5, cx + 6, cy + 6, {20, 20, 20});
-      fill(image, cx - 3, cy - 3, cx + 4, cy + 4, {255, 255, 255});
+      fillRect(image, cx - 5, cy - 5, cx + 6, cy + 6, {20, 20, 20});
+      fillRect(image, cx - 3, cy - 3, cx + 4, cy + 4, {255, 255, 255});
     }
   }
   if (options.legend && !seen.empty()) {
@@ -192,19 +175,10 @@ RgbImage renderScene(const EmbreeScene& embree, const RenderOptions& options) {
     for (const auto& [key, e] : seen) order.emplace_back(e.first, key);
     std::sort(order.begin(), order.end(), [](const auto& a, const auto& b) { return a.first > b.first || (a.first == b.first && a.second < b.second); });
     if (order.size() > 14) order.resize(14);
-    std::vector<std::pair<Rgb, std::string>> rows;
-    for (const auto& [count, key] : order) rows.emplace_back(seen[key].second, names[key]);
-    if (options.sensor) rows.emplace_back(Rgb{255, 255, 255}, "sensor: x red y green z blue");
-    int wide = 0;
-    for (const auto& r : rows) wide = std::max(wide, textWidth(r.second));
-    const int rowHeight = 16, x = 8, y = 8;
-    fill(image, x, y, x + wide + 40, y + rowHeight * static_cast<int>(rows.size()) + 8, {250, 250, 250});
-    for (std::size_t i = 0; i < rows.size(); ++i) {
-      const int top = y + 6 + static_cast<int>(i) * rowHeight;
-      fill(image, x + 6, top, x + 24, top + 10, {30, 30, 30});
-      fill(image, x + 7, top + 1, x + 23, top + 9, rows[i].first);
-      drawText(image, x + 30, top, rows[i].second, {20, 20, 20});
-    }
+    std::vector<LegendEntry> rows;
+    for (const auto& [count, key] : order) rows.push_back({seen[key].second, names[key]});
+    if (options.sensor) rows.push_back({Rgb{255, 255, 255}, "sensor: x red y green z blue"});
+    drawLegend(image, 8, 8, rows);
   }
   return image;
 }

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <string>
 
+#include "trellis/picture/ClassColours.hpp"
 #include "trellis/picture/RgbImage.hpp"
 #include "trellis/raycast/EmbreeScene.hpp"
 
@@ -32,8 +33,8 @@ Camera frameObjects(const Scene& scene, std::uint32_t width, std::uint32_t heigh
 
 RgbImage renderScene(const EmbreeScene& embree, const RenderOptions& options);
 
-// The colours the picture uses, unshaded (a face seen head-on has exactly this colour).
-Rgb classColour(SemanticClass semantic);
+// The colours the picture uses, unshaded (a face seen head-on has exactly this colour): classes
+// from the one class table (picture/ClassColours.hpp), instances and parts from idColour.
 Rgb idColour(std::uint32_t id);  // instances and parts; 0 is grey
 extern const Rgb kSky;
 

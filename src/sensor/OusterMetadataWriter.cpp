@@ -1,6 +1,8 @@
 #include "trellis/sensor/OusterMetadataWriter.hpp"
 
 #include <charconv>
+#include <cstdio>
+#include <cstdlib>
 #include <vector>
 
 #include "trellis/io/Json.hpp"
@@ -17,6 +19,17 @@ std::string exactNumber(double value) {
   return std::string(text, result.ptr);
 }
 
+// Millimetres as Ouster writes them, in the fewest digits that the reader's `mm * 1e-3` turns
+// back into exactly `metres` (15.806, not 15.806000000000001).
+std::string millimetres(double metres) {
+  char text[32];
+  for (int digits = 1; digits <= 17; ++digits) {
+    std::snprintf(text, sizeof text, "%.*g", digits, metres * 1e3);
+    if (std::strtod(text, nullptr) * 1e-3 == metres) break;
+  }
+  return metres == 0 ? "0" : text;
+}
+
 template <typename T>
 std::string numberList(const std::vector<T>& values) {
   std::string json = "[";
@@ -27,12 +40,12 @@ std::string numberList(const std::vector<T>& values) {
 
 // Ouster writes 4x4 transforms row-major with translations in millimetres.
 std::string vendorMatrix(const Pose& pose) {
-  Eigen::Matrix4d matrix = pose.matrix();
-  matrix.topRightCorner<3, 1>() *= 1e3;
-  std::vector<double> values;
+  const Eigen::Matrix4d matrix = pose.matrix();
+  std::string json = "[";
   for (int r = 0; r < 4; ++r)
-    for (int c = 0; c < 4; ++c) values.push_back(matrix(r, c));
-  return numberList(values);
+    for (int c = 0; c < 4; ++c)
+      json += (r + c ? ", " : "") + (c == 3 && r < 3 ? millimetres(matrix(r, c)) : exactNumber(matrix(r, c)));
+  return json + "]";
 }
 
 }  // namespace
@@ -46,7 +59,7 @@ std::string ousterMetadataJson(const SensorSpec& sensor, const std::string& gene
       .raw("beam_altitude_angles", numberList(sensor.altitudeDeg))
       .raw("beam_azimuth_angles", numberList(sensor.azimuthDeg))
       .raw("beam_to_lidar_transform", vendorMatrix(beamToLidar))
-      .raw("lidar_origin_to_beam_origin_mm", exactNumber(sensor.beamOriginM * 1e3))
+      .raw("lidar_origin_to_beam_origin_mm", millimetres(sensor.beamOriginM))
       .end();
   json.beginObject("config_params")
       .raw("azimuth_window", "[0, 360000]")

@@ -1,4 +1,4 @@
-#include "trellis/render/PixelFont.hpp"
+#include "trellis/picture/PixelFont.hpp"
 
 #include <cctype>
 #include <map>

@@ -1,5 +1,5 @@
 #pragma once
-// A 3 x 5 pixel font (capitals, digits, a little punctuation) for labels in rendered pictures;
+// A 3 x 5 pixel font (capitals, digits, a little punctuation) for legends and labels in pictures;
 // lower-case letters are drawn as capitals.
 #include <string>
 
