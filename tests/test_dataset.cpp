@@ -58,6 +58,8 @@ DatasetOptions options(const fs::path& out, std::uint64_t count) {
   o.kitti = true;
   o.previews = true;
   o.dataset.seed = 1;
+  o.dataset.kitti = o.kitti;  // merge remakes the KITTI sequence files when dataset.yaml says so
+  o.dataset.previews = o.previews;
   // The KITTI layout places dense returns with the sensor's beam table; the bundled OS1 serves.
   o.dataset.sensorPath = "sensors/os1-128.yaml";
   o.dataset.sensorFile = slurp(fs::path(TRELLIS_SOURCE_DIR) / "sensors/os1-128.yaml");

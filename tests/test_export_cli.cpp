@@ -41,10 +41,11 @@ TEST(ExportCli, PlyHoldsEveryFieldOfEveryReturnWithItsPixel) {
   const Ply ply = readPly(dir / "one.ply");
   EXPECT_EQ(ply.header.rfind("ply\nformat binary_little_endian 1.0\n", 0), 0u);
   EXPECT_NE(ply.header.find("element vertex " + std::to_string(returns) + "\n"
-                            "property float x\nproperty float y\nproperty float z\nproperty float intensity\n"
-                            "property uint t\nproperty ushort reflectivity\nproperty ushort ring\n"
-                            "property ushort ambient\nproperty uint range\nproperty uint label\n"
-                            "property uint instance\nproperty ushort row\nproperty ushort column\nend_header\n"),
+                            "property float x\nproperty float y\nproperty float z\nproperty float scalar_intensity\n"
+                            "property uint scalar_t\nproperty ushort scalar_reflectivity\nproperty ushort scalar_ring\n"
+                            "property ushort scalar_ambient\nproperty uint scalar_range\nproperty uint scalar_label\n"
+                            "property uint scalar_instance\nproperty ushort scalar_row\nproperty ushort scalar_column\n"
+                            "end_header\n"),
             std::string::npos)
       << ply.header;
   constexpr std::size_t kVertex = 4 * 4 + 4 + 2 * 3 + 4 * 3 + 2 * 2;

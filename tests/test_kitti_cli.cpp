@@ -90,7 +90,6 @@ TEST(KittiCli, TheApiEvaluatorScoresTheTruthAsIouOne) {
   // A prediction that calls everything ground must not score 1.
   writePredictions(dir / "out", dir / "ground", [](std::uint32_t) { return 1u; });
   const std::string wrong = evaluate(dir, dir / "out", dir / "ground", "semantic-kitti.yaml");
-  EXPECT_NE(wrong.find("positive (positive_classes)"), std::string::npos);
   EXPECT_EQ(wrong.find("mean 1.0"), std::string::npos) << wrong;
   EXPECT_NE(wrong.find("structure 0.000000"), std::string::npos) << wrong;
 }

@@ -365,8 +365,9 @@ TEST(SceneExport, PlyHeaderNamesTheVertexAndFaceLabels) {
   EXPECT_NE(header.find("property uint label"), std::string::npos);
   EXPECT_NE(header.find("property uint instance"), std::string::npos);
   EXPECT_NE(header.find("property uint part"), std::string::npos);
-  // CloudCompare loads vertex properties only: the labels must be on the vertices too.
-  EXPECT_NE(header.find("property float z\nproperty uint label\nproperty uint instance\nproperty uint part\n"
+  // CloudCompare loads vertex properties only, as scalar fields when named scalar_NAME.
+  EXPECT_NE(header.find("property float z\nproperty uint scalar_label\nproperty uint scalar_instance\n"
+                        "property uint scalar_part\n"
                         "element face"),
             std::string::npos)
       << header;

@@ -7,8 +7,10 @@ packages=(
   cmake make g++ pkg-config
   libembree-dev libeigen3-dev libassimp-dev liburdfdom-dev libpcl-dev libyaml-cpp-dev
   libgtest-dev libtbb-dev libcli11-dev libpng-dev libssl-dev
-  # Checks and viewers: Open3D reads our PCDs in a test, Chromium renders the HTML report.
-  python3 python3-numpy python3-open3d pcl-tools chromium
+  # Checks and viewers: Open3D reads our PCDs in a test, PyYAML reads the SemanticKITTI configs
+  # in a test, Chromium renders the HTML report, CloudCompare (headless under xvfb) loads our
+  # PLY files in tools/cloudcompare-check.sh.
+  python3 python3-numpy python3-open3d python3-yaml pcl-tools chromium cloudcompare xvfb xauth
   # The Slurm self-test runs a one-node cluster.
   slurm-wlm munge
 )

@@ -44,7 +44,8 @@ void addExportCommand(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "export",
       "Write clouds as binary PLY for viewers that read no PCD (CloudCompare 2.11 as Debian ships it): one "
-      "vertex per return, every PCD field as a vertex property (CloudCompare's scalar fields: intensity, t, "
+      "vertex per return, every PCD field beside x y z as a vertex property scalar_FIELD (CloudCompare loads "
+      "each as the scalar field FIELD: intensity, t, "
       "reflectivity, ring, ambient, range, label, instance), plus row and column of organized clouds.\n\n"
       "Examples:\n"
       "  trellis export out/eval/clouds/000000.pcd --out cloud.ply\n"

@@ -48,8 +48,12 @@ void writeCloudPly(const std::string& path, const pcl::PCLPointCloud2& cloud, co
     if (field.name == "_") continue;  // PCL's padding
     const auto [type, size] = plyType(field.datatype);
     if (!type) throw Error(source + ": field '" + field.name + "' has a type PLY cannot hold");
+    // CloudCompare loads a vertex property as a scalar field when it is named scalar_NAME (and
+    // shows it as NAME); x, y and z keep their names.
+    const bool coordinate = field.name == "x" || field.name == "y" || field.name == "z";
+    const std::string name = coordinate ? field.name : "scalar_" + field.name;
     for (std::uint32_t k = 0; k < field.count; ++k)
-      properties.push_back({field.count == 1 ? field.name : field.name + "_" + std::to_string(k), type,
+      properties.push_back({field.count == 1 ? name : name + "_" + std::to_string(k), type,
                             field.offset + static_cast<std::uint32_t>(k * size), size});
   }
   const bool organized = cloud.height > 1;
@@ -67,7 +71,7 @@ void writeCloudPly(const std::string& path, const pcl::PCLPointCloud2& cloud, co
               " columns; row and column give each return's pixel\n";
   header += "element vertex " + std::to_string(returns.size()) + "\n";
   for (const Property& p : properties) header += std::string("property ") + p.type + " " + p.name + "\n";
-  if (organized) header += "property ushort row\nproperty ushort column\n";
+  if (organized) header += "property ushort scalar_row\nproperty ushort scalar_column\n";
   header += "end_header\n";
 
   std::size_t vertexBytes = organized ? 4 : 0;

@@ -1,8 +1,9 @@
 #pragma once
 // Clouds as PLY for viewers without a PCD reader (CloudCompare as Debian ships it): binary
-// little-endian, one vertex per return with every field of the PCD as a vertex property of the
-// same type (CloudCompare loads each as a scalar field), plus `row` and `column` of the pixel in
-// an organized cloud so the layout survives. No-return points (NaN x) are left out.
+// little-endian, one vertex per return: x y z, then every other field of the PCD as a vertex
+// property of the same type named scalar_FIELD (the name CloudCompare loads as a scalar field
+// FIELD), plus scalar_row and scalar_column, the pixel of each return in an organized cloud, so
+// the layout survives. No-return points (NaN x) are left out.
 #include <string>
 
 #include <pcl/PCLPointCloud2.h>

@@ -13,8 +13,9 @@ void put(std::ofstream& out, T value) {
   // PLY binary_little_endian; every supported target is little-endian already.
   out.write(reinterpret_cast<const char*>(&value), sizeof(T));
 }
-// Each mesh has one surface, so its vertices carry its labels too: viewers that show only vertex
-// properties (CloudCompare loads no face properties) see them as scalar fields.
+// Each mesh has one surface, so its vertices carry its labels too, for viewers that show only
+// vertex properties: CloudCompare loads no face properties, and loads a vertex property as a
+// scalar field when it is named scalar_NAME (shown as NAME).
 void putLabels(std::ofstream& out, const Surface& surface) {
   put<std::uint32_t>(out, static_cast<std::uint32_t>(surface.semantic));
   put<std::uint32_t>(out, surface.instance);
@@ -36,7 +37,7 @@ void writeScenePly(const std::string& path, const Scene& scene) {
       << "comment label: 0 none 1 ground 2 structure 3 parallelepiped 4 tree 5 robot 6 other\n"
       << "comment part: 1 vertical 2 horizontal 3 diagonal 4 joint 5 trunk 6 branch 7 foliage\n"
       << "element vertex " << vertices << "\nproperty float x\nproperty float y\nproperty float z\n"
-      << "property uint label\nproperty uint instance\nproperty uint part\n"
+      << "property uint scalar_label\nproperty uint scalar_instance\nproperty uint scalar_part\n"
       << "element face " << faces << "\nproperty list uchar int vertex_indices\n"
       << "property uint label\nproperty uint instance\nproperty uint part\nend_header\n";
   for (const auto& m : meshes)

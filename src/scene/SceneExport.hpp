@@ -1,7 +1,8 @@
 #pragma once
 // A built scene as one mesh file with per-face labels, to look at in CloudCompare or Blender:
-// binary little-endian PLY, vertex x y z (float) plus uint label (class), instance and part, and
-// face vertex_indices with the same three labels (vertices of one mesh share its labels).
+// binary little-endian PLY, vertex x y z (float) plus uint scalar_label (class), scalar_instance
+// and scalar_part (CloudCompare's name for scalar fields), and face vertex_indices with uint
+// label, instance and part (vertices of one mesh share its labels).
 #include <string>
 
 #include "trellis/scene/Scene.hpp"

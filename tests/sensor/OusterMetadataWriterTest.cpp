@@ -8,6 +8,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "CliRunner.hpp"
+#include "trellis/core/Error.hpp"
 #include "trellis/sensor/BeamTable.hpp"
 #include "trellis/sensor/OusterMetadataWriter.hpp"
 #include "trellis/sensor/SensorFile.hpp"
@@ -50,12 +51,20 @@ TEST(OusterMetadataWriter, ReadsBackToTheSameBeamTable) {
   const fs::path dir = test::uniqueTempFolder("metadata");
   const std::vector<fs::path> files = sensorFiles();
   ASSERT_GE(files.size(), 8u);
+  std::size_t read = 0;
   for (const fs::path& file : files) {
-    const SensorSpec original = loadSensorFile(file.string());
+    SensorSpec original;
+    try {
+      original = loadSensorFile(file.string());
+    } catch (const Error&) {
+      continue;  // a firmware 1.14 file without the beam-origin ring: `--sensor` rejects it too
+    }
+    ++read;
     const fs::path written = dir / (file.stem().string() + ".json");
     std::ofstream(written) << ousterMetadataJson(original, "trellis test");
     expectSameGeometry(original, loadSensorFile(written.string()), file.string());
   }
+  EXPECT_GE(read, 8u);
 }
 
 TEST(OusterMetadataWriter, HoldsTheVendorSections) {
