@@ -2,11 +2,15 @@
 
 #include <algorithm>
 #include <exception>
+#include <filesystem>
+#include <fstream>
+#include <map>
 
 #include <tbb/parallel_for.h>
 
 #include "trellis/core/Error.hpp"
 #include "trellis/io/CloudReader.hpp"
+#include "trellis/io/Manifest.hpp"
 
 namespace trellis::eval {
 
@@ -16,6 +20,21 @@ struct ClassifiedCloud {
   LabelledCloud truth;
   std::vector<Outcome> outcomes;
 };
+
+// Each cloud's pose by name ("000042"), from TRUTH/manifest.jsonl when the truth is a Trellis
+// dataset; empty otherwise.
+std::map<std::string, Pose> manifestPoses(const std::string& truthDir) {
+  std::map<std::string, Pose> poses;
+  const std::filesystem::path path = std::filesystem::path(truthDir) / kManifestFile;
+  std::ifstream manifest(path);
+  std::string line;
+  for (int n = 1; std::getline(manifest, line); ++n) {
+    if (line.empty()) continue;
+    const CloudRecord record = parseRecordLine(line, path.string() + ":" + std::to_string(n));
+    if (!record.files.empty()) poses[std::filesystem::path(record.files.front().first).stem().string()] = record.sensorPose;
+  }
+  return poses;
+}
 
 ClassifiedCloud readAndClassify(const CloudPair& pair, const PositiveClasses& positive) {
   ClassifiedCloud result;
@@ -139,6 +158,7 @@ EvaluationResult evaluateDataset(const EvaluationConfig& requested) {
   EvaluationResult result = summarize(config, std::move(scores), std::move(segmenter));
   // Pictures need every point, so the few sample clouds are read a second time rather than
   // holding the whole dataset in memory.
+  const std::map<std::string, Pose> poses = manifestPoses(config.truthDir);
   for (const auto& [index, why] : pickSampleClouds(result.clouds, config.maxSampleClouds)) {
     ClassifiedCloud cloud = readAndClassify(pairs[index], config.positive);
     SampleCloud sample;
@@ -149,6 +169,11 @@ EvaluationResult evaluateDataset(const EvaluationConfig& requested) {
     sample.height = cloud.truth.height;
     sample.points = std::move(cloud.truth.points);
     sample.outcomes = std::move(cloud.outcomes);
+    sample.truthClasses = std::move(cloud.truth.classes);
+    if (const auto pose = poses.find(sample.name); pose != poses.end()) {
+      sample.worldRotation = pose->second.linear();
+      sample.worldAxes = true;
+    }
     result.samples.push_back(std::move(sample));
   }
   return result;

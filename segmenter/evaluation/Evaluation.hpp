@@ -34,6 +34,11 @@ struct SampleCloud {
   std::uint32_t height = 0;
   std::vector<Eigen::Vector3f> points;
   std::vector<Outcome> outcomes;
+  std::vector<std::uint32_t> truthClasses;  // SemanticClass per point
+  // The rotation of world from the cloud's frame, from TRUTH/manifest.jsonl's pose when there is
+  // one (so bird's-eye views show world axes); identity otherwise (sensor axes).
+  Mat3 worldRotation = Mat3::Identity();
+  bool worldAxes = false;
   bool organized() const { return height > 1; }
 };
 

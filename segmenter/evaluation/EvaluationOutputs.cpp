@@ -19,10 +19,9 @@ namespace trellis::eval {
 std::vector<OutputFile> renderEvaluationOutputs(const EvaluationResult& result) {
   PictureFiles pictures;
   for (const SampleCloud& sample : result.samples) {
-    pictures[birdsEyePicturePath(sample)] = encodePng(birdsEyeImage(sample.points, sample.outcomes));
-    if (sample.organized()) {
-      pictures[rangePicturePath(sample)] = encodePng(rangeImage(sample.width, sample.height, sample.outcomes));
-    }
+    pictures[birdsEyePicturePath(sample)] = encodePng(keyedBirdsEyeImage(sample));
+    if (sample.organized()) pictures[rangePicturePath(sample)] = encodePng(keyedRangeImage(sample));
+    pictures[classesPicturePath(sample)] = encodePng(truthAndPredictionImage(sample));
   }
   std::vector<OutputFile> files;
   files.push_back({"per_cloud.csv", perCloudCsv(result)});

@@ -190,9 +190,12 @@ void samplesSection(std::ostringstream& html, const EvaluationResult& r, const P
   html << "<h2>Sample clouds by outcome</h2>\n" << legend();
   for (const SampleCloud& s : r.samples) {
     html << "<div class=\"sample\"><h3>" << htmlEscape(s.why) << ": " << htmlEscape(s.name) << " (F1 "
-         << formatFigure(s.f1, 4, "n/a") << ")</h3>\n<p class=\"meta\">Bird's-eye view (x right, y up, sensor "
-         << "at the cross, rings every 5 m); also " << htmlEscape(birdsEyePicturePath(s)) << "</p>\n"
+         << formatFigure(s.f1, 4, "n/a") << ")</h3>\n<p class=\"meta\">Bird's-eye view (" << (s.worldAxes ? "world" : "sensor")
+         << " x right, y up, sensor at the cross, rings every 5 m); also " << htmlEscape(birdsEyePicturePath(s)) << "</p>\n"
          << image(pictures, birdsEyePicturePath(s), "birdseye", "bird's-eye view") << "\n";
+    html << "<p class=\"meta\">Truth by class beside the prediction, the same view; also "
+         << htmlEscape(classesPicturePath(s)) << "</p>\n"
+         << image(pictures, classesPicturePath(s), "birdseye", "truth and prediction by class") << "\n";
     if (s.organized()) {
       html << "<p class=\"meta\">Range image (" << s.height << " rows, row 0 = top beam, x " << s.width
            << " columns); also " << htmlEscape(rangePicturePath(s)) << "</p>\n"

@@ -1,10 +1,38 @@
 #include "trellis/segmenter/evaluation/OutcomePictures.hpp"
 
+#include <array>
+
+#include "trellis/picture/ClassColours.hpp"
+#include "trellis/picture/Legend.hpp"
+
 namespace trellis::eval {
 
 namespace {
 // Light, so that the dark-red false negatives stand out in the sky of a range image too.
 constexpr Rgb kNoReturnPixel{236, 236, 236};
+constexpr Rgb kPredictedNegative{170, 170, 170};
+constexpr std::uint32_t kPanelPx = 480;
+
+std::vector<LegendEntry> outcomeKey(bool withNoReturn) {
+  std::vector<LegendEntry> key = {{outcomeColour(Outcome::kTruePositive), "TP"},
+                                  {outcomeColour(Outcome::kTrueNegative), "TN"},
+                                  {outcomeColour(Outcome::kFalsePositive), "FP"},
+                                  {outcomeColour(Outcome::kFalseNegative), "FN"}};
+  if (withNoReturn) key.push_back({kNoReturnPixel, "no return"});
+  return key;
+}
+
+std::string axesNote(const SampleCloud& sample) {
+  return std::string("top-down, ") + (sample.worldAxes ? "world" : "sensor") +
+         " x right, y up, sensor at the cross, rings every 5 m";
+}
+
+std::vector<Eigen::Vector3f> turnedPoints(const SampleCloud& sample) {
+  const Eigen::Matrix3f rotation = sample.worldRotation.cast<float>();
+  std::vector<Eigen::Vector3f> points(sample.points.size());
+  for (std::size_t i = 0; i < points.size(); ++i) points[i] = rotation * sample.points[i];
+  return points;
+}
 }  // namespace
 
 Rgb outcomeColour(Outcome o) {
@@ -39,6 +67,52 @@ RgbImage rangeImage(std::uint32_t width, std::uint32_t height, const std::vector
   std::vector<Rgb> colours(outcomes.size());
   for (std::size_t i = 0; i < outcomes.size(); ++i) colours[i] = outcomeColour(outcomes[i]);
   return trellis::rangeImage(width, height, colours, rowRepeat);
+}
+
+RgbImage keyedBirdsEyeImage(const SampleCloud& sample) {
+  return withCaption(birdsEyeImage(turnedPoints(sample), sample.outcomes), outcomeKey(false), axesNote(sample));
+}
+
+RgbImage keyedRangeImage(const SampleCloud& sample) {
+  return withCaption(rangeImage(sample.width, sample.height, sample.outcomes), outcomeKey(true),
+                     std::to_string(sample.height) + " beams (top first) x " + std::to_string(sample.width) +
+                         " columns");
+}
+
+RgbImage truthAndPredictionImage(const SampleCloud& sample) {
+  // Truth: one layer per class, structure last; prediction: predicted structure over the rest.
+  const std::array<std::uint32_t, 6> paintOrder = {1, 4, 6, 5, 3, 2};
+  std::vector<PointLayer> truthLayers;
+  std::array<std::uint8_t, kClassCount> layerOfClass;
+  layerOfClass.fill(255);
+  for (std::size_t k = 0; k < paintOrder.size(); ++k) {
+    truthLayers.push_back({classColour(paintOrder[k]), paintOrder[k] == 1 ? 1 : 2});
+    layerOfClass[paintOrder[k]] = static_cast<std::uint8_t>(k);
+  }
+  const std::vector<PointLayer> predictionLayers = {{kPredictedNegative, 1},
+                                                    {classColour(SemanticClass::kStructure), 2}};
+  std::vector<std::uint8_t> truthLayer(sample.points.size(), 255), predictionLayer(sample.points.size(), 255);
+  std::array<bool, kClassCount> present{};
+  for (std::size_t i = 0; i < sample.points.size(); ++i) {
+    const Outcome o = sample.outcomes[i];
+    if (o == Outcome::kNoReturn) continue;
+    const std::uint32_t c = i < sample.truthClasses.size() ? sample.truthClasses[i] : 0;
+    if (c < kClassCount) {
+      truthLayer[i] = layerOfClass[c];
+      present[c] = true;
+    }
+    predictionLayer[i] = o == Outcome::kTruePositive || o == Outcome::kFalsePositive ? 1 : 0;
+  }
+  const std::vector<Eigen::Vector3f> points = turnedPoints(sample);
+  RgbImage truth = trellis::birdsEyeImage(points, truthLayer, truthLayers, kPanelPx, 5.0);
+  RgbImage prediction = trellis::birdsEyeImage(points, predictionLayer, predictionLayers, kPanelPx, 5.0);
+  std::vector<LegendEntry> classes;
+  for (std::uint32_t c = 1; c < kClassCount; ++c)
+    if (present[c]) classes.push_back({classColour(c), className(static_cast<SemanticClass>(c))});
+  drawLegend(truth, 6, 6, classes);
+  drawLegend(prediction, 6, 6, {{classColour(SemanticClass::kStructure), "predicted structure"},
+                                {kPredictedNegative, "predicted not"}});
+  return withCaption(sideBySide(truth, prediction), {}, "truth (left) and prediction (right), " + axesNote(sample));
 }
 
 }  // namespace trellis::eval

@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 
 #include "trellis/picture/RgbImage.hpp"
+#include "trellis/segmenter/evaluation/Evaluation.hpp"
 #include "trellis/segmenter/evaluation/Metrics.hpp"
 
 namespace trellis::eval {
@@ -31,5 +32,12 @@ RgbImage birdsEyeImage(const std::vector<Eigen::Vector3f>& points, const std::ve
 // already twice as tall per degree as it is wide, so 512 columns get no repeat, 2048 get 4).
 RgbImage rangeImage(std::uint32_t width, std::uint32_t height, const std::vector<Outcome>& outcomes,
                     std::uint32_t rowRepeat = 0);
+
+// The report's pictures of a sample cloud, each with its key drawn in: the bird's-eye view and
+// the range image by outcome (the bird's-eye in world axes when the truth's manifest gives the
+// pose), and truth beside prediction in the class colours (picture/ClassColours.hpp).
+RgbImage keyedBirdsEyeImage(const SampleCloud& sample);
+RgbImage keyedRangeImage(const SampleCloud& sample);
+RgbImage truthAndPredictionImage(const SampleCloud& sample);
 
 }  // namespace trellis::eval

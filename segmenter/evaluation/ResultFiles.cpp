@@ -32,6 +32,7 @@ Figure share(std::uint64_t part, std::uint64_t whole) {
 
 std::string birdsEyePicturePath(const SampleCloud& sample) { return "pictures/" + sample.name + "_birdseye.png"; }
 std::string rangePicturePath(const SampleCloud& sample) { return "pictures/" + sample.name + "_range.png"; }
+std::string classesPicturePath(const SampleCloud& sample) { return "pictures/" + sample.name + "_classes.png"; }
 
 std::string rangeBandLabel(std::size_t band, double width) {
   const int decimals = width == static_cast<double>(static_cast<long>(width)) ? 0 : 1;

@@ -39,8 +39,8 @@ RgbImage classRangeImage(const Cloud& cloud, const ScanPixels& pixels) {
   std::vector<LegendEntry> key = classesPresent(cloud);
   key.push_back({classColour(SemanticClass::kNone), "no return"});
   return withCaption(rangeImage(width, height, colours), key,
-                     std::to_string(height) + " beams (top row = top beam) x " + std::to_string(width) + " columns" +
-                         (organized ? "" : ", placed by ring and time"));
+                     std::to_string(height) + " beams (top first) x " + std::to_string(width) + " columns" +
+                         (organized ? "" : ", from ring and t"));
 }
 
 RgbImage classBirdsEyeImage(const Cloud& cloud, const Pose& worldFromCloud, std::uint32_t sizePx) {
@@ -61,7 +61,7 @@ RgbImage classBirdsEyeImage(const Cloud& cloud, const Pose& worldFromCloud, std:
   }
   RgbImage image = birdsEyeImage(points, layerOf, layers, sizePx, 5.0);
   drawLegend(image, 6, 6, classesPresent(cloud));
-  return withCaption(image, {}, "top-down, world x right y up; sensor at the cross; rings every 5 m");
+  return withCaption(image, {}, "top-down in world axes, x right, y up, sensor at the cross, rings every 5 m");
 }
 
 PreviewMaker::PreviewMaker(const DatasetInfo& dataset)

@@ -123,6 +123,15 @@ RgbImage rangeImage(std::uint32_t width, std::uint32_t height, const std::vector
   return image;
 }
 
+RgbImage sideBySide(const RgbImage& left, const RgbImage& right, std::uint32_t gapPx) {
+  RgbImage out(left.width + gapPx + right.width, std::max(left.height, right.height), kBackground);
+  for (std::uint32_t y = 0; y < left.height; ++y)
+    for (std::uint32_t x = 0; x < left.width; ++x) out.set(x, y, left.get(x, y));
+  for (std::uint32_t y = 0; y < right.height; ++y)
+    for (std::uint32_t x = 0; x < right.width; ++x) out.set(left.width + gapPx + x, y, right.get(x, y));
+  return out;
+}
+
 namespace {
 
 void appendToVector(png_structp png, png_bytep data, png_size_t length) {

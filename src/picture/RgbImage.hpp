@@ -48,6 +48,9 @@ RgbImage birdsEyeImage(const std::vector<Eigen::Vector3f>& points, const std::ve
 RgbImage rangeImage(std::uint32_t width, std::uint32_t height, const std::vector<Rgb>& colours,
                     std::uint32_t rowRepeat = 0);
 
+// Two pictures next to each other, tops aligned, `gapPx` white columns between them.
+RgbImage sideBySide(const RgbImage& left, const RgbImage& right, std::uint32_t gapPx = 8);
+
 std::string cssColour(Rgb c);  // "#rrggbb"
 
 // PNG bytes (libpng, 8-bit RGB). Throws trellis::Error if libpng fails.
