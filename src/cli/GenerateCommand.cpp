@@ -28,7 +28,7 @@ void addGenerateCommand(CLI::App& app) {
   cmd->add_option("--threads", args->threads,
                   "Worker threads (0 = all cores); output is byte-identical for any value")
       ->capture_default_str();
-  cmd->add_option("--frame", args->frame, "Point frame: sensor (Ouster sensor frame) or lidar")
+  cmd->add_option("--frame", args->frame, "Point frame: sensor (Ouster sensor frame) or lidar; the manifest's sensor_pose maps this frame to the world")
       ->capture_default_str();
   cmd->add_option("--layout", args->layout,
                   "organized (rows = beams x columns, NaN for no return) or dense (returns only)")
