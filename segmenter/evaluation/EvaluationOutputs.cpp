@@ -72,7 +72,7 @@ void writeEvaluationOutputs(const EvaluationResult& result, const std::string& o
   std::error_code ec;
   for (const auto& entry : fs::directory_iterator(fs::path(outDir) / "pictures", ec)) {
     const std::string name = entry.path().filename().string();
-    const bool ours = std::regex_match(name, std::regex(R"(.+_(birdseye|range)\.png)"));
+    const bool ours = std::regex_match(name, std::regex(R"(.+_(birdseye|range|classes)\.png)"));
     if (ours && written.count(entry.path()) == 0) fs::remove(entry.path(), ec);
   }
 }
