@@ -116,7 +116,7 @@ TEST(EvaluationRun, WritesEveryOutputWithoutNaNOrTemporaries) {
     EXPECT_EQ(entry.path().string().find(".partial-"), std::string::npos) << entry.path();
     if (entry.path().extension() == ".png") ++pngs;
   }
-  EXPECT_EQ(pngs, 6u);  // 3 sample clouds x (bird's-eye + range image)
+  EXPECT_EQ(pngs, 9u);  // 3 sample clouds x (bird's-eye, truth beside prediction, range image)
 
   const std::string csv = slurp(out / "per_cloud.csv");
   EXPECT_EQ(csv.substr(0, csv.find('\n')),
