@@ -12,6 +12,7 @@
 #include "trellis/core/Error.hpp"
 #include "trellis/dataset/DatasetRun.hpp"
 #include "trellis/dataset/PaperCut.hpp"
+#include "trellis/dataset/Previews.hpp"
 
 namespace trellis {
 namespace {
@@ -120,6 +121,26 @@ TEST(DatasetRun, KittiFilesHoldTheReturnsAndPackedLabels) {
             "1.000000000e+00 0.000000000e+00 0.000000000e+00 0.000000000e+00 0.000000000e+00 1.000000000e+00 "
             "0.000000000e+00 0.000000000e+00 0.000000000e+00 0.000000000e+00 1.000000000e+00 1.000000000e+00\n");
   EXPECT_EQ(slurp(out / "sequences/00/times.txt"), "0.000000e+00\n");
+}
+
+// The bird's-eye preview is drawn in world axes: a sensor turned 90 degrees about z sees a point
+// on its own x axis, which the world has on +y (up in the picture).
+TEST(Previews, BirdsEyeViewIsInWorldAxes) {
+  Cloud cloud;
+  cloud.resize(1);
+  cloud.width = 1;
+  cloud.height = 1;
+  cloud[0].x = 3;
+  cloud[0].y = 0;
+  cloud[0].z = 0;
+  cloud[0].label = static_cast<std::uint32_t>(SemanticClass::kStructure);
+  Pose turned = Pose::Identity();
+  turned.linear() = Eigen::AngleAxisd(M_PI / 2, Vec3::UnitZ()).toRotationMatrix();
+  const RgbImage image = classBirdsEyeImage(cloud, turned, 600);  // 5 m half-extent, 60 px per m
+  const Rgb at = image.get(300, 300 - 180), structure = classColour(SemanticClass::kStructure);
+  EXPECT_TRUE(at.r == structure.r && at.g == structure.g && at.b == structure.b);
+  const Rgb sensorX = image.get(300 + 180, 300);
+  EXPECT_FALSE(sensorX.r == structure.r && sensorX.g == structure.g) << "drawn in sensor axes";
 }
 
 TEST(DatasetRun, ShardsMergeToTheOneProcessRun) {

@@ -140,7 +140,11 @@ TEST(KittiCli, SequenceFilesMatchTheCloudsAndTheManifest) {
   EXPECT_NE(slurp(sequence / "calib.txt").find("Tr: 1.000000000e+00 0.000000000e+00"), std::string::npos);
   // A dense cloud has no pixel grid of its own: its rowcol comes from ring and firing time and
   // must name the same pixels as the organized run of the same seed.
-  ASSERT_EQ(runTrellis(kEval + "--layout dense --out " + (dir / "dense").string(), dir).exitCode, 0);
+  ASSERT_EQ(runTrellis(kEval + "--layout dense --previews --out " + (dir / "dense").string(), dir).exitCode, 0);
+  // A dense cloud's range image is drawn on the sensor's grid, not skipped.
+  const std::string range = slurp(dir / "dense/previews/000000-range.png");
+  ASSERT_GT(range.size(), 24u) << "no range preview for a dense cloud";
+  EXPECT_EQ(static_cast<unsigned char>(range[18]) * 256 + static_cast<unsigned char>(range[19]), 512) << "PNG width";
   for (const char* stem : {"000000", "000001", "000002"}) {
     const std::string file = std::string("sequences/00/rowcol/") + stem + ".bin";
     EXPECT_EQ(rowColumns(dir / "dense" / file), rowColumns(dir / "out" / file)) << file;
