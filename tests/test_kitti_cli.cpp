@@ -84,6 +84,8 @@ TEST(KittiCli, TheApiEvaluatorScoresTheTruthAsIouOne) {
   writePredictions(dir / "out", dir / "truth", [](std::uint32_t l) { return l; });
   const std::string binary = evaluate(dir, dir / "out", dir / "truth", "semantic-kitti.yaml");
   EXPECT_NE(binary.find("mean 1.000000"), std::string::npos) << binary;
+  EXPECT_NE(binary.find("not positive 1.000000"), std::string::npos) << binary;
+  EXPECT_NE(binary.find("\npositive 1.000000"), std::string::npos) << binary;
   const std::string all = evaluate(dir, dir / "out", dir / "truth", "semantic-kitti-all.yaml");
   for (const char* present : {"ground 1.000000", "structure 1.000000", "tree 1.000000"})
     EXPECT_NE(all.find(present), std::string::npos) << all;
@@ -91,7 +93,11 @@ TEST(KittiCli, TheApiEvaluatorScoresTheTruthAsIouOne) {
   writePredictions(dir / "out", dir / "ground", [](std::uint32_t) { return 1u; });
   const std::string wrong = evaluate(dir, dir / "out", dir / "ground", "semantic-kitti.yaml");
   EXPECT_EQ(wrong.find("mean 1.0"), std::string::npos) << wrong;
-  EXPECT_NE(wrong.find("structure 0.000000"), std::string::npos) << wrong;
+  EXPECT_NE(wrong.find("\npositive 0.000000"), std::string::npos) << wrong;
+  // Predictions written through learning_map_inv (labels 100 and 101) score as the classes they name.
+  writePredictions(dir / "out", dir / "inverse", [](std::uint32_t l) { return (l & 0xFFFF) == 2 ? 101u : 100u; });
+  const std::string inverse = evaluate(dir, dir / "out", dir / "inverse", "semantic-kitti.yaml");
+  EXPECT_NE(inverse.find("mean 1.000000"), std::string::npos) << inverse;
 }
 
 std::vector<std::uint16_t> rowColumns(const fs::path& file) {

@@ -40,36 +40,41 @@ bool isPositive(const DatasetInfo& dataset, int c) {
          dataset.positiveClasses.end();
 }
 
-// The parts both configs share: raw labels (Trellis's class ids), their colours (the API wants
-// BGR) and the split (the one sequence in every split, so every evaluation script finds it).
-std::string configHead(const std::string& purpose) {
+// A raw label of the config: its name, colour and learning class.
+struct ApiLabel {
+  int raw;
+  std::string name;
+  Rgb colour;
+  int learning;
+};
+
+// A semantic-kitti-api config: raw labels with their colours (BGR, as the API wants) and learning
+// classes, the inverse map (learning class k -> rawOf[k]), learning class 0 ignored, and the one
+// sequence in every split, so that every evaluation script finds it.
+std::string apiConfig(const std::string& purpose, const std::vector<ApiLabel>& labels, const std::vector<int>& rawOf) {
   std::string y = "# semantic-kitti-api config for a Trellis dataset (" + purpose +
                   ").\n# Use: evaluate_semantics.py --dataset OUT --predictions PRED --datacfg THIS_FILE\n";
   y += "name: trellis\nlabels:\n";
-  for (int c = 0; c < kClassCount; ++c)
-    y += "  " + std::to_string(c) + ": \"" + className(static_cast<SemanticClass>(c)) + "\"\n";
+  for (const ApiLabel& l : labels) y += "  " + std::to_string(l.raw) + ": \"" + l.name + "\"\n";
   y += "color_map:  # bgr\n";
-  for (int c = 0; c < kClassCount; ++c) {
-    const Rgb rgb = classColour(static_cast<std::uint32_t>(c));
-    y += "  " + std::to_string(c) + ": [" + std::to_string(rgb.b) + ", " + std::to_string(rgb.g) + ", " +
-         std::to_string(rgb.r) + "]\n";
-  }
-  return y;
-}
-
-std::string configTail(const std::vector<int>& learningOf, const std::vector<int>& rawOf,
-                       const std::vector<std::string>& names) {
-  std::string y = "learning_map:\n";
-  for (int c = 0; c < kClassCount; ++c)
-    y += "  " + std::to_string(c) + ": " + std::to_string(learningOf[static_cast<std::size_t>(c)]) + "\n";
+  for (const ApiLabel& l : labels)
+    y += "  " + std::to_string(l.raw) + ": [" + std::to_string(l.colour.b) + ", " + std::to_string(l.colour.g) +
+         ", " + std::to_string(l.colour.r) + "]\n";
+  y += "learning_map:\n";
+  for (const ApiLabel& l : labels) y += "  " + std::to_string(l.raw) + ": " + std::to_string(l.learning) + "\n";
   y += "learning_map_inv:\n";
-  for (std::size_t k = 0; k < rawOf.size(); ++k)
-    y += "  " + std::to_string(k) + ": " + std::to_string(rawOf[k]) + "  # " + names[k] + "\n";
+  for (std::size_t k = 0; k < rawOf.size(); ++k) y += "  " + std::to_string(k) + ": " + std::to_string(rawOf[k]) + "\n";
   y += "learning_ignore:\n";
   for (std::size_t k = 0; k < rawOf.size(); ++k) y += "  " + std::to_string(k) + ": " + (k == 0 ? "True" : "False") + "\n";
   y += "split:\n  train: [0]\n  valid: [0]\n  test: [0]\n";
   return y;
 }
+
+// The binary task's two learning classes get raw labels of their own, which truth never holds,
+// so that the API names them in its results and predictions written through learning_map_inv
+// read back to the same class.
+constexpr int kNotPositiveLabel = 100;
+constexpr int kPositiveLabel = 101;
 
 }  // namespace
 
@@ -88,32 +93,24 @@ void KittiSequenceWriter::prepare(const fs::path& out) const {
   writeFileAtomically((sequence / "calib.txt").string(),
                       "P0: " + identity + "P1: " + identity + "P2: " + identity + "P3: " + identity + "Tr: " + identity);
 
-  // semantic-kitti.yaml: the dataset's own task, structure (positive_classes) against the rest.
-  std::vector<int> learning(kClassCount, 1);
-  learning[0] = 0;
-  int firstNegative = -1, firstPositive = -1;
-  for (int c = 1; c < kClassCount; ++c) {
-    if (isPositive(dataset_, c)) {
-      learning[static_cast<std::size_t>(c)] = 2;
-      if (firstPositive < 0) firstPositive = c;
-    } else if (firstNegative < 0) {
-      firstNegative = c;
-    }
+  // semantic-kitti.yaml: the dataset's own task, positive_classes against the rest.
+  std::vector<ApiLabel> binary, all;
+  for (int c = 0; c < kClassCount; ++c) {
+    const std::string name = className(static_cast<SemanticClass>(c));
+    const Rgb colour = classColour(static_cast<std::uint32_t>(c));
+    binary.push_back({c, name, colour, c == 0 ? 0 : isPositive(dataset_, c) ? 2 : 1});
+    all.push_back({c, name, colour, c});
   }
+  binary.push_back({kNotPositiveLabel, "not positive", classColour(SemanticClass::kNone), 1});
+  binary.push_back({kPositiveLabel, "positive", classColour(SemanticClass::kStructure), 2});
   writeFileAtomically((out / "semantic-kitti.yaml").string(),
-                      configHead("the binary task: positive_classes against the rest") +
-                          configTail(learning, {0, firstNegative, firstPositive},
-                                     {"none (ignored)", "not positive", "positive (positive_classes)"}));
+                      apiConfig("the binary task: positive_classes against the rest", binary,
+                                {0, kNotPositiveLabel, kPositiveLabel}));
   // semantic-kitti-all.yaml: one learning class per Trellis class (the API's -all style). A class
   // absent from every scan scores IoU 0 in the API's mean, as in its own configs.
-  std::vector<int> same(kClassCount);
-  std::vector<std::string> names;
-  for (int c = 0; c < kClassCount; ++c) {
-    same[static_cast<std::size_t>(c)] = c;
-    names.emplace_back(c == 0 ? "none (ignored)" : className(static_cast<SemanticClass>(c)));
-  }
-  writeFileAtomically((out / "semantic-kitti-all.yaml").string(),
-                      configHead("every Trellis class") + configTail(same, same, names));
+  std::vector<int> same;
+  for (int c = 0; c < kClassCount; ++c) same.push_back(c);
+  writeFileAtomically((out / "semantic-kitti-all.yaml").string(), apiConfig("every Trellis class", all, same));
 }
 
 std::vector<std::string> KittiSequenceWriter::writeCloud(const fs::path& out, const std::string& stem,
