@@ -81,14 +81,7 @@ RgbImage keyedRangeImage(const SampleCloud& sample) {
 
 RgbImage truthAndPredictionImage(const SampleCloud& sample) {
   // Truth: one layer per class, structure last; prediction: predicted structure over the rest.
-  const std::array<std::uint32_t, 6> paintOrder = {1, 4, 6, 5, 3, 2};
-  std::vector<PointLayer> truthLayers;
-  std::array<std::uint8_t, kClassCount> layerOfClass;
-  layerOfClass.fill(255);
-  for (std::size_t k = 0; k < paintOrder.size(); ++k) {
-    truthLayers.push_back({classColour(paintOrder[k]), paintOrder[k] == 1 ? 1 : 2});
-    layerOfClass[paintOrder[k]] = static_cast<std::uint8_t>(k);
-  }
+  const ClassLayers truthLayers = classLayers();
   const std::vector<PointLayer> predictionLayers = {{kPredictedNegative, 1},
                                                     {classColour(SemanticClass::kStructure), 2}};
   std::vector<std::uint8_t> truthLayer(sample.points.size(), 255), predictionLayer(sample.points.size(), 255);
@@ -98,18 +91,15 @@ RgbImage truthAndPredictionImage(const SampleCloud& sample) {
     if (o == Outcome::kNoReturn) continue;
     const std::uint32_t c = i < sample.truthClasses.size() ? sample.truthClasses[i] : 0;
     if (c < kClassCount) {
-      truthLayer[i] = layerOfClass[c];
+      truthLayer[i] = truthLayers.layerOfClass[c];
       present[c] = true;
     }
     predictionLayer[i] = o == Outcome::kTruePositive || o == Outcome::kFalsePositive ? 1 : 0;
   }
   const std::vector<Eigen::Vector3f> points = turnedPoints(sample);
-  RgbImage truth = trellis::birdsEyeImage(points, truthLayer, truthLayers, kPanelPx, 5.0);
+  RgbImage truth = trellis::birdsEyeImage(points, truthLayer, truthLayers.layers, kPanelPx, 5.0);
   RgbImage prediction = trellis::birdsEyeImage(points, predictionLayer, predictionLayers, kPanelPx, 5.0);
-  std::vector<LegendEntry> classes;
-  for (std::uint32_t c = 1; c < kClassCount; ++c)
-    if (present[c]) classes.push_back({classColour(c), className(static_cast<SemanticClass>(c))});
-  drawLegend(truth, 6, 6, classes);
+  drawLegend(truth, 6, 6, classLegend(present));
   drawLegend(prediction, 6, 6, {{classColour(SemanticClass::kStructure), "predicted structure"},
                                 {kPredictedNegative, "predicted not"}});
   return withCaption(sideBySide(truth, prediction), {}, "truth (left) and prediction (right), " + axesNote(sample));

@@ -16,12 +16,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-void createFolder(const fs::path& folder) {
-  std::error_code error;
-  fs::create_directories(folder, error);
-  if (error) throw Error(folder.string() + ": cannot create folder: " + error.message());
-}
-
 // KITTI's text form: 3 x 4 row-major, "%e"-style numbers (more digits than KITTI's 6, so a pose
 // survives the round trip at float precision).
 std::string kittiMatrixLine(const Eigen::Matrix4d& m) {
@@ -86,7 +80,11 @@ KittiSequenceWriter::KittiSequenceWriter(const DatasetInfo& dataset, const Senso
 
 void KittiSequenceWriter::prepare(const fs::path& out) const {
   const fs::path sequence = out / kKittiSequenceFolder;
-  for (const char* folder : {"velodyne", "labels", "rowcol"}) createFolder(sequence / folder);
+  for (const char* folder : {"velodyne", "labels", "rowcol"}) {
+    std::error_code error;
+    fs::create_directories(sequence / folder, error);
+    if (error) throw Error((sequence / folder).string() + ": cannot create folder: " + error.message());
+  }
   // No cameras: Tr (velodyne to "camera") is the identity, so poses.txt holds the clouds' own
   // poses; P0..P3 are placeholders that let KITTI readers parse the file.
   const std::string identity = kittiMatrixLine(Eigen::Matrix4d::Identity());

@@ -10,18 +10,11 @@ namespace trellis {
 
 namespace {
 
-// Bird's-eye painting order: ground first, structure last.
-constexpr std::array<std::uint32_t, 6> kPaintOrder = {1, 4, 6, 5, 3, 2};
-
-// One entry per class present among the returns, in class order.
 std::vector<LegendEntry> classesPresent(const Cloud& cloud) {
   std::array<bool, kClassCount> present{};
   for (const auto& p : cloud.points)
     if (std::isfinite(p.x) && p.label < kClassCount) present[p.label] = true;
-  std::vector<LegendEntry> entries;
-  for (std::uint32_t c = 1; c < kClassCount; ++c)
-    if (present[c]) entries.push_back({classColour(c), className(static_cast<SemanticClass>(c))});
-  return entries;
+  return classLegend(present);
 }
 
 }  // namespace
@@ -44,22 +37,16 @@ RgbImage classRangeImage(const Cloud& cloud, const ScanPixels& pixels) {
 }
 
 RgbImage classBirdsEyeImage(const Cloud& cloud, const Pose& worldFromCloud, std::uint32_t sizePx) {
-  std::vector<PointLayer> layers;
-  std::array<std::uint8_t, kClassCount> layerOfClass;
-  layerOfClass.fill(255);
-  for (std::size_t k = 0; k < kPaintOrder.size(); ++k) {
-    layers.push_back({classColour(kPaintOrder[k]), kPaintOrder[k] == 1 ? 1 : 2});
-    layerOfClass[kPaintOrder[k]] = static_cast<std::uint8_t>(k);
-  }
+  const ClassLayers classes = classLayers();
   // World axes around the sensor: only the rotation, so the sensor stays at the centre.
   const Eigen::Matrix3f rotation = worldFromCloud.linear().cast<float>();
   std::vector<Eigen::Vector3f> points(cloud.size());
   std::vector<std::uint8_t> layerOf(cloud.size(), 255);
   for (std::size_t i = 0; i < cloud.size(); ++i) {
     points[i] = rotation * cloud[i].getVector3fMap();
-    if (std::isfinite(cloud[i].x) && cloud[i].label < kClassCount) layerOf[i] = layerOfClass[cloud[i].label];
+    if (std::isfinite(cloud[i].x) && cloud[i].label < kClassCount) layerOf[i] = classes.layerOfClass[cloud[i].label];
   }
-  RgbImage image = birdsEyeImage(points, layerOf, layers, sizePx, 5.0);
+  RgbImage image = birdsEyeImage(points, layerOf, classes.layers, sizePx, 5.0);
   drawLegend(image, 6, 6, classesPresent(cloud));
   return withCaption(image, {}, "top-down in world axes, x right, y up, sensor at the cross, rings every 5 m");
 }
