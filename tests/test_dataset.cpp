@@ -12,6 +12,7 @@
 #include "trellis/core/Error.hpp"
 #include "trellis/dataset/DatasetRun.hpp"
 #include "trellis/dataset/PaperCut.hpp"
+#include "trellis/dataset/Previews.hpp"
 
 namespace trellis {
 namespace {
@@ -58,6 +59,11 @@ DatasetOptions options(const fs::path& out, std::uint64_t count) {
   o.kitti = true;
   o.previews = true;
   o.dataset.seed = 1;
+  o.dataset.kitti = o.kitti;  // merge remakes the KITTI sequence files when dataset.yaml says so
+  o.dataset.previews = o.previews;
+  // The KITTI layout places dense returns with the sensor's beam table; the bundled OS1 serves.
+  o.dataset.sensorPath = "sensors/os1-128.yaml";
+  o.dataset.sensorFile = slurp(fs::path(TRELLIS_SOURCE_DIR) / "sensors/os1-128.yaml");
   return o;
 }
 
@@ -84,16 +90,23 @@ TEST(DatasetRun, ManifestListsEveryCloudWithItsHash) {
 TEST(DatasetRun, KittiFilesHoldTheReturnsAndPackedLabels) {
   const fs::path out = scratch("kitti");
   runDataset(options(out, 1), fakeCloud, nullptr);
-  const std::string bin = slurp(out / "velodyne" / "000000.bin");
-  const std::string labels = slurp(out / "labels" / "000000.label");
+  const std::string bin = slurp(out / "sequences/00/velodyne/000000.bin");
+  const std::string labels = slurp(out / "sequences/00/labels/000000.label");
+  const std::string pixels = slurp(out / "sequences/00/rowcol/000000.bin");
   const Cloud cloud = fakeCloud(0, 0).cloud;
   std::size_t returns = 0;
   for (const auto& p : cloud.points) returns += std::isfinite(p.x) ? 1 : 0;
   ASSERT_EQ(bin.size(), returns * 16);
   ASSERT_EQ(labels.size(), returns * 4);
+  ASSERT_EQ(pixels.size(), returns * 4);
   std::size_t k = 0;
-  for (const auto& p : cloud.points) {
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    const OusterPoint& p = cloud[i];
     if (!std::isfinite(p.x)) continue;
+    std::uint16_t rowColumn[2];
+    std::memcpy(rowColumn, pixels.data() + 4 * k, 4);
+    EXPECT_EQ(rowColumn[0], i / cloud.width);
+    EXPECT_EQ(rowColumn[1], i % cloud.width);
     std::uint32_t packed;
     float xyzr[4];
     std::memcpy(&packed, labels.data() + 4 * k, 4);
@@ -104,6 +117,30 @@ TEST(DatasetRun, KittiFilesHoldTheReturnsAndPackedLabels) {
     EXPECT_FLOAT_EQ(xyzr[3], 0.2f);
     ++k;
   }
+  EXPECT_EQ(slurp(out / "sequences/00/poses.txt"),
+            "1.000000000e+00 0.000000000e+00 0.000000000e+00 0.000000000e+00 0.000000000e+00 1.000000000e+00 "
+            "0.000000000e+00 0.000000000e+00 0.000000000e+00 0.000000000e+00 1.000000000e+00 1.000000000e+00\n");
+  EXPECT_EQ(slurp(out / "sequences/00/times.txt"), "0.000000e+00\n");
+}
+
+// The bird's-eye preview is drawn in world axes: a sensor turned 90 degrees about z sees a point
+// on its own x axis, which the world has on +y (up in the picture).
+TEST(Previews, BirdsEyeViewIsInWorldAxes) {
+  Cloud cloud;
+  cloud.resize(1);
+  cloud.width = 1;
+  cloud.height = 1;
+  cloud[0].x = 3;
+  cloud[0].y = 0;
+  cloud[0].z = 0;
+  cloud[0].label = static_cast<std::uint32_t>(SemanticClass::kStructure);
+  Pose turned = Pose::Identity();
+  turned.linear() = Eigen::AngleAxisd(M_PI / 2, Vec3::UnitZ()).toRotationMatrix();
+  const RgbImage image = classBirdsEyeImage(cloud, turned, 600);  // 5 m half-extent, 60 px per m
+  const Rgb at = image.get(300, 300 - 180), structure = classColour(SemanticClass::kStructure);
+  EXPECT_TRUE(at.r == structure.r && at.g == structure.g && at.b == structure.b);
+  const Rgb sensorX = image.get(300 + 180, 300);
+  EXPECT_FALSE(sensorX.r == structure.r && sensorX.g == structure.g) << "drawn in sensor axes";
 }
 
 TEST(DatasetRun, ShardsMergeToTheOneProcessRun) {

@@ -19,10 +19,9 @@ namespace trellis::eval {
 std::vector<OutputFile> renderEvaluationOutputs(const EvaluationResult& result) {
   PictureFiles pictures;
   for (const SampleCloud& sample : result.samples) {
-    pictures[birdsEyePicturePath(sample)] = encodePng(birdsEyeImage(sample.points, sample.outcomes));
-    if (sample.organized()) {
-      pictures[rangePicturePath(sample)] = encodePng(rangeImage(sample.width, sample.height, sample.outcomes));
-    }
+    pictures[birdsEyePicturePath(sample)] = encodePng(keyedBirdsEyeImage(sample));
+    if (sample.organized()) pictures[rangePicturePath(sample)] = encodePng(keyedRangeImage(sample));
+    pictures[classesPicturePath(sample)] = encodePng(truthAndPredictionImage(sample));
   }
   std::vector<OutputFile> files;
   files.push_back({"per_cloud.csv", perCloudCsv(result)});
@@ -73,7 +72,7 @@ void writeEvaluationOutputs(const EvaluationResult& result, const std::string& o
   std::error_code ec;
   for (const auto& entry : fs::directory_iterator(fs::path(outDir) / "pictures", ec)) {
     const std::string name = entry.path().filename().string();
-    const bool ours = std::regex_match(name, std::regex(R"(.+_(birdseye|range)\.png)"));
+    const bool ours = std::regex_match(name, std::regex(R"(.+_(birdseye|range|classes)\.png)"));
     if (ours && written.count(entry.path()) == 0) fs::remove(entry.path(), ec);
   }
 }

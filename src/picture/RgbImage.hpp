@@ -36,8 +36,9 @@ struct PointLayer {
   int dotPx = 1;
 };
 
-// Top-down view centred on the sensor, +x right, +y up, faint rings every ringStep m; the
-// half-extent covers 99 % of the points, rounded up to ringStep. layerOf[i] indexes `layers`;
+// Top-down view centred on the origin of `points` (the sensor), +x right, +y up, faint rings
+// every ringStep m, each labelled with its radius; the half-extent covers 99 % of the points,
+// rounded up to ringStep. layerOf[i] indexes `layers`;
 // points with layerOf[i] >= layers.size() are not drawn.
 RgbImage birdsEyeImage(const std::vector<Eigen::Vector3f>& points, const std::vector<std::uint8_t>& layerOf,
                        const std::vector<PointLayer>& layers, std::uint32_t sizePx = 800, double ringStep = 5.0);
@@ -46,6 +47,9 @@ RgbImage birdsEyeImage(const std::vector<Eigen::Vector3f>& points, const std::ve
 // repeat that keeps the picture about 4:1 wide.
 RgbImage rangeImage(std::uint32_t width, std::uint32_t height, const std::vector<Rgb>& colours,
                     std::uint32_t rowRepeat = 0);
+
+// Two pictures next to each other, tops aligned, `gapPx` white columns between them.
+RgbImage sideBySide(const RgbImage& left, const RgbImage& right, std::uint32_t gapPx = 8);
 
 std::string cssColour(Rgb c);  // "#rrggbb"
 
