@@ -43,10 +43,41 @@ file(CREATE_LINK ${PROJECT_SOURCE_DIR}/segmenter ${TRELLIS_INCLUDE_ROOT}/trellis
 add_library(trellis_headers INTERFACE)
 target_include_directories(trellis_headers INTERFACE ${TRELLIS_INCLUDE_ROOT})
 
+# The Python package (src/python/): on when pybind11 and Python's headers are found. Debian's
+# /usr/bin/python3 is preferred (it has python3-numpy and python3-torch), not whichever python3
+# is first on PATH.
+if(NOT TRELLIS_SEGMENTER_ONLY)
+  if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python3 COMPONENTS Interpreter Development.Module)
+  if(Python3_FOUND)
+    find_package(pybind11 CONFIG QUIET)
+  endif()
+endif()
+if(Python3_FOUND AND pybind11_FOUND)
+  set(trellis_python_default ON)
+else()
+  set(trellis_python_default OFF)
+endif()
+option(TRELLIS_PYTHON "Build the Python package (needs python3-dev and pybind11-dev)" ${trellis_python_default})
+if(TRELLIS_PYTHON)
+  if(NOT (Python3_FOUND AND pybind11_FOUND) OR TRELLIS_SEGMENTER_ONLY)
+    message(FATAL_ERROR "TRELLIS_PYTHON=ON needs python3-dev and pybind11-dev (tools/install-deps.sh) "
+                        "and the generator (TRELLIS_SEGMENTER_ONLY=OFF)")
+  endif()
+  # The extension module links the static libraries into a shared object.
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
+
 add_subdirectory(src)
 add_subdirectory(segmenter)
 
 if(TRELLIS_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+if(TRELLIS_PYTHON)
+  add_subdirectory(src/python)
 endif()

@@ -9,6 +9,8 @@ packages=(
   libgtest-dev libtbb-dev libcli11-dev libpng-dev libssl-dev
   # Checks and viewers: Open3D reads our PCDs in a test, Chromium renders the HTML report.
   python3 python3-numpy python3-open3d pcl-tools chromium
+  # The Python package (src/python/): pybind11 bindings, its pytest tests, the PyTorch stream.
+  python3-dev pybind11-dev python3-pybind11 python3-pytest python3-torch
   # The Slurm self-test runs a one-node cluster.
   slurm-wlm munge
 )

@@ -18,12 +18,14 @@ std::uint32_t structureIfPositive(double raw) {
 
 LabelledCloud readLabelledCloud(const std::string& path) {
   if (!std::filesystem::is_regular_file(path)) throw Error(path + ": no such cloud file");
-  const pcl::PCLPointCloud2 raw = readRawPcd(path);
+  return labelledCloudOf(readRawPcd(path), path);
+}
 
+LabelledCloud labelledCloudOf(const pcl::PCLPointCloud2& raw, const std::string& source) {
   const auto* x = findField(raw, "x");
   const auto* y = findField(raw, "y");
   const auto* z = findField(raw, "z");
-  if (!x || !y || !z) throw Error(path + ": PCD has no x y z fields");
+  if (!x || !y || !z) throw Error(source + ": PCD has no x y z fields");
   const auto* label = findField(raw, "label");
   const auto* instance = findField(raw, "instance");
   const auto* intensity = findField(raw, "intensity");

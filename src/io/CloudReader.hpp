@@ -4,11 +4,16 @@
 // label in intensity; 0 = ground/environment, > 0 = structure face id).
 #include <string>
 
+#include <pcl/PCLPointCloud2.h>
+
 #include "trellis/core/LabelledCloud.hpp"
 
 namespace trellis {
 
 // Throws trellis::Error "PATH: what is wrong" for a missing, unreadable or field-less file.
 LabelledCloud readLabelledCloud(const std::string& path);
+// The same for fields already in memory (e.g. a generated cloud through pcl::toPCLPointCloud2);
+// `source` names them in errors.
+LabelledCloud labelledCloudOf(const pcl::PCLPointCloud2& raw, const std::string& source);
 
 }  // namespace trellis
