@@ -6,6 +6,7 @@ the fly by DataLoader workers, and prints the loss. No dataset is written.
         --scene scenes/train_parallelepipeds.yaml --steps 20 --batch 4 --workers 2
 """
 import argparse
+import itertools
 import time
 
 import torch
@@ -34,14 +35,15 @@ def main():
     args = parser.parse_args()
 
     torch.manual_seed(args.seed)
-    stream = CloudStream(args.scene, args.sensor, seed=args.seed, count=args.steps * args.batch)
+    # Endless: every batch is fresh clouds; each worker fills whole batches from its own indices.
+    stream = CloudStream(args.scene, args.sensor, seed=args.seed)
     loader = DataLoader(stream, batch_size=args.batch, num_workers=args.workers)
     net = tiny_net(len(RANGE_CHANNELS), len(trellis.CLASSES))
     optimizer = torch.optim.Adam(net.parameters(), lr=1e-2)
     # Class 0 marks pixels without a return: nothing to learn there.
     loss_of = torch.nn.CrossEntropyLoss(ignore_index=0)
     started = time.monotonic()
-    for step, batch in enumerate(loader, 1):
+    for step, batch in enumerate(itertools.islice(loader, args.steps), 1):
         inputs = batch["input"]
         inputs = inputs / inputs.flatten(2).amax(dim=2).clamp(min=1.0)[:, :, None, None]  # each channel to [0, 1]
         loss = loss_of(net(inputs), batch["label"])

@@ -21,11 +21,13 @@ class Cloud:
     draws             what the scene drew for this cloud ({"objects[0].count": 20.0, ...})
     scan              ScanGeometry of the sensor, when known; the segmenter uses it
     positive_classes  the dataset's classes that count as structure, when known
+    name, path, index the file's stem ("000042"), its path (None if made in-process), cloud index
     """
 
     def __init__(self, name, fields, labels=None, label_convention="unlabelled", scan=None, pose=None,
-                 draws=None, index=None, positive_classes=None):
+                 draws=None, index=None, positive_classes=None, path=None):
         self.name = name
+        self.path = path
         self.fields = fields
         self.labels = labels
         self.label_convention = label_convention
@@ -69,4 +71,11 @@ class Cloud:
 def read_cloud(path):
     """Reads a PCD file: Trellis's own layout, the ICINCO 2023 authors' (PointXYZL,
     PointXYZLNormal, PointXYZI) or plain x y z. Raises trellis.Error naming the file."""
-    return Cloud(**_trellis.read_cloud(os.fspath(path)))
+    return Cloud(**_read_parts(os.fspath(path)))
+
+
+def _read_parts(path):
+    """read_cloud's keyword arguments of trellis.Cloud, named by the file's stem."""
+    parts = _trellis.read_cloud(path)
+    parts.update(name=os.path.splitext(os.path.basename(path))[0], path=path)
+    return parts

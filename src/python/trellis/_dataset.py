@@ -3,7 +3,7 @@ import collections.abc
 import os
 
 from trellis import _trellis
-from trellis._cloud import CLASSES, Cloud
+from trellis._cloud import CLASSES, Cloud, _read_parts
 
 
 class Dataset(collections.abc.Sequence):
@@ -34,7 +34,7 @@ class Dataset(collections.abc.Sequence):
         if isinstance(i, slice):
             return [self[j] for j in range(*i.indices(len(self)))]
         path = self.paths[i]
-        parts = _trellis.read_cloud(path)
+        parts = _read_parts(path)
         if self.scan is not None:
             parts["scan"] = self.scan
         record = self._record_of.get(os.path.relpath(path, self.folder).replace(os.sep, "/"))
