@@ -11,6 +11,8 @@ packages=(
   # in a test, Chromium renders the HTML report, CloudCompare (headless under xvfb) loads our
   # PLY files in tools/cloudcompare-check.sh.
   python3 python3-numpy python3-open3d python3-yaml pcl-tools chromium cloudcompare xvfb xauth
+  # The Python package (src/python/): pybind11 bindings, its pytest tests, the PyTorch stream.
+  python3-dev pybind11-dev python3-pybind11 python3-pytest python3-torch
   # The Slurm self-test runs a one-node cluster.
   slurm-wlm munge
 )
