@@ -86,6 +86,7 @@ find_package(OpenSSL REQUIRED)
 add_library(trellis_dataset
   dataset/CloudFactory.cpp
   dataset/DatasetRun.cpp
+  dataset/FolderLock.cpp
   dataset/KittiFiles.cpp
   dataset/PaperCut.cpp
   dataset/Previews.cpp

@@ -11,6 +11,8 @@
 #include "TempFolder.hpp"
 #include "trellis/core/Error.hpp"
 #include "trellis/dataset/DatasetRun.hpp"
+#include "trellis/dataset/FolderLock.hpp"
+#include "trellis/io/AtomicFile.hpp"
 #include "trellis/dataset/PaperCut.hpp"
 
 namespace trellis {
@@ -151,11 +153,74 @@ TEST(DatasetRun, ResumeRemakesOnlyMissingOrCorruptClouds) {
 TEST(DatasetRun, ShardSpecs) {
   EXPECT_THROW(parseShard("4/4", false), Error);
   EXPECT_THROW(parseShard("x", false), Error);
+  EXPECT_THROW(parseShard("1/-3", false), Error);  // stoull would wrap -3 to 2^64-3
+  EXPECT_THROW(parseShard("+1/3", false), Error);
+  EXPECT_THROW(parseShard("0/99999999999999999999", false), Error);
   const ShardSpec contiguous = parseShard("1/3", true);
   EXPECT_FALSE(contiguous.owns(3, 10));
   EXPECT_TRUE(contiguous.owns(4, 10));
   EXPECT_TRUE(contiguous.owns(7, 10));
   EXPECT_FALSE(contiguous.owns(8, 10));
+}
+
+TEST(DatasetRun, TemporaryNamesAreExactlyAtomicFilesOwn) {
+  EXPECT_TRUE(isTemporaryName(fs::path(temporaryPathFor("out/clouds/000001.pcd")).filename().string()));
+  EXPECT_TRUE(isTemporaryName(".manifest.jsonl.tmp42"));
+  for (const char* user : {".config.tmpl", ".tmp", ".x.tmp", ".notes.tmp.txt", "a.pcd.tmp12", ".tmp12"})
+    EXPECT_FALSE(isTemporaryName(user)) << user;
+}
+
+TEST(DatasetRun, ManifestPathsMustStayInsideTheFolder) {
+  for (const char* inside : {"clouds/000000.pcd", "velodyne/000000.bin", "a/./b.txt"})
+    EXPECT_TRUE(staysInsideFolder(inside)) << inside;
+  for (const char* outside : {"../payload.txt", "clouds/../../x", "/etc/passwd", "", "clouds/"})
+    EXPECT_FALSE(staysInsideFolder(outside)) << outside;
+}
+
+TEST(DatasetRun, ASecondRunOrAnotherDatasetIsRefused) {
+  const fs::path out = scratch("owned");
+  runDataset(options(out, 2), fakeCloud, nullptr);
+  {
+    const FolderLock held(out);
+    try {
+      runDataset(options(out, 2), fakeCloud, nullptr);
+      ADD_FAILURE() << "a locked folder was written";
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find("another trellis run is writing this folder (pid "), std::string::npos)
+          << e.what();
+    }
+  }
+  DatasetOptions other = options(out, 2);
+  other.dataset.seed = 2;
+  other.resume = true;
+  EXPECT_THROW(runDataset(other, fakeCloud, nullptr), Error);
+  other.resume = false;
+  other.force = true;
+  std::string note;
+  other.onNote = [&](const std::string& text) { note = text; };
+  std::ofstream(out / kLockFile) << "pid 999999 on host elsewhere\n";  // left by a killed run
+  runDataset(other, fakeCloud, nullptr);
+  EXPECT_NE(note.find("took over the lock of pid 999999 on host elsewhere"), std::string::npos) << note;
+  EXPECT_EQ(readDatasetInfo(out)->seed, 2u);
+  EXPECT_TRUE(verifyDataset(out).empty());
+}
+
+TEST(DatasetRun, DifferencesNameEveryFieldThatChangesTheClouds) {
+  DatasetInfo held;
+  held.scenePath = "scenes/a.yaml";
+  held.sceneFile = "a";
+  held.seed = 3;
+  held.kitti = true;
+  DatasetInfo asked = held;
+  EXPECT_TRUE(datasetDifferences(held, asked).empty());
+  asked.scenePath = "/abs/scenes/a.yaml";  // another path to the same file is the same scene
+  EXPECT_TRUE(datasetDifferences(held, asked).empty());
+  asked.seed = 4;
+  asked.kitti = false;
+  asked.sceneFile = "b";
+  EXPECT_EQ(datasetDifferences(held, asked),
+            (std::vector<std::string>{"scene scenes/a.yaml here, /abs/scenes/a.yaml asked", "seed 3 here, 4 asked",
+                                      "kitti true here, false asked"}));
 }
 
 TEST(PaperCut, DropsGroundOnly) {

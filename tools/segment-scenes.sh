@@ -101,7 +101,8 @@ for i in "${!keys[@]}"; do
   data="$out/$key-$count-$seed"
   if ! { [ -f "$data/manifest.jsonl" ] && [ "$(wc -l < "$data/manifest.jsonl")" -ge "$count" ] &&
          ! [ "$file" -nt "$data/manifest.jsonl" ]; }; then
-    "$trellis" generate --scene "$file" --count "$count" --seed "$seed" --out "$data" \
+    # --force: a scene file changed since remakes the folder (generate refuses to mix two datasets).
+    "$trellis" generate --scene "$file" --count "$count" --seed "$seed" --out "$data" --force \
       ${sensor:+--sensor "$sensor"} --threads "$threads" > /dev/null 2> "$out/generate-$key.log" || { cat "$out/generate-$key.log" >&2; exit 1; }
   fi
   "$trellis" segment --config "$config" --implementation "$implementation" --in "$data" \

@@ -118,7 +118,8 @@ EvaluationResult evaluateDataset(const EvaluationConfig& requested) {
       config.positiveSource = source;
     }
   }
-  const std::vector<CloudPair> pairs = matchClouds(config.truthDir, config.predictionDir);
+  std::string truthManifest;
+  const std::vector<CloudPair> pairs = matchClouds(config.truthDir, config.predictionDir, truthManifest);
   SegmenterRun segmenter = readSegmenterRun(config.predictionDir);
 
   std::vector<CloudScore> scores(pairs.size());
@@ -137,6 +138,7 @@ EvaluationResult evaluateDataset(const EvaluationConfig& requested) {
   }
 
   EvaluationResult result = summarize(config, std::move(scores), std::move(segmenter));
+  result.truthManifest = truthManifest;
   // Pictures need every point, so the few sample clouds are read a second time rather than
   // holding the whole dataset in memory.
   for (const auto& [index, why] : pickSampleClouds(result.clouds, config.maxSampleClouds)) {

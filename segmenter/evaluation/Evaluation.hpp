@@ -52,6 +52,7 @@ struct EvaluationResult {
   std::vector<StageTiming> timing;       // empty without timings.csv
   std::size_t cloudsWithoutTiming = 0;   // truth clouds with no `total` row
   std::vector<SampleCloud> samples;
+  std::string truthManifest;  // TRUTH/manifest.jsonl when the truth clouds are the ones it lists
 };
 
 // Reads and scores everything; throws trellis::Error naming the offending file. Clouds are scored

@@ -9,8 +9,11 @@ namespace fs = std::filesystem;
 
 namespace trellis::eval {
 
-std::vector<CloudPair> matchClouds(const std::string& truthDir, const std::string& predictionDir) {
-  const std::vector<fs::path> truthFiles = listClouds(truthDir);
+std::vector<CloudPair> matchClouds(const std::string& truthDir, const std::string& predictionDir,
+                                   std::string& truthManifest) {
+  const CloudListing listing = listDatasetClouds(truthDir);
+  const std::vector<fs::path>& truthFiles = listing.clouds;
+  truthManifest = listing.manifest;
   std::error_code ec;
   if (!fs::is_directory(predictionDir, ec)) throw Error(predictionDir + ": no such folder");
   const fs::path predFolder = cloudFolderOf(predictionDir);

@@ -19,10 +19,12 @@ struct CloudPair {
   std::string predictionPath;  // exists (checked by matchClouds)
 };
 
-// Pairs every truth cloud (io/DatasetFolder.hpp's listing) with PRED/clouds/<name>.pcd (or
-// PRED/<name>.pcd when PRED has no clouds/ folder). Throws trellis::Error naming the folder when
-// there is no truth cloud, and naming the expected file when a prediction is missing.
-std::vector<CloudPair> matchClouds(const std::string& truthDir, const std::string& predictionDir);
+// Pairs every truth cloud (io/DatasetFolder.hpp's listing: TRUTH/manifest.jsonl's clouds when
+// there is one) with PRED/clouds/<name>.pcd (or PRED/<name>.pcd when PRED has no clouds/ folder).
+// Throws trellis::Error naming the folder when there is no truth cloud, and naming the expected
+// file when a prediction is missing. `truthManifest` receives the manifest's path, or "".
+std::vector<CloudPair> matchClouds(const std::string& truthDir, const std::string& predictionDir,
+                                   std::string& truthManifest);
 
 // TRUTH/dataset.yaml's `positive_classes`, as `trellis generate` writes it; nullopt when there is
 // no such file. `source` receives the file's path.

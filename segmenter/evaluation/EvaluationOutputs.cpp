@@ -1,13 +1,11 @@
 #include "trellis/segmenter/evaluation/EvaluationOutputs.hpp"
 
 #include <filesystem>
-#include <fstream>
 #include <regex>
 #include <set>
 
-#include <unistd.h>
-
 #include "trellis/core/Error.hpp"
+#include "trellis/io/AtomicFile.hpp"
 #include "trellis/segmenter/evaluation/HtmlReport.hpp"
 #include "trellis/segmenter/evaluation/OutcomePictures.hpp"
 #include "trellis/segmenter/evaluation/ResultFiles.hpp"
@@ -33,34 +31,32 @@ std::vector<OutputFile> renderEvaluationOutputs(const EvaluationResult& result) 
 }
 
 void writeOutputFiles(const std::string& outDir, const std::vector<OutputFile>& files) {
-  const std::string suffix = ".partial-" + std::to_string(::getpid());
-  std::vector<fs::path> temporaries;
-  const auto removeTemporaries = [&] {
+  std::vector<fs::path> madeFolders;  // removed again (when empty) if the outputs fail
+  std::vector<std::string> temporaries;
+  const auto undo = [&] {
     std::error_code ignored;
-    for (const fs::path& t : temporaries) fs::remove(t, ignored);
+    for (const std::string& t : temporaries) fs::remove(t, ignored);
+    for (auto it = madeFolders.rbegin(); it != madeFolders.rend(); ++it) fs::remove(*it, ignored);
   };
   try {
     for (const OutputFile& file : files) {
       const fs::path target = fs::path(outDir) / file.relativePath;
       std::error_code ec;
+      // Found before anything is replaced: a folder where an output goes could only fail late.
+      if (fs::is_directory(target, ec))
+        throw Error(target.string() + ": is a folder; remove it or choose another --out");
+      for (fs::path folder = target.parent_path(); !folder.empty() && !fs::exists(folder, ec);
+           folder = folder.parent_path())
+        madeFolders.insert(madeFolders.begin(), folder);
       fs::create_directories(target.parent_path(), ec);
       if (ec) throw Error(target.parent_path().string() + ": cannot create folder: " + ec.message());
-      const fs::path temporary = target.string() + suffix;
-      temporaries.push_back(temporary);
-      std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-      out.write(file.bytes.data(), static_cast<std::streamsize>(file.bytes.size()));
-      out.close();
-      if (!out) throw Error(target.string() + ": cannot write");
+      temporaries.push_back(writeTemporaryFile(target.string(), file.bytes.data(), file.bytes.size()));
     }
     // Only once every file is complete on disk do any of them replace the previous outputs.
-    for (std::size_t i = 0; i < files.size(); ++i) {
-      const fs::path target = fs::path(outDir) / files[i].relativePath;
-      std::error_code ec;
-      fs::rename(temporaries[i], target, ec);
-      if (ec) throw Error(target.string() + ": cannot move into place: " + ec.message());
-    }
+    for (std::size_t i = 0; i < files.size(); ++i)
+      moveIntoPlace(temporaries[i], (fs::path(outDir) / files[i].relativePath).string());
   } catch (...) {
-    removeTemporaries();
+    undo();
     throw;
   }
 }

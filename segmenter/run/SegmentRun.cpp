@@ -57,16 +57,29 @@ std::optional<ScanGeometry> datasetScanGeometry(const std::string& inputDir) {
 }
 
 SegmentRunResult segmentDataset(const Segmenter& segmenter, const SegmentRunOptions& options) {
-  const std::vector<fs::path> clouds = listClouds(options.inputDir);
+  const CloudListing listing = listDatasetClouds(options.inputDir);
+  const std::vector<fs::path>& clouds = listing.clouds;
   SegmentRunResult result;
+  result.cloudsManifest = listing.manifest;
   if (const std::optional<ScanGeometry> scan = datasetScanGeometry(options.inputDir)) {
     result.scan = *scan;
     result.scanSource = (fs::path(options.inputDir) / kDatasetYamlFile).string();
   }
-  const fs::path outClouds = fs::path(options.outputDir) / kCloudsFolder;
+  const fs::path outDir = options.outputDir;
+  const fs::path outClouds = outDir / kCloudsFolder;
   std::error_code ec;
+  const bool outExisted = fs::exists(outDir, ec), cloudsExisted = fs::exists(outClouds, ec);
   fs::create_directories(outClouds, ec);
   if (ec) throw Error(outClouds.string() + ": cannot create folder (" + ec.message() + ")");
+  // All or nothing: a failed run leaves no partial set of clouds behind (each file is whole
+  // anyway, written to a temporary name and renamed), nor the folders it made for them.
+  std::vector<fs::path> written;
+  const auto undo = [&] {
+    std::error_code ignored;
+    for (const fs::path& path : written) fs::remove(path, ignored);
+    if (!cloudsExisted) fs::remove(outClouds, ignored);  // only when empty
+    if (!outExisted) fs::remove(outDir, ignored);
+  };
 
   std::vector<CloudOutcome> outcomes(clouds.size());
   std::mutex errorMutex;
@@ -114,11 +127,10 @@ SegmentRunResult segmentDataset(const Segmenter& segmenter, const SegmentRunOpti
         },
         context);
   });
+  for (std::size_t i = 0; i < clouds.size(); ++i)
+    if (outcomes[i].written) written.push_back(outClouds / clouds[i].filename());
   if (firstFailure < clouds.size()) {
-    // All or nothing: a failed run leaves no partial set of clouds behind (each file is whole
-    // anyway, written to a temporary name and renamed).
-    for (std::size_t i = 0; i < clouds.size(); ++i)
-      if (outcomes[i].written) fs::remove(outClouds / clouds[i].filename(), ec);
+    undo();
     throw Error(failure);
   }
 
@@ -132,8 +144,14 @@ SegmentRunResult segmentDataset(const Segmenter& segmenter, const SegmentRunOpti
     totals.push_back(s.totalMs);
     result.clouds.push_back(std::move(outcome.segmentation));
   }
-  writeTimingsCsv(options.outputDir, timings);
-  writeSegmentYaml(options.outputDir, toYaml(segmenter.config()));
+  try {
+    writeTimingsCsv(outDir, timings);
+    written.push_back(outDir / kTimingsFile);
+    writeSegmentYaml(outDir, toYaml(segmenter.config()));
+  } catch (...) {
+    undo();
+    throw;
+  }
   result.medianTotalMs = median(totals);
   return result;
 }

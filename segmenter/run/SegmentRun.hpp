@@ -13,7 +13,7 @@
 namespace trellis::segmenter {
 
 struct SegmentRunOptions {
-  std::string inputDir;   // IN/clouds/*.pcd, or IN/*.pcd (io/DatasetFolder.hpp's listing rule)
+  std::string inputDir;   // IN/manifest.jsonl's clouds, else IN/clouds/*.pcd or IN/*.pcd (io/DatasetFolder.hpp)
   std::string outputDir;  // OUT/clouds/<name>.pcd, OUT/timings.csv, OUT/segment.yaml
   int threads = 0;        // clouds in parallel; 0 = all cores
 };
@@ -31,6 +31,7 @@ struct SegmentRunResult {
   double medianTotalMs = 0;  // core/Percentile's median of the totals, as timings.csv holds them
   ScanGeometry scan;         // what every cloud was given as cloud.scan (unknown without dataset.yaml)
   std::string scanSource;    // IN/dataset.yaml when the geometry came from it, else empty
+  std::string cloudsManifest;  // IN/manifest.jsonl when the clouds read are the ones it lists
 };
 
 // The sensor grid of the clouds in `inputDir`: from IN/dataset.yaml (the sensor file recorded in
@@ -40,8 +41,8 @@ std::optional<ScanGeometry> datasetScanGeometry(const std::string& inputDir);
 
 // Each worker's first cloud is segmented twice and the second run recorded (warm-up), so first-
 // touch page faults and lazy initialisation stay out of the timings. All or nothing: on any
-// failure the predictions already written are removed and trellis::Error names the first
-// failing cloud in name order.
+// failure (a cloud, timings.csv or segment.yaml) the predictions already written are removed, and
+// the folders the run made, and trellis::Error names the first failing cloud in name order.
 SegmentRunResult segmentDataset(const Segmenter& segmenter, const SegmentRunOptions& options);
 
 }  // namespace trellis::segmenter

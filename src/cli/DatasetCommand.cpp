@@ -80,15 +80,17 @@ void addDatasetCommand(CLI::App& app) {
   auto verifyFolder = std::make_shared<std::string>();
   CLI::App* verify = dataset->add_subcommand(
       "verify",
-      "Check a dataset folder against its manifest: every file present with the recorded sha256, "
-      "no leftover temporary files. Exits non-zero when anything is wrong.\n\nExample:\n"
+      "Check a dataset folder against its manifest and dataset.yaml: every cloud dataset.yaml counts "
+      "listed, every listed file present with the recorded sha256 and inside the folder, no file the "
+      "manifest does not list (another run's, a killed run's). Exits non-zero when anything is wrong; "
+      "each problem says how to fix it.\n\nExample:\n"
       "  trellis dataset verify out/train");
   verify->add_option("folder", *verifyFolder, "Dataset folder")->required();
   verify->callback([verifyFolder] {
     const auto problems = verifyDataset(*verifyFolder);
     for (const auto& problem : problems) std::cout << problem << "\n";
     if (!problems.empty())
-      throw Error(*verifyFolder + ": " + std::to_string(problems.size()) + " problem(s); remake with generate --resume");
+      throw Error(*verifyFolder + ": " + std::to_string(problems.size()) + " problem(s), each above with its fix");
     std::cout << *verifyFolder << ": ok\n";
   });
 
@@ -96,7 +98,8 @@ void addDatasetCommand(CLI::App& app) {
   CLI::App* mergeCmd = dataset->add_subcommand(
       "merge",
       "Join the shard folders of one run (generate --shard K/N) into one dataset whose manifest "
-      "equals a one-process run's.\n\nExample:\n  trellis dataset merge --out out/train out/shard-0 "
+      "equals a one-process run's. Every shard of the run must be named; --out must be new or "
+      "empty.\n\nExample:\n  trellis dataset merge --out out/train out/shard-0 "
       "out/shard-1 out/shard-2 out/shard-3");
   mergeCmd->add_option("shards", merge->first, "Shard folders")->required();
   mergeCmd->add_option("--out", merge->second, "Merged dataset folder")->required();

@@ -39,7 +39,8 @@ std::string macroFigure(const eval::MacroFigure& f) {
 void printSummary(const eval::EvaluationResult& r, const std::string& outDir) {
   const eval::BinaryMetrics micro = eval::metricsFrom(r.totals.confusion);
   const eval::Confusion& c = r.totals.confusion;
-  std::string title = "trellis evaluate: " + std::to_string(r.clouds.size()) + " clouds, " +
+  std::string title = "trellis evaluate: " + std::to_string(r.clouds.size()) + " clouds" +
+                      (r.truthManifest.empty() ? "" : " (those " + r.truthManifest + " lists)") + ", " +
                       std::to_string(r.totals.withReturn) + " points with a return";
   if (!r.segmenter.configName.empty()) title += ", config " + r.segmenter.configName;
   std::string positives;

@@ -21,12 +21,13 @@ void addGenerateCommand(CLI::App& app) {
   cmd->add_option("--scene", args->scene, "Scene YAML (see scenes/README.md)")->required();
   cmd->add_option("--sensor", args->sensor, "Sensor YAML (sensors/README.md) or Ouster metadata JSON")
       ->capture_default_str();
-  cmd->add_option("--count", args->count, "Clouds in the dataset (>= 1)")->capture_default_str();
+  cmd->add_option("--count", args->count, "Clouds in the dataset (1 to 1000000)")->capture_default_str();
   cmd->add_option("--seed", args->seed, "Seed of every random draw (scene, pose, noise, dropout)")
       ->capture_default_str();
   cmd->add_option("--out", args->out, "Output folder")->required();
   cmd->add_option("--threads", args->threads,
-                  "Worker threads (0 = all cores); output is byte-identical for any value")
+                  "Worker threads (0 = all cores; more than the hardware threads is clamped to them, with a "
+                  "note); output is byte-identical for any value")
       ->capture_default_str();
   cmd->add_option("--frame", args->frame, "Point frame: sensor (Ouster sensor frame) or lidar")
       ->capture_default_str();
@@ -42,7 +43,11 @@ void addGenerateCommand(CLI::App& app) {
                   "Make only shard K of N (K/N, e.g. 0/4): every N-th cloud; merge with 'trellis dataset merge'");
   cmd->add_flag("--contiguous", args->contiguous, "With --shard: contiguous index ranges instead of every N-th");
   cmd->add_flag("--resume", args->resume,
-                "Keep clouds whose files match their manifest record; make only what is missing or corrupt");
+                "Finish or repair the dataset already in --out (it must be the same scene, sensor, seed and "
+                "options): keep clouds whose files match their manifest record, make only what is missing or corrupt");
+  cmd->add_flag("--force", args->force,
+                "Empty --out first when it holds another dataset (only a folder generate made); without it, "
+                "generate refuses a non-empty --out that is not this dataset");
   cmd->add_flag("--kitti", args->kitti, "Also write SemanticKITTI velodyne/*.bin and labels/*.label");
   cmd->add_flag("--previews", args->previews, "Also write previews/*-range.png and *-bev.png coloured by class");
   cmd->callback([args] { runGenerate(*args); });

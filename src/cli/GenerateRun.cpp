@@ -4,7 +4,6 @@
 
 #include <array>
 #include <filesystem>
-#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <sstream>
@@ -15,6 +14,7 @@
 
 #include "trellis/core/Error.hpp"
 #include "trellis/dataset/CloudFactory.hpp"
+#include "trellis/dataset/DatasetRun.hpp"
 #include "trellis/io/AtomicFile.hpp"
 #include "trellis/io/DatasetFolder.hpp"
 #include "trellis/io/Manifest.hpp"
@@ -62,18 +62,6 @@ DatasetInfo datasetInfo(const GenerateArgs& args, const SensorSpec& sensor, cons
   return info;
 }
 
-// Fails early, before any cloud is made, when the output folder cannot take files.
-void prepareOutputFolder(const fs::path& out) {
-  std::error_code error;
-  fs::create_directories(out / kCloudsFolder, error);
-  if (error) throw Error(out.string() + ": cannot create the output folder: " + error.message());
-  const auto probe = out / kCloudsFolder / ".trellis-write-test";
-  std::ofstream test(probe);
-  if (!test) throw Error(out.string() + ": the output folder is not writable");
-  test.close();
-  fs::remove(probe, error);
-}
-
 // A live line on a terminal; on a pipe or file, a plain line every 10 % so logs stay short.
 class ProgressPrinter {
  public:
@@ -107,7 +95,11 @@ class ProgressPrinter {
 
 void runGenerate(const GenerateArgs& args) {
   if (args.count < 1) throw Error("--count must be at least 1 (got " + std::to_string(args.count) + ")");
+  if (static_cast<std::uint64_t>(args.count) > kMaxClouds)
+    throw Error("--count " + std::to_string(args.count) + " is more than a dataset holds (at most " +
+                std::to_string(kMaxClouds) + " clouds, named 000000-999999); make several datasets with other seeds");
   if (args.threads < 0) throw Error("--threads must be >= 0 (0 = all cores)");
+  if (args.force && args.resume) throw Error("--force and --resume exclude each other: --force remakes the folder, --resume keeps it");
   ScanOptions scan;
   scan.frame = choose<PointFrame, 2>("--frame", args.frame, {{{"sensor", PointFrame::kSensor}, {"lidar", PointFrame::kLidar}}});
   scan.layout = choose<CloudLayoutKind, 2>(
@@ -122,14 +114,22 @@ void runGenerate(const GenerateArgs& args) {
   // Read and check every input before touching the output folder.
   const SensorSpec sensor = loadSensorFile(args.sensor);
   const SceneTemplate scene = loadSceneTemplate(args.scene);
-  prepareOutputFolder(args.out);
 
+  // More workers than hardware threads only cost memory and time (each holds a cloud and a ray
+  // caster), never change a byte: such a count is clamped, and said so.
   const std::size_t cores = std::max(1u, std::thread::hardware_concurrency());
-  const std::size_t threads = args.threads > 0 ? static_cast<std::size_t>(args.threads) : cores;
+  std::size_t threads = args.threads > 0 ? static_cast<std::size_t>(args.threads) : cores;
+  if (threads > cores) {
+    std::cerr << "note: --threads " << threads << " is more than the " << cores
+              << " hardware threads here; using " << cores << " (the clouds are the same)\n";
+    threads = cores;
+  }
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
   options.out = args.out;
   options.count = static_cast<std::uint64_t>(args.count);
   options.resume = args.resume;
+  options.force = args.force;
+  options.onNote = [](const std::string& note) { std::cerr << "note: " << note << "\n"; };
   options.kitti = args.kitti;
   options.previews = args.previews;
   options.workers = threads;

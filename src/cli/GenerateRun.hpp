@@ -20,6 +20,7 @@ struct GenerateArgs {
   std::string shard;        // "K/N", empty = the whole dataset
   bool contiguous = false;  // shard by contiguous ranges instead of interleaving
   bool resume = false;
+  bool force = false;
   bool kitti = false;
   bool previews = false;
 };

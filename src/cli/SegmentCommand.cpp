@@ -51,7 +51,8 @@ void runSegment(const SegmentOptions& options) {
   std::ostringstream median;
   median.precision(4);
   median << std::fixed << result.medianTotalMs;
-  std::cout << "segmented " << result.clouds.size() << " clouds with '" << config.name << "' ("
+  std::cout << "segmented " << result.clouds.size() << " clouds"
+            << (result.cloudsManifest.empty() ? "" : " (those " + result.cloudsManifest + " lists)") << " with '" << config.name << "' ("
             << seg::implementationName(config.implementation) << "), median " << median.str()
             << " ms per cloud -> " << options.out << "\n";
 }

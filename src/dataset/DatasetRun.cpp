@@ -6,11 +6,15 @@
 #include <fstream>
 #include <map>
 #include <mutex>
+#include <optional>
+#include <set>
 #include <sstream>
 #include <thread>
 
 #include "trellis/core/Error.hpp"
+#include "trellis/core/Yaml.hpp"
 #include "trellis/io/AtomicFile.hpp"
+#include "trellis/dataset/FolderLock.hpp"
 #include "trellis/dataset/KittiFiles.hpp"
 #include "trellis/dataset/Previews.hpp"
 #include "trellis/dataset/Sha256.hpp"
@@ -22,6 +26,8 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr const char* kRecords = "records";  // one finished record per cloud while a run is going
+// The folders a run writes into, and so the only ones where it removes its own temporaries.
+constexpr const char* kRunFolders[] = {"", kCloudsFolder, kRecords, "velodyne", "labels", "previews"};
 
 bool filesMatch(const fs::path& folder, const CloudRecord& record) {
   for (const auto& [relative, sha] : record.files) {
@@ -31,20 +37,27 @@ bool filesMatch(const fs::path& folder, const CloudRecord& record) {
   return true;
 }
 
-// Records of an earlier run: the finished manifest plus any per-cloud records of an unfinished one.
-std::map<std::uint64_t, std::string> existingRecords(const fs::path& out) {
+// Records of an earlier run: the finished manifest plus any per-cloud records of an unfinished
+// one. Strict (a bad line throws) for merge; a resume instead skips what it cannot read, since it
+// remakes those clouds anyway.
+std::map<std::uint64_t, std::string> existingRecords(const fs::path& out, bool strict) {
   std::map<std::uint64_t, std::string> lines;
+  const auto add = [&](const std::string& text, const std::string& where) {
+    try {
+      const std::string line = text.empty() || text.back() != '\n' ? text + "\n" : text;
+      lines[parseRecordLine(text, where).index] = line;
+    } catch (const Error&) {
+      if (strict) throw;
+    }
+  };
   std::ifstream manifest(out / kManifestFile);
   std::string line;
   for (int n = 1; std::getline(manifest, line); ++n)
-    if (!line.empty())
-      lines[parseRecordLine(line, (out / kManifestFile).string() + ":" + std::to_string(n)).index] = line + "\n";
-  if (fs::is_directory(out / kRecords))
-    for (const auto& entry : fs::directory_iterator(out / kRecords)) {
-      if (entry.path().extension() != ".json") continue;
-      const std::string text = readWholeFile(entry.path().string());
-      lines[parseRecordLine(text, entry.path().string()).index] = text;
-    }
+    if (!line.empty()) add(line, (out / kManifestFile).string() + ":" + std::to_string(n));
+  std::error_code ec;
+  if (fs::is_directory(out / kRecords, ec))
+    for (const auto& entry : fs::directory_iterator(out / kRecords))
+      if (entry.path().extension() == ".json") add(readWholeFile(entry.path().string()), entry.path().string());
   return lines;
 }
 
@@ -54,19 +67,114 @@ void writeManifest(const fs::path& out, const std::map<std::uint64_t, std::strin
   writeFileAtomically((out / kManifestFile).string(), manifest);
 }
 
-// A killed run can leave hidden temporary files behind; they are never part of a dataset.
+// A killed run can leave its temporary files behind (io/AtomicFile's exact names), in the folders
+// a run writes; nothing else is ever removed.
 void removeTemporaries(const fs::path& out) {
-  std::vector<fs::path> stale;
-  for (const auto& entry : fs::recursive_directory_iterator(out)) {
-    if (isTemporaryName(entry.path().filename().string())) stale.push_back(entry.path());
+  for (const char* folder : kRunFolders) {
+    std::error_code ec;
+    std::vector<fs::path> stale;
+    for (fs::directory_iterator it(out / folder, ec), end; !ec && it != end; it.increment(ec))
+      if (isTemporaryName(it->path().filename().string()) && it->is_regular_file(ec)) stale.push_back(it->path());
+    for (const auto& path : stale) fs::remove(path, ec);
   }
-  for (const auto& path : stale) fs::remove(path);
 }
 
 void createFolder(const fs::path& folder) {
   std::error_code error;
   fs::create_directories(folder, error);
   if (error) throw Error(folder.string() + ": cannot create folder: " + error.message());
+}
+
+// Whether a folder holds any file at all (empty folders, as a rejected run may leave, do not count).
+bool holdsFiles(const fs::path& folder, const fs::path& except = {}) {
+  std::error_code ec;
+  for (fs::recursive_directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec))
+    if (!it->is_directory(ec) && it->path() != except) return true;
+  return false;
+}
+
+std::string shardText(const ShardSpec& shard) {
+  return std::to_string(shard.index) + "/" + std::to_string(shard.count) + (shard.contiguous ? " contiguous" : "");
+}
+
+// "1, 3, 5 and 12 more": the first few of a list of cloud indices.
+std::string indexList(const std::vector<std::uint64_t>& indices) {
+  std::string text;
+  for (std::size_t i = 0; i < indices.size() && i < 5; ++i) text += (i ? ", " : "") + std::to_string(indices[i]);
+  if (indices.size() > 5) text += " and " + std::to_string(indices.size() - 5) + " more";
+  return text;
+}
+
+std::string joined(const std::vector<std::string>& parts, const std::string& separator) {
+  std::string text;
+  for (const std::string& part : parts) text += (text.empty() ? "" : separator) + part;
+  return text;
+}
+
+// The folder's shard.yaml (ShardSpec{} for a whole dataset, which has none).
+ShardSpec readShardFile(const fs::path& folder) {
+  const fs::path path = folder / kShardFile;
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec)) return ShardSpec{};
+  YamlMap top(loadYamlFile(path.string()), path.string(), "shard.yaml");
+  const YAML::Node shardNode = top.child("shard");
+  const std::string text = top.text("shard", "");
+  const bool contiguous = top.boolean("contiguous", false);
+  top.finish();
+  try {
+    return parseShard(text, contiguous);
+  } catch (const Error& e) {
+    top.fail(shardNode, std::string("'shard' must be K/N with 0 <= K < N (") + e.what() + ")");
+  }
+}
+
+std::string formatShardFile(const ShardSpec& shard) {
+  return "# Written by trellis generate --shard: this folder holds one shard of the dataset in dataset.yaml;\n"
+         "# trellis dataset merge joins the shards into it.\nshard: " +
+         std::to_string(shard.index) + "/" + std::to_string(shard.count) +
+         "\ncontiguous: " + (shard.contiguous ? "true" : "false") + "\n";
+}
+
+// Checks that `out` may take this run, before anything in it is written or removed: an empty or
+// new folder, or one holding this very dataset (and shard); --force first empties a folder that
+// generate made. Throws trellis::Error naming what differs.
+void claimFolder(const DatasetOptions& options, const DatasetInfo& asked) {
+  const fs::path& out = options.out;
+  const fs::path lock = out / kLockFile;
+  std::optional<DatasetInfo> held;
+  std::string unreadable;
+  try {
+    held = readDatasetInfo(out);
+  } catch (const Error& e) {
+    unreadable = e.what();
+  }
+  const bool made = held || !unreadable.empty();
+  if (options.force) {
+    if (!made && holdsFiles(out, lock))
+      throw Error(out.string() + ": not a Trellis dataset (no dataset.yaml), so --force does not empty it; "
+                                 "use an empty or new --out folder");
+    std::error_code ec;
+    for (fs::directory_iterator it(out, ec), end; !ec && it != end; it.increment(ec))
+      if (it->path() != lock) fs::remove_all(it->path(), ec);
+    if (ec) throw Error(out.string() + ": cannot empty (" + ec.message() + ")");
+    return;
+  }
+  if (!unreadable.empty()) throw Error(unreadable + " (--force empties the folder and makes it anew)");
+  if (!held) {
+    if (holdsFiles(out, lock))
+      throw Error(out.string() + ": not empty and not a Trellis dataset (no dataset.yaml); use an empty or new --out folder");
+    return;
+  }
+  std::vector<std::string> differences = datasetDifferences(*held, asked);
+  const ShardSpec heldShard = readShardFile(out);
+  if (heldShard.count != options.shard.count || heldShard.index != options.shard.index ||
+      (heldShard.count > 1 && heldShard.contiguous != options.shard.contiguous))
+    differences.push_back("shard " + (heldShard.count > 1 ? shardText(heldShard) : "none") + " here, " +
+                          (options.shard.count > 1 ? shardText(options.shard) : "none") + " asked");
+  if (!differences.empty())
+    throw Error(out.string() + ": holds another dataset (" + joined(differences, "; ") + "); " +
+                (options.resume ? "resume it with the options it was made with, " : "use another --out, ") +
+                "or --force to empty the folder first");
 }
 
 }  // namespace
@@ -86,8 +194,12 @@ ShardSpec parseShard(const std::string& text, bool contiguous) {
   ShardSpec shard;
   shard.contiguous = contiguous;
   const auto slash = text.find('/');
+  const auto digits = [](const std::string& part) {
+    return !part.empty() && part.size() <= 9 && part.find_first_not_of("0123456789") == std::string::npos;
+  };
   try {
-    if (slash == std::string::npos) throw std::invalid_argument("no slash");
+    if (slash == std::string::npos || !digits(text.substr(0, slash)) || !digits(text.substr(slash + 1)))
+      throw std::invalid_argument("not K/N");
     shard.index = std::stoull(text.substr(0, slash));
     shard.count = std::stoull(text.substr(slash + 1));
   } catch (const std::exception&) {
@@ -101,6 +213,26 @@ ShardSpec parseShard(const std::string& text, bool contiguous) {
 RunSummary runDataset(const DatasetOptions& options, const CloudMaker& maker,
                       const std::function<void(const RunProgress&)>& onProgress) {
   const fs::path& out = options.out;
+  if (options.count < 1 || options.count > kMaxClouds)
+    throw Error("a dataset holds 1 to " + std::to_string(kMaxClouds) + " clouds (asked " + std::to_string(options.count) + ")");
+  // dataset.yaml's count is the run's, whatever the caller filled in.
+  DatasetInfo dataset = options.dataset;
+  dataset.count = options.count;
+  std::error_code ec;
+  const bool existed = fs::exists(out, ec);
+  createFolder(out);
+  std::optional<FolderLock> folderLock;
+  try {
+    folderLock.emplace(out);
+    claimFolder(options, dataset);
+  } catch (...) {
+    folderLock.reset();
+    if (!existed) fs::remove(out, ec);  // a refused run leaves no folder behind
+    throw;
+  }
+  if (!folderLock->takenOver().empty() && options.onNote)
+    options.onNote((out / kLockFile).string() + ": took over the lock of " + folderLock->takenOver() +
+                   ", a run that is no longer running");
   for (const char* folder : {kCloudsFolder, kRecords}) createFolder(out / folder);
   if (options.kitti) {
     createFolder(out / "velodyne");
@@ -108,10 +240,13 @@ RunSummary runDataset(const DatasetOptions& options, const CloudMaker& maker,
   }
   if (options.previews) createFolder(out / "previews");
   removeTemporaries(out);
-  writeDatasetYaml(out, options.dataset);
+  writeDatasetYaml(out, dataset);
+  if (options.shard.count > 1) writeFileAtomically((out / kShardFile).string(), formatShardFile(options.shard));
 
-  std::map<std::uint64_t, std::string> records = options.resume ? existingRecords(out)
-                                                                : std::map<std::uint64_t, std::string>{};
+  std::map<std::uint64_t, std::string> records;
+  if (options.resume)
+    for (const auto& [index, line] : existingRecords(out, false))
+      if (index < options.count && options.shard.owns(index, options.count)) records[index] = line;
   std::vector<std::uint64_t> todo;
   RunSummary summary;
   for (std::uint64_t i = 0; i < options.count; ++i) {
@@ -192,35 +327,73 @@ RunSummary runDataset(const DatasetOptions& options, const CloudMaker& maker,
   return summary;
 }
 
-std::vector<std::string> verifyDataset(const fs::path& folder) {
+std::vector<std::string> verifyDataset(const fs::path& folder, bool wholeSet) {
   std::vector<std::string> problems;
+  const std::string resume = "; trellis generate --resume with the options it was made with remakes it";
+  std::optional<DatasetInfo> info;
+  ShardSpec shard;
   try {
-    if (!readDatasetInfo(folder)) problems.push_back((folder / kDatasetYamlFile).string() + ": missing");
+    info = readDatasetInfo(folder);
+    if (!info) problems.push_back((folder / kDatasetYamlFile).string() + ": missing (not a dataset folder?)");
+    shard = readShardFile(folder);
   } catch (const Error& e) {
     problems.push_back(e.what());
   }
-  std::ifstream manifest(folder / kManifestFile);
+  const fs::path manifestPath = folder / kManifestFile;
+  std::ifstream manifest(manifestPath);
   if (!manifest) {
-    problems.push_back((folder / kManifestFile).string() + ": missing (an unfinished run? use --resume)");
+    problems.push_back(manifestPath.string() + ": missing (an unfinished run?)" + resume);
     return problems;
   }
+  std::set<fs::path> listed{kDatasetYamlFile, kManifestFile, kShardFile};
+  std::set<std::uint64_t> indices;
   std::string line;
   for (int n = 1; std::getline(manifest, line); ++n) {
-    const std::string where = (folder / kManifestFile).string() + ":" + std::to_string(n);
+    const std::string where = manifestPath.string() + ":" + std::to_string(n);
     try {
       const CloudRecord record = parseRecordLine(line, where);
+      if (!indices.insert(record.index).second)
+        problems.push_back(where + ": cloud " + std::to_string(record.index) + " is listed twice" + resume);
+      if (info && (record.index >= info->count || !shard.owns(record.index, info->count)))
+        problems.push_back(where + ": cloud " + std::to_string(record.index) + " is not part of this dataset (count " +
+                           std::to_string(info->count) + (shard.count > 1 ? ", shard " + shardText(shard) : "") + ")");
       for (const auto& [relative, sha] : record.files) {
+        listed.insert(fs::path(relative).lexically_normal());
         const fs::path path = folder / relative;
-        if (!fs::is_regular_file(path)) problems.push_back(path.string() + ": missing");
-        else if (sha256OfFile(path.string()) != sha) problems.push_back(path.string() + ": corrupt (sha256 differs from the manifest)");
+        if (!fs::is_regular_file(path)) problems.push_back(path.string() + ": missing" + resume);
+        else if (sha256OfFile(path.string()) != sha)
+          problems.push_back(path.string() + ": corrupt (sha256 differs from the manifest)" + resume);
       }
     } catch (const Error& e) {
-      problems.push_back(e.what());
+      problems.push_back(e.what() + resume);
     }
   }
-  for (const auto& entry : fs::recursive_directory_iterator(folder))
-    if (isTemporaryName(entry.path().filename().string()))
-      problems.push_back(entry.path().string() + ": leftover temporary file");
+  if (info && wholeSet) {
+    std::vector<std::uint64_t> absent;
+    std::uint64_t expected = 0;
+    for (std::uint64_t i = 0; i < info->count; ++i) {
+      if (!shard.owns(i, info->count)) continue;
+      ++expected;
+      if (!indices.count(i)) absent.push_back(i);
+    }
+    if (!absent.empty())
+      problems.push_back(manifestPath.string() + ": lists " + std::to_string(expected - absent.size()) + " of the " +
+                         std::to_string(expected) + " clouds dataset.yaml counts (missing " + indexList(absent) +
+                         ")" + resume);
+  }
+  std::error_code ec;
+  for (fs::recursive_directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec)) {
+    if (it->is_directory(ec)) continue;
+    const fs::path relative = it->path().lexically_relative(folder);
+    const std::string name = it->path().filename().string();
+    if (listed.count(relative)) continue;
+    if (isTemporaryName(name)) problems.push_back(it->path().string() + ": leftover temporary file of a killed run (generate --resume removes it)");
+    else if (name == kLockFile)
+      problems.push_back(it->path().string() + ": a run is writing this folder, or was killed (" +
+                         readWholeFile(it->path().string()).substr(0, 80) + ")");
+    else problems.push_back(it->path().string() + ": not listed in the manifest, so not part of this dataset (another run's file? remove it)");
+  }
+  if (ec) problems.push_back(folder.string() + ": cannot list (" + ec.message() + ")");
   return problems;
 }
 
@@ -234,21 +407,30 @@ void mergeDatasets(const std::vector<fs::path>& shards, const fs::path& out) {
     if (readDatasetInfo(shard) != dataset)
       throw Error((shard / kDatasetYamlFile).string() + ": differs from " + first.string() +
                   " (shards of different runs?)");
-    const auto problems = verifyDataset(shard);
+    const auto problems = verifyDataset(shard, false);
     if (!problems.empty()) throw Error(problems.front());
-    for (const auto& [index, line] : existingRecords(shard)) {
+    for (const auto& [index, line] : existingRecords(shard, true)) {
       if (records.count(index)) throw Error(shard.string() + ": cloud " + std::to_string(index) + " is in two shards");
       records[index] = line;
     }
   }
+  std::vector<std::uint64_t> absent;
+  for (std::uint64_t i = 0; i < dataset->count; ++i)
+    if (!records.count(i)) absent.push_back(i);
+  if (!absent.empty())
+    throw Error("dataset merge: the shards hold " + std::to_string(records.size()) + " of the " +
+                std::to_string(dataset->count) + " clouds " + first.string() + " counts (missing " + indexList(absent) +
+                "); name every shard folder of the run");
+  std::error_code ec;
+  if (fs::exists(out, ec) && holdsFiles(out))
+    throw Error(out.string() + ": not empty; merge into a new or empty --out folder");
   createFolder(out);
+  const FolderLock lock(out);
   for (const auto& shard : shards)
-    for (const auto& [index, line] : existingRecords(shard))
+    for (const auto& [index, line] : existingRecords(shard, true))
       for (const auto& [relative, sha] : parseRecordLine(line, "record").files) {
         createFolder((out / relative).parent_path());
-        std::error_code error;
-        fs::copy_file(shard / relative, out / relative, fs::copy_options::overwrite_existing, error);
-        if (error) throw Error((out / relative).string() + ": cannot copy: " + error.message());
+        writeFileAtomically((out / relative).string(), readWholeFile((shard / relative).string()));
       }
   // Copied as it is, like the clouds: equal shards' bytes are what a one-process run wrote, even
   // when an older Trellis wrote them.

@@ -9,6 +9,7 @@
 #include "trellis/core/Yaml.hpp"
 #include "trellis/io/AtomicFile.hpp"
 #include "trellis/io/Json.hpp"
+#include "trellis/io/Manifest.hpp"
 
 namespace fs = std::filesystem;
 
@@ -96,6 +97,34 @@ bool DatasetInfo::operator==(const DatasetInfo& o) const {
                     d.sensorMetadataFile);
   };
   return fields(*this) == fields(o);
+}
+
+std::vector<std::string> datasetDifferences(const DatasetInfo& held, const DatasetInfo& asked) {
+  std::vector<std::string> differences;
+  const auto differ = [&](const std::string& what, const std::string& here, const std::string& wanted) {
+    if (here != wanted) differences.push_back(what + " " + here + " here, " + wanted + " asked");
+  };
+  const auto yesNo = [](bool b) { return std::string(b ? "true" : "false"); };
+  const auto file = [&](const std::string& what, const std::string& path, const std::string& heldPath,
+                        const std::string& heldText, const std::string& askedText) {
+    if (heldText == askedText) return;
+    differences.push_back(heldPath == path ? what + " " + path + " has changed since this folder was made"
+                                           : what + " " + heldPath + " here, " + path + " asked");
+  };
+  differ("tool", held.tool, asked.tool);
+  file("scene", asked.scenePath, held.scenePath, held.sceneFile, asked.sceneFile);
+  file("sensor", asked.sensorPath, held.sensorPath, held.sensorFile + held.sensorMetadataFile,
+       asked.sensorFile + asked.sensorMetadataFile);
+  differ("seed", std::to_string(held.seed), std::to_string(asked.seed));
+  differ("count", std::to_string(held.count), std::to_string(asked.count));
+  differ("frame", held.frame, asked.frame);
+  differ("layout", held.layout, asked.layout);
+  differ("order", held.columnOrder, asked.columnOrder);
+  differ("encoding", held.encoding, asked.encoding);
+  differ("kitti", yesNo(held.kitti), yesNo(asked.kitti));
+  differ("previews", yesNo(held.previews), yesNo(asked.previews));
+  if (held.positiveClasses != asked.positiveClasses) differences.push_back("positive classes differ");
+  return differences;
 }
 
 std::string formatDatasetYaml(const DatasetInfo& d) {
@@ -188,9 +217,31 @@ fs::path cloudFolderOf(const fs::path& dir) {
   return fs::is_directory(dir / kCloudsFolder, ec) ? dir / kCloudsFolder : dir;
 }
 
+CloudListing listDatasetClouds(const fs::path& dir) {
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) throw Error(dir.string() + ": no such folder");
+  const fs::path manifest = dir / kManifestFile;
+  if (!fs::is_regular_file(manifest, ec)) return {listClouds(dir), ""};
+  CloudListing listing;
+  listing.manifest = manifest.string();
+  for (const CloudRecord& record : readManifest(listing.manifest))
+    for (const auto& file : record.files) {
+      const fs::path path = dir / file.first;
+      if (path.extension() != ".pcd") continue;
+      if (!fs::is_regular_file(path, ec))
+        throw Error(path.string() + ": listed in " + listing.manifest +
+                    " but missing (trellis generate --resume with the same options remakes it)");
+      listing.clouds.push_back(path);
+    }
+  if (listing.clouds.empty()) throw Error(listing.manifest + ": lists no .pcd clouds");
+  std::sort(listing.clouds.begin(), listing.clouds.end());
+  return listing;
+}
+
 std::vector<fs::path> listClouds(const fs::path& dir) {
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) throw Error(dir.string() + ": no such folder");
+  if (fs::is_regular_file(dir / kManifestFile, ec)) return listDatasetClouds(dir).clouds;
   const fs::path folder = cloudFolderOf(dir);
   std::vector<fs::path> clouds;
   for (fs::directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec))

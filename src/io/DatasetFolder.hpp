@@ -47,6 +47,11 @@ struct DatasetInfo {
   bool operator!=(const DatasetInfo& other) const { return !(*this == other); }
 };
 
+// What makes `held` (a folder's dataset.yaml) another dataset than `asked`, one phrase per field,
+// e.g. "seed 3 here, 4 asked"; empty when every cloud would be the same. The scene and sensor
+// count by their contents, so a file given by another path is the same scene.
+std::vector<std::string> datasetDifferences(const DatasetInfo& held, const DatasetInfo& asked);
+
 // dataset.yaml's bytes for `info` (a pure function: equal infos give equal bytes).
 std::string formatDatasetYaml(const DatasetInfo& info);
 // Written atomically to DIR/dataset.yaml; throws trellis::Error naming the file.
@@ -60,8 +65,16 @@ std::optional<DatasetInfo> readDatasetInfo(const std::filesystem::path& dir);
 // Where a folder keeps its clouds: DIR/clouds when that is a folder (a Trellis dataset or a
 // prediction folder), else DIR itself (e.g. the authors' files).
 std::filesystem::path cloudFolderOf(const std::filesystem::path& dir);
-// The *.pcd files of cloudFolderOf(dir), sorted by name. Throws trellis::Error "DIR: no such
-// folder", "FOLDER: cannot list (...)" or "FOLDER: no .pcd clouds in this folder".
+// The clouds of a folder, sorted by name: the *.pcd files DIR/manifest.jsonl lists when DIR has
+// one (a finished Trellis dataset: any other file in clouds/ is not part of it), else the *.pcd
+// files of cloudFolderOf(dir). Throws trellis::Error "DIR: no such folder", "FOLDER: cannot list
+// (...)", "FOLDER: no .pcd clouds in this folder", "MANIFEST:LINE: ..." for a bad record, or
+// "FILE: listed in MANIFEST but missing".
+struct CloudListing {
+  std::vector<std::filesystem::path> clouds;
+  std::string manifest;  // DIR/manifest.jsonl when the clouds are the ones it lists, else empty
+};
+CloudListing listDatasetClouds(const std::filesystem::path& dir);
 std::vector<std::filesystem::path> listClouds(const std::filesystem::path& dir);
 
 }  // namespace trellis

@@ -1,6 +1,8 @@
 #include "trellis/io/Manifest.hpp"
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 
 #include <yaml-cpp/yaml.h>
 
@@ -8,6 +10,14 @@
 #include "trellis/io/Json.hpp"
 
 namespace trellis {
+
+bool staysInsideFolder(const std::string& relative) {
+  const std::filesystem::path path(relative);
+  if (relative.empty() || path.has_root_path() || !path.has_filename()) return false;
+  for (const auto& part : path)
+    if (part == "..") return false;
+  return true;
+}
 
 void countPoints(const Cloud& cloud, CloudRecord& record) {
   record.pointsPerClass.fill(0);
@@ -68,7 +78,21 @@ CloudRecord parseRecordLine(const std::string& line, const std::string& where) {
     throw Error(where + ": not a manifest record: " + e.msg);
   }
   if (record.files.empty()) throw Error(where + ": manifest record lists no files");
+  for (const auto& file : record.files)
+    if (!staysInsideFolder(file.first))
+      throw Error(where + ": file '" + file.first +
+                  "' is outside the dataset folder (manifest paths are relative, without '..')");
   return record;
+}
+
+std::vector<CloudRecord> readManifest(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error(path + ": cannot read");
+  std::vector<CloudRecord> records;
+  std::string line;
+  for (int n = 1; std::getline(in, line); ++n)
+    if (!line.empty()) records.push_back(parseRecordLine(line, path + ":" + std::to_string(n)));
+  return records;
 }
 
 }  // namespace trellis

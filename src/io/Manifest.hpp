@@ -35,8 +35,13 @@ struct CloudRecord {
 
 // One line, ending with '\n'. Numbers are written with 9 significant digits.
 std::string toJsonLine(const CloudRecord& record);
-// Reads what toJsonLine wrote; throws trellis::Error "WHERE: ..." for anything else.
+// Reads what toJsonLine wrote; throws trellis::Error "WHERE: ..." for anything else, including a
+// file path that leaves the dataset folder (staysInsideFolder below).
 CloudRecord parseRecordLine(const std::string& line, const std::string& where);
+// Every record of a manifest file in file order; throws "PATH:LINE: ..." at the first bad line.
+std::vector<CloudRecord> readManifest(const std::string& path);
+// Whether a manifest path names a file inside the folder: relative, no '..' part, not a folder.
+bool staysInsideFolder(const std::string& relative);
 // Fills `returns` and `pointsPerClass` from the cloud's finite points.
 void countPoints(const Cloud& cloud, CloudRecord& record);
 

@@ -1,5 +1,6 @@
 #include "trellis/io/PcdFile.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <system_error>
 
@@ -20,7 +21,6 @@ bool parsePcdEncoding(const std::string& name, PcdEncoding& out) {
 
 void writeCloud(const std::string& path, const Cloud& cloud, PcdEncoding encoding) {
   namespace fs = std::filesystem;
-  const fs::path target(path);
   const fs::path temporary = temporaryPathFor(path);
   pcl::PCDWriter writer;
   int status = -1;
@@ -35,17 +35,22 @@ void writeCloud(const std::string& path, const Cloud& cloud, PcdEncoding encodin
   } catch (const std::exception&) {
     status = -1;
   }
-  std::error_code ignored;
+  // PCL's ascii writer does not check its stream: a full disk leaves a short file and success.
+  // Its file holds one line per point after the 11 header lines, so a short one is found here.
+  if (status == 0 && encoding == PcdEncoding::kAscii) {
+    const std::string text = readWholeFile(temporary.string());
+    if (static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')) != 11 + cloud.size()) status = -1;
+  }
   if (status != 0) {
+    std::error_code ignored;
     fs::remove(temporary, ignored);
-    throw Error(path + ": cannot write the cloud (folder missing, not writable, or disk full)");
+    std::size_t pointBytes = 0;
+    for (const pcl::PCLPointField& field : pcl::getFields<OusterPoint>())
+      pointBytes += pcl::getFieldSize(field.datatype) * field.count;
+    // PCL keeps no errno: the reason is found from the file-size limit and the free space.
+    throw Error(writeFailure(path, cloud.size() * pointBytes * (encoding == PcdEncoding::kAscii ? 3 : 1), 0));
   }
-  std::error_code renameError;
-  fs::rename(temporary, target, renameError);
-  if (renameError) {
-    fs::remove(temporary, ignored);
-    throw Error(path + ": cannot move the written cloud into place: " + renameError.message());
-  }
+  moveIntoPlace(temporary.string(), path);
 }
 
 }  // namespace trellis
