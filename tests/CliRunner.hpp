@@ -1,11 +1,13 @@
 #pragma once
 // Runs the built `trellis` binary from the source tree and captures its exit code and output,
 // for the CLI tests.
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include <sys/wait.h>
 
@@ -28,6 +30,17 @@ inline std::string slurp(const fs::path& path) {
   std::stringstream buffer;
   buffer << in.rdbuf();
   return buffer.str();
+}
+
+// Every file's relative path and bytes, in order: equal strings mean byte-identical trees.
+inline std::string treeDigest(const fs::path& root) {
+  std::vector<fs::path> files;
+  for (const auto& entry : fs::recursive_directory_iterator(root))
+    if (entry.is_regular_file()) files.push_back(fs::relative(entry.path(), root));
+  std::sort(files.begin(), files.end());
+  std::string digest;
+  for (const auto& f : files) digest += f.string() + "\n" + slurp(root / f);
+  return digest;
 }
 
 // A fresh, empty folder of its own under the temp directory (TempFolder.hpp).

@@ -29,17 +29,6 @@ std::string generate(const std::string& options, const fs::path& out) {
 
 std::size_t lines(const std::string& text) { return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')); }
 
-// Every file's relative path and bytes, in order: equal strings mean byte-identical trees.
-std::string treeDigest(const fs::path& root) {
-  std::vector<fs::path> files;
-  for (const auto& entry : fs::recursive_directory_iterator(root))
-    if (entry.is_regular_file()) files.push_back(fs::relative(entry.path(), root));
-  std::sort(files.begin(), files.end());
-  std::string digest;
-  for (const auto& f : files) digest += f.string() + "\n" + slurp(root / f);
-  return digest;
-}
-
 void expectOneLineFailure(const CliRun& run, const std::string& mention) {
   EXPECT_NE(run.exitCode, 0);
   EXPECT_NE(run.err.find(mention), std::string::npos) << run.err;

@@ -116,24 +116,13 @@ TEST(GenerateCli, HelpExplainsEveryOption) {
   const CliRun run = runTrellis("generate --help", dir);
   EXPECT_EQ(run.exitCode, 0);
   for (const char* option : {"--scene", "--sensor", "--count", "--seed", "--out", "--threads",
-                             "--frame", "--layout", "--order", "--encoding", "Example"})
+                             "--frame", "--layout", "--order", "--encoding", "--resume", "--force", "Example"})
     EXPECT_NE(run.out.find(option), std::string::npos) << option;
 }
 
 }  // namespace
 
 namespace {
-
-std::string treeDigest(const fs::path& root) {
-  // Every file's relative path and bytes, in order: equal strings mean byte-identical trees.
-  std::vector<fs::path> files;
-  for (const auto& entry : fs::recursive_directory_iterator(root))
-    if (entry.is_regular_file()) files.push_back(fs::relative(entry.path(), root));
-  std::sort(files.begin(), files.end());
-  std::string digest;
-  for (const auto& f : files) digest += f.string() + "\n" + slurp(root / f);
-  return digest;
-}
 
 const std::string kTrain = "generate --scene scenes/train_parallelepipeds.yaml --count 8 --seed 21 --kitti ";
 

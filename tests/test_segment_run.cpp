@@ -159,8 +159,7 @@ TEST(SegmentRun, AFailingCloudLeavesNoPredictions) {
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("000001.pcd"), std::string::npos) << e.what();
   }
-  EXPECT_TRUE(fs::is_empty(dir / "pred" / kCloudsFolder));
-  EXPECT_FALSE(fs::exists(dir / "pred" / kTimingsFile));
+  EXPECT_FALSE(fs::exists(dir / "pred")) << "a rejected run leaves no (empty) folder behind";
 }
 
 // Through `trellis generate`: a real unit's calibrated beam table (42.4 deg, uneven rows) in the
