@@ -289,4 +289,35 @@ TEST(DatasetFolderCli, AFullDiskStopsTheRunAndResumeCompletesIt) {
   }
 }
 
+// The same on a real full disk: a 4 MB tmpfs holds one cloud and its KITTI files, not two. Needs
+// root (CI runs as root) and a kernel that lets it mount.
+TEST(DatasetFolderCli, ARealFullDiskStopsTheRunAndResumeAfterFreeingSpaceCompletesIt) {
+  if (geteuid() != 0) GTEST_SKIP() << "mounting a small tmpfs needs root";
+  const fs::path dir = scratch("tmpfs");
+  const fs::path disk = dir / "disk";
+  fs::create_directories(disk);
+  if (std::system(("mount -t tmpfs -o size=4m tmpfs '" + disk.string() + "' 2> /dev/null").c_str()) != 0)
+    GTEST_SKIP() << "cannot mount a tmpfs here (no CAP_SYS_ADMIN?)";
+  struct Unmount {
+    fs::path disk;
+    ~Unmount() { std::system(("umount '" + disk.string() + "'").c_str()); }
+  } unmount{disk};
+  const std::string options = "--count 4 --seed 9 --kitti --threads 1";
+  ASSERT_EQ(runTrellis(generate(options, dir / "whole"), dir).exitCode, 0);
+  const fs::path out = disk / "out";
+  const CliRun full = runTrellis(generate(options, out), dir);
+  EXPECT_NE(full.exitCode, 0);
+  EXPECT_NE(full.err.find("cannot write: No space left on device (the file needs about "), std::string::npos) << full.err;
+  EXPECT_NE(full.err.find(" free on its disk; free some space, then rerun with --resume)"), std::string::npos) << full.err;
+  EXPECT_EQ(lines(full.err), 1u) << full.err;
+  EXPECT_FALSE(fs::exists(out / "manifest.jsonl"));
+  for (const auto& entry : fs::recursive_directory_iterator(out))
+    EXPECT_NE(entry.path().filename().string()[0], '.') << "temporary left behind: " << entry.path();
+  ASSERT_EQ(std::system(("mount -o remount,size=64m '" + disk.string() + "'").c_str()), 0);
+  const CliRun resumed = runTrellis(generate(options + " --resume", out), dir);
+  ASSERT_EQ(resumed.exitCode, 0) << resumed.err;
+  EXPECT_NE(resumed.out.find("already complete"), std::string::npos) << resumed.out;
+  EXPECT_EQ(treeDigest(out), treeDigest(dir / "whole"));
+}
+
 }  // namespace

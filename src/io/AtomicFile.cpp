@@ -20,7 +20,8 @@ namespace fs = std::filesystem;
 
 std::string megabytes(double bytes) {
   char text[32];
-  std::snprintf(text, sizeof text, "%.1f MB", bytes / 1e6);
+  if (bytes < 1e6) std::snprintf(text, sizeof text, "%.0f KB", bytes / 1e3);
+  else std::snprintf(text, sizeof text, "%.1f MB", bytes / 1e6);
   return text;
 }
 
