@@ -387,11 +387,18 @@ std::vector<std::string> verifyDataset(const fs::path& folder, bool wholeSet) {
     const fs::path relative = it->path().lexically_relative(folder);
     const std::string name = it->path().filename().string();
     if (listed.count(relative)) continue;
-    if (isTemporaryName(name)) problems.push_back(it->path().string() + ": leftover temporary file of a killed run (generate --resume removes it)");
-    else if (name == kLockFile)
-      problems.push_back(it->path().string() + ": a run is writing this folder, or was killed (" +
-                         readWholeFile(it->path().string()).substr(0, 80) + ")");
-    else problems.push_back(it->path().string() + ": not listed in the manifest, so not part of this dataset (another run's file? remove it)");
+    if (isTemporaryName(name)) {
+      problems.push_back(it->path().string() + ": leftover temporary file of a killed run (generate --resume removes it)");
+    } else if (name == kLockFile) {
+      std::string holder = readWholeFile(it->path().string()).substr(0, 80);
+      holder.erase(std::remove(holder.begin(), holder.end(), '\n'), holder.end());
+      problems.push_back(it->path().string() + ": a run is writing this folder, or was killed (" + holder + ")");
+    } else if (*relative.begin() == kRecords) {
+      problems.push_back(it->path().string() + ": record of an unfinished run (generate --resume finishes it)");
+    } else {
+      problems.push_back(it->path().string() +
+                         ": not listed in the manifest, so not part of this dataset (another run's file? remove it)");
+    }
   }
   if (ec) problems.push_back(folder.string() + ": cannot list (" + ec.message() + ")");
   return problems;

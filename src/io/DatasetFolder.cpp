@@ -105,15 +105,16 @@ std::vector<std::string> datasetDifferences(const DatasetInfo& held, const Datas
     if (here != wanted) differences.push_back(what + " " + here + " here, " + wanted + " asked");
   };
   const auto yesNo = [](bool b) { return std::string(b ? "true" : "false"); };
-  const auto file = [&](const std::string& what, const std::string& path, const std::string& heldPath,
+  // An input file counts by its contents; its path only names it in the message.
+  const auto file = [&](const std::string& what, const std::string& heldPath, const std::string& askedPath,
                         const std::string& heldText, const std::string& askedText) {
     if (heldText == askedText) return;
-    differences.push_back(heldPath == path ? what + " " + path + " has changed since this folder was made"
-                                           : what + " " + heldPath + " here, " + path + " asked");
+    differences.push_back(heldPath == askedPath ? what + " " + askedPath + " has changed since this folder was made"
+                                                : what + " " + heldPath + " here, " + askedPath + " asked");
   };
   differ("tool", held.tool, asked.tool);
-  file("scene", asked.scenePath, held.scenePath, held.sceneFile, asked.sceneFile);
-  file("sensor", asked.sensorPath, held.sensorPath, held.sensorFile + held.sensorMetadataFile,
+  file("scene", held.scenePath, asked.scenePath, held.sceneFile, asked.sceneFile);
+  file("sensor", held.sensorPath, asked.sensorPath, held.sensorFile + held.sensorMetadataFile,
        asked.sensorFile + asked.sensorMetadataFile);
   differ("seed", std::to_string(held.seed), std::to_string(asked.seed));
   differ("count", std::to_string(held.count), std::to_string(asked.count));
