@@ -64,8 +64,9 @@ void addSegmentCommand(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "segment",
       "Segment clouds into structure (label 1) vs not (label 0) with the ICINCO 2023 pipeline.\n"
-      "Reads IN/clouds/*.pcd (or IN/*.pcd): Trellis clouds, the authors' PointXYZL /\n"
-      "PointXYZLNormal / PointXYZI clouds, or unlabelled x y z clouds. Writes OUT/clouds/<name>.pcd\n"
+      "Reads the clouds IN/manifest.jsonl lists, else IN/clouds/*.pcd (or IN/*.pcd): Trellis clouds,\n"
+      "the authors' PointXYZL / PointXYZLNormal / PointXYZI clouds, or unlabelled x y z clouds.\n"
+      "Writes OUT/clouds/<name>.pcd\n"
       "(binary, fields x y z label, same width/height/order as the input; no-return points keep\n"
       "NaN and label 0), OUT/timings.csv (cloud,stage,ms; segmenter only, no I/O; each worker's\n"
       "first cloud is run twice and the second run recorded) and OUT/segment.yaml (resolved config).\n\n"
