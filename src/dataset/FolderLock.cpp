@@ -1,9 +1,11 @@
 #include "trellis/dataset/FolderLock.hpp"
 
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
 
 #include <fcntl.h>
+#include <signal.h>
 #include <sys/file.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -27,6 +29,16 @@ std::string thisHost() {
   return ::gethostname(name, sizeof name - 1) == 0 ? name : "unknown";
 }
 
+// For file systems without flock: whether "pid P on host H" names a live process (any host but
+// this one counts as live, since it cannot be checked from here).
+bool heldByLiveProcess(const std::string& holder) {
+  unsigned long pid = 0;
+  char host[256] = {};
+  if (std::sscanf(holder.c_str(), "pid %lu on host %255s", &pid, host) != 2) return false;
+  if (thisHost() != host) return true;
+  return ::kill(static_cast<pid_t>(pid), 0) == 0 || errno == EPERM;
+}
+
 }  // namespace
 
 FolderLock::FolderLock(const std::filesystem::path& folder) : path_(folder / kLockFile) {
@@ -38,9 +50,12 @@ FolderLock::FolderLock(const std::filesystem::path& folder) : path_(folder / kLo
     if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
       const int error = errno;
       const std::string holder = contentsOf(fd_);
+      // A file system without locks (some NFS mounts): the file's pid, if alive here, decides.
+      const bool noLocks = error == ENOLCK || error == EOPNOTSUPP || error == ENOSYS;
+      if (noLocks && !heldByLiveProcess(holder)) break;
       ::close(fd_);
       fd_ = -1;
-      if (error != EWOULDBLOCK) throw Error(path_.string() + ": cannot lock: " + std::strerror(error));
+      if (error != EWOULDBLOCK && !noLocks) throw Error(path_.string() + ": cannot lock: " + std::strerror(error));
       throw Error(folder.string() + ": another trellis run is writing this folder (" +
                   (holder.empty() ? std::string("starting") : holder) + ", " + path_.string() +
                   "); wait for it to finish, or use another --out");

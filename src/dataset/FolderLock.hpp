@@ -2,7 +2,9 @@
 // FOLDER/.trellis-lock: the one run writing a dataset folder holds it (flock), so a second run
 // into the same folder stops at once instead of mixing its files with the first's. The file says
 // who holds it ("pid 123 on host node7"); the kernel drops the lock when its process dies, so a
-// lock file left by a killed run is taken over by the next run, which is told whose it was.
+// lock file left by a killed run is taken over by the next run, which is told whose it was. On a
+// file system without flock, the pid in the file decides (alive on this host, or another host:
+// held).
 #include <filesystem>
 #include <string>
 
