@@ -308,7 +308,7 @@ TEST(DatasetFolderCli, ARealFullDiskStopsTheRunAndResumeAfterFreeingSpaceComplet
   const CliRun full = runTrellis(generate(options, out), dir);
   EXPECT_NE(full.exitCode, 0);
   EXPECT_NE(full.err.find("cannot write: No space left on device (the file needs about "), std::string::npos) << full.err;
-  EXPECT_NE(full.err.find(" free on its disk; free some space, then rerun with --resume)"), std::string::npos) << full.err;
+  EXPECT_NE(full.err.find(" free on its disk; free some space, then run again: generate with --resume keeps what is done)"), std::string::npos) << full.err;
   EXPECT_EQ(lines(full.err), 1u) << full.err;
   EXPECT_FALSE(fs::exists(out / "manifest.jsonl"));
   for (const auto& entry : fs::recursive_directory_iterator(out))

@@ -25,6 +25,19 @@ std::string megabytes(double bytes) {
   return text;
 }
 
+// The folder a file is written in ("." for a bare name).
+std::string folderOf(const std::string& path) {
+  const fs::path folder = fs::path(path).parent_path();
+  return folder.empty() ? "." : folder.string();
+}
+
+// Bytes free to an unprivileged writer on the disk of `path`'s folder; -1 when unknown.
+double freeBytes(const std::string& path) {
+  struct statvfs disk {};
+  if (::statvfs(folderOf(path).c_str(), &disk) != 0) return -1;
+  return static_cast<double>(disk.f_bavail) * static_cast<double>(disk.f_frsize);
+}
+
 // Writes all of `data` to `fd`, retrying short writes; false with errno set on failure.
 bool writeAll(int fd, const char* data, std::size_t size) {
   while (size > 0) {
@@ -40,8 +53,8 @@ bool writeAll(int fd, const char* data, std::size_t size) {
 }
 
 // The folder's entry for a renamed file reaches the disk only when the folder itself is synced.
-int syncFolder(const fs::path& folder) {
-  const int fd = ::open(folder.empty() ? "." : folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+int syncFolder(const std::string& folder) {
+  const int fd = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
   if (fd < 0) return errno;
   const int result = ::fsync(fd) == 0 ? 0 : errno;
   ::close(fd);
@@ -56,9 +69,8 @@ void renameIntoPlace(const std::string& temporary, const std::string& path) {
     ::unlink(temporary.c_str());
     throw Error(path + ": cannot move into place: " + std::strerror(renameError));
   }
-  if (const int folderError = syncFolder(fs::path(path).parent_path()))
-    throw Error(fs::path(path).parent_path().string() + ": cannot flush the folder to the disk: " +
-                std::strerror(folderError));
+  if (const int folderError = syncFolder(folderOf(path)))
+    throw Error(folderOf(path) + ": cannot flush the folder to the disk: " + std::strerror(folderError));
 }
 
 // Why a write of `bytes` to `path` failed when the writer (PCL) kept no errno: the file-size limit
@@ -66,12 +78,8 @@ void renameIntoPlace(const std::string& temporary, const std::string& path) {
 int likelyWriteError(const std::string& path, std::size_t bytes) {
   rlimit limit {};
   if (::getrlimit(RLIMIT_FSIZE, &limit) == 0 && limit.rlim_cur != RLIM_INFINITY && bytes > limit.rlim_cur) return EFBIG;
-  struct statvfs disk {};
-  const fs::path folder = fs::path(path).parent_path();
-  if (::statvfs(folder.empty() ? "." : folder.c_str(), &disk) == 0 &&
-      static_cast<double>(disk.f_bavail) * static_cast<double>(disk.f_frsize) < static_cast<double>(bytes))
-    return ENOSPC;
-  return 0;
+  const double free = freeBytes(path);
+  return free >= 0 && free < static_cast<double>(bytes) ? ENOSPC : 0;
 }
 
 }  // namespace
@@ -94,13 +102,10 @@ std::string writeFailure(const std::string& path, std::size_t bytes, int errorNu
   std::string message = path + ": cannot write: " + std::strerror(errorNumber);
   if (errorNumber == ENOSPC || errorNumber == EDQUOT || errorNumber == EFBIG) {
     message += " (the file needs about " + megabytes(static_cast<double>(bytes));
-    struct statvfs disk {};
-    const fs::path folder = fs::path(path).parent_path();
-    if (::statvfs(folder.empty() ? "." : folder.c_str(), &disk) == 0)
-      message += ", " + megabytes(static_cast<double>(disk.f_bavail) * static_cast<double>(disk.f_frsize)) +
-                 " free on its disk";
+    const double free = freeBytes(path);
+    if (free >= 0) message += ", " + megabytes(free) + " free on its disk";
     message += errorNumber == EFBIG ? "; a file-size limit (ulimit -f) stops it" : "; free some space";
-    message += ", then rerun with --resume)";
+    message += ", then run again: generate with --resume keeps what is done)";
   }
   return message;
 }
