@@ -7,7 +7,6 @@
 #include <iomanip>
 #include <iostream>
 #include <sstream>
-#include <mutex>
 #include <thread>
 
 #include <tbb/global_control.h>
@@ -140,26 +139,20 @@ void runGenerate(const GenerateArgs& args) {
   // Small runs list every cloud (the demo); large ones show progress instead.
   const bool perCloud = args.count <= 50;
   ProgressPrinter progress(perCloud);
-  std::mutex printing;
+  // Listed once its files are whole, so a failed write never lists the cloud it failed on.
+  if (perCloud)
+    options.onCloud = [&](const CloudRecord& made) {
+      std::ostringstream line;
+      line << cloudStem(made.index) << ".pcd  " << made.returns << " points";
+      for (int c = 1; c < kClassCount; ++c)
+        if (made.pointsPerClass[static_cast<std::size_t>(c)] > 0)
+          line << "  " << className(static_cast<SemanticClass>(c)) << " "
+               << made.pointsPerClass[static_cast<std::size_t>(c)];
+      line << "  -> " << (fs::path(args.out) / kCloudsFolder / (cloudStem(made.index) + ".pcd")).string() << "\n";
+      std::cout << line.str() << std::flush;
+    };
   const RunSummary summary = runDataset(
-      options,
-      [&](std::uint64_t index, std::size_t worker) {
-        CloudProduct product = factory.make(index, worker);
-        if (perCloud) {
-          CloudRecord counts;
-          countPoints(product.cloud, counts);
-          std::ostringstream line;
-          line << cloudStem(index) << ".pcd  " << counts.returns << " points";
-          for (int c = 1; c < kClassCount; ++c)
-            if (counts.pointsPerClass[static_cast<std::size_t>(c)] > 0)
-              line << "  " << className(static_cast<SemanticClass>(c)) << " "
-                   << counts.pointsPerClass[static_cast<std::size_t>(c)];
-          line << "  -> " << (fs::path(args.out) / kCloudsFolder / (cloudStem(index) + ".pcd")).string() << "\n";
-          std::lock_guard<std::mutex> lock(printing);
-          std::cout << line.str() << std::flush;
-        }
-        return product;
-      },
+      options, [&](std::uint64_t index, std::size_t worker) { return factory.make(index, worker); },
       [&](const RunProgress& p) { progress(p); });
   progress.finish();
 

@@ -301,6 +301,7 @@ RunSummary runDataset(const DatasetOptions& options, const CloudMaker& maker,
         writeFileAtomically((out / kRecords / (stem + ".json")).string(), line);
         std::lock_guard<std::mutex> lock(mutex);
         records[index] = line;
+        if (options.onCloud) options.onCloud(record);
         for (int c = 0; c < kClassCount; ++c)
           summary.pointsPerClass[static_cast<std::size_t>(c)] += record.pointsPerClass[static_cast<std::size_t>(c)];
         ++summary.progress.done;

@@ -52,6 +52,8 @@ struct DatasetOptions {
   bool previews = false;  // also write previews/*-range.png and *-bev.png, coloured by class
   std::size_t workers = 1;
   DatasetInfo dataset;  // written to OUT/dataset.yaml
+  // Told of each cloud made once all its files and its record are whole (one call at a time).
+  std::function<void(const CloudRecord&)> onCloud;
   // Told what the run did besides making clouds (e.g. took over a killed run's lock).
   std::function<void(const std::string&)> onNote;
 };
