@@ -51,7 +51,8 @@ void runSegment(const SegmentOptions& options) {
   std::ostringstream median;
   median.precision(4);
   median << std::fixed << result.medianTotalMs;
-  std::cout << "segmented " << result.clouds.size() << " clouds with '" << config.name << "' ("
+  std::cout << "segmented " << result.clouds.size() << " clouds"
+            << (result.cloudsManifest.empty() ? "" : " (those " + result.cloudsManifest + " lists)") << " with '" << config.name << "' ("
             << seg::implementationName(config.implementation) << "), median " << median.str()
             << " ms per cloud -> " << options.out << "\n";
 }
@@ -65,8 +66,9 @@ void addSegmentCommand(CLI::App& app) {
       "Segment clouds into structure (label 1) vs not (label 0) with the ICINCO 2023 pipeline.\n"
       "Predictions are binary: 1 is structure here, while truth clouds use the class ids (structure\n"
       "= 2); 'trellis evaluate' compares 1 with the truth's positive_classes.\n"
-      "Reads IN/clouds/*.pcd (or IN/*.pcd): Trellis clouds, the authors' PointXYZL /\n"
-      "PointXYZLNormal / PointXYZI clouds, or unlabelled x y z clouds. Writes OUT/clouds/<name>.pcd\n"
+      "Reads the clouds IN/manifest.jsonl lists, else IN/clouds/*.pcd (or IN/*.pcd): Trellis clouds,\n"
+      "the authors' PointXYZL / PointXYZLNormal / PointXYZI clouds, or unlabelled x y z clouds.\n"
+      "Writes OUT/clouds/<name>.pcd\n"
       "(binary, fields x y z label, same width/height/order as the input; no-return points keep\n"
       "NaN and label 0), OUT/timings.csv (cloud,stage,ms; segmenter only, no I/O; each worker's\n"
       "first cloud is run twice and the second run recorded) and OUT/segment.yaml (resolved config).\n\n"

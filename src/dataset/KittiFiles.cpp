@@ -80,7 +80,7 @@ KittiSequenceWriter::KittiSequenceWriter(const DatasetInfo& dataset, const Senso
 
 void KittiSequenceWriter::prepare(const fs::path& out) const {
   const fs::path sequence = out / kKittiSequenceFolder;
-  for (const char* folder : {"velodyne", "labels", "rowcol"}) {
+  for (const char* folder : kKittiCloudFolders) {
     std::error_code error;
     fs::create_directories(sequence / folder, error);
     if (error) throw Error((sequence / folder).string() + ": cannot create folder: " + error.message());

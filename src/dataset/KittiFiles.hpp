@@ -20,6 +20,12 @@
 namespace trellis {
 
 inline constexpr const char* kKittiSequenceFolder = "sequences/00";
+// The per-cloud folders under kKittiSequenceFolder, and the files of the whole sequence (paths
+// relative to the dataset folder): made from the records, so the manifest does not list them.
+inline constexpr const char* kKittiCloudFolders[] = {"velodyne", "labels", "rowcol"};
+inline constexpr const char* kKittiDatasetFiles[] = {"sequences/00/poses.txt", "sequences/00/times.txt",
+                                                     "sequences/00/calib.txt", "semantic-kitti.yaml",
+                                                     "semantic-kitti-all.yaml"};
 
 class KittiSequenceWriter {
  public:
