@@ -36,7 +36,7 @@ target_compile_options(trellis_warnings INTERFACE -Wall -Wextra -Wpedantic -Wcon
 # them under include/trellis/.
 set(TRELLIS_INCLUDE_ROOT ${PROJECT_BINARY_DIR}/include)
 file(MAKE_DIRECTORY ${TRELLIS_INCLUDE_ROOT}/trellis)
-foreach(library core sensor scene raycast io picture dataset bench render cli)
+foreach(library core sensor scene raycast io picture dataset bench render realism cli)
   file(CREATE_LINK ${PROJECT_SOURCE_DIR}/src/${library} ${TRELLIS_INCLUDE_ROOT}/trellis/${library} SYMBOLIC)
 endforeach()
 file(CREATE_LINK ${PROJECT_SOURCE_DIR}/segmenter ${TRELLIS_INCLUDE_ROOT}/trellis/segmenter SYMBOLIC)

@@ -112,3 +112,12 @@ add_library(trellis_render
   render/PixelFont.cpp)
 target_link_libraries(trellis_render PUBLIC trellis_raycast trellis_picture PRIVATE trellis_warnings)
 target_link_libraries(trellis PRIVATE trellis_render)
+
+# Measurement statistics of real and simulated organized scans side by side (`trellis realism`).
+add_library(trellis_realism
+  realism/ScanImage.cpp
+  realism/RealismStats.cpp
+  realism/RealismPlots.cpp)
+target_link_libraries(trellis_realism PUBLIC trellis_io PRIVATE trellis_render trellis_picture trellis_warnings)
+target_sources(trellis PRIVATE cli/RealismCommand.cpp)
+target_link_libraries(trellis PRIVATE trellis_realism)

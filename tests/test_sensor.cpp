@@ -98,7 +98,7 @@ std::string nestedMetadata(int beams, const std::string& extra = "") {
   "lidar_intrinsics": {"lidar_to_sensor_transform": [-1,0,0,0, 0,-1,0,0, 0,0,1,36.18, 0,0,0,1]},
   "lidar_data_format": {"columns_per_frame": 1024, "pixels_per_column": )" +
          std::to_string(beams) + R"(, "pixel_shift_by_row": [)" + shifts + R"(]},
-  "config_params": {"lidar_mode": "1024x20"},
+  "config_params": {"lidar_mode": "1024x20"}, "calibration_status": {},
   "sensor_info": {"prod_line": "OS-0-32"})" + extra + "}";
 }
 
@@ -151,6 +151,119 @@ TEST(SensorFile, YamlErrorsNameFileLineAndFix) {
                   "min range < max range");
   expectLoadError(writeTemp("bad-type.yaml", "beams: {count: four}\n"), ":1: 'count' must be a whole number");
   expectLoadError((std::filesystem::temp_directory_path() / "absent-sensor.yaml").string(), "cannot open");
+}
+
+// Real units' metadata from the Ouster SDK's test data (tests/data/ouster-metadata/README.md).
+const std::string kMetadata = kSource + "/tests/data/ouster-metadata/";
+
+struct RealUnit {
+  const char* file;
+  PixelShiftRule rule;
+  int columns;
+  double beamOriginMm;
+};
+
+TEST(SensorFile, EveryRealUnitLoadsWithItsOwnShiftsAndFirmwareRule) {
+  const RealUnit units[] = {
+      // FW 1.14 (an OS-0-128): shifts 48, 32, 16, 0 at 1024 follow from neither rule; no beam
+      // origin in the file, so the SDK's OS0 design value.
+      {"1_14_6cccd_os-882002000138-128_legacy.json", PixelShiftRule::kFileOnly, 1024, 27.67},
+      {"2_0_0_os1-992008000494-128_col_win_legacy.json", PixelShiftRule::kSubtractMinimum, 2048, 15.806},
+      {"2_1_2_os1-991913000010-64.json", PixelShiftRule::kSubtractMinimum, 1024, 12.163},
+      {"2_1_2_os1-991913000010-64_legacy.json", PixelShiftRule::kSubtractMinimum, 1024, 12.163},
+      {"2_2_os-992119000444-128.json", PixelShiftRule::kSubtractMinimum, 1024, 15.806},
+      {"2_2_os-992119000444-128_legacy.json", PixelShiftRule::kSubtractMinimum, 1024, 15.806},
+      {"3_0_1_os-122246000293-128.json", PixelShiftRule::kSigned, 1024, 16.721},
+      {"3_0_1_os-122246000293-128_legacy.json", PixelShiftRule::kSigned, 1024, 16.721},
+  };
+  for (const RealUnit& unit : units) {
+    SCOPED_TRACE(unit.file);
+    const SensorSpec spec = loadSensorFile(kMetadata + unit.file);
+    EXPECT_EQ(spec.columns, unit.columns);
+    EXPECT_EQ(spec.pixelShiftRule, unit.rule);
+    EXPECT_NEAR(spec.beamOriginM * 1e3, unit.beamOriginMm, 1e-9);
+    EXPECT_DOUBLE_EQ(spec.beamOriginZM, 0.0);
+    if (unit.rule != PixelShiftRule::kFileOnly) {
+      EXPECT_EQ(pixelShiftsFromAzimuths(spec.azimuthDeg, spec.columns, unit.rule), spec.pixelShiftByRow);
+    }
+    expectDirectionsMatchVendor(spec);
+  }
+}
+
+TEST(SensorFile, ColumnOverrideFollowsTheFirmwareShiftRule) {
+  auto at512 = [](const std::string& file) {
+    return loadSensorFile(writeTemp("at512-" + file + ".yaml", "metadata: " + kMetadata + file + "\ncolumns_per_frame: 512\n"));
+  };
+  // FW 2.2 (azimuths 4.26, 1.44, -1.39, -4.22): round(az * 512 / 360) minus the minimum.
+  const SensorSpec old = at512("2_2_os-992119000444-128.json");
+  EXPECT_EQ(old.columns, 512);
+  EXPECT_EQ(std::vector<int>(old.pixelShiftByRow.begin(), old.pixelShiftByRow.begin() + 4), (std::vector<int>{12, 8, 4, 0}));
+  // FW 3.0.1 (4.2, 1.42, -1.37, -4.14): signed, as the firmware itself reports at 512.
+  for (const char* file : {"3_0_1_os-122246000293-128.json", "3_0_1_os-122246000293-128_legacy.json"}) {
+    const SensorSpec signedShifts = at512(file);
+    EXPECT_EQ(std::vector<int>(signedShifts.pixelShiftByRow.begin(), signedShifts.pixelShiftByRow.begin() + 4),
+              (std::vector<int>{6, 2, -2, -6}));
+  }
+  // FW 1.14's shifts cannot be derived for another column count.
+  try {
+    at512("1_14_6cccd_os-882002000138-128_legacy.json");
+    FAIL() << "expected an error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("v1.14.0"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("run it at the metadata's columns_per_frame"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(pixelShiftRuleOfFirmware("v2.3.0"), PixelShiftRule::kSubtractMinimum);
+  EXPECT_EQ(pixelShiftRuleOfFirmware("v2.4.0-259-g648711140"), PixelShiftRule::kSigned);
+  EXPECT_EQ(pixelShiftRuleOfFirmware("v3.0.1-rc.1"), PixelShiftRule::kSigned);
+  EXPECT_EQ(pixelShiftRuleOfFirmware("v1.14.0-beta.1-928-g6cccd78"), PixelShiftRule::kSubtractMinimum);
+  EXPECT_THROW(pixelShiftRuleOfFirmware("unknown"), Error);
+}
+
+TEST(SensorFile, BeamToLidarTransformZTermFollowsTheVendorModel) {
+  std::string json = nestedMetadata(8);
+  const std::string origin = R"("lidar_origin_to_beam_origin_mm": 27.67)";
+  json.replace(json.find(origin), origin.size(),
+               origin + R"(, "beam_to_lidar_transform": [1,0,0,27.67, 0,1,0,0, 0,0,1,12.5, 0,0,0,1])");
+  const SensorSpec spec = loadSensorFile(writeTemp("z-term.json", json));
+  EXPECT_NEAR(spec.beamOriginM, 0.02767, 1e-12);
+  EXPECT_NEAR(spec.beamOriginZM, 0.0125, 1e-12);
+  const BeamTable table(spec);
+  const double n = 27.67, z = 12.5;
+  EXPECT_NEAR(table.beamOriginOffset(), std::hypot(n, z) * 1e-3, 1e-7);
+  // The SDK's xyz: offset = (n cos e, n sin e, z) - d * hypot(n, z), point = offset + range * d.
+  const double range = 7.0;
+  for (int column : {0, 100, 700}) {
+    const double encoder = 2 * M_PI * (1 - static_cast<double>(column) / spec.columns);
+    const Eigen::Vector3d d = vendorDirection(spec, 3, column);
+    const Eigen::Vector3d vendor =
+        1e-3 * (Eigen::Vector3d(n * std::cos(encoder), n * std::sin(encoder), z) - d * std::hypot(n, z)) + range * d;
+    const Eigen::Vector3d ours = table.origin(column).cast<double>() +
+                                 (range - table.beamOriginOffset()) * table.direction(3, column).cast<double>();
+    EXPECT_LT((ours - vendor).norm(), 2e-6);
+  }
+  std::string rotated = json;
+  rotated.replace(rotated.find("[1,0,0,27.67"), 13, "[0,1,0,27.67");
+  rotated.replace(rotated.find("0,1,0,0, 0,0,1,12.5"), 19, "1,0,0,0, 0,0,1,12.5");
+  expectLoadError(writeTemp("z-rotated.json", rotated), "beam_to_lidar_transform");
+}
+
+TEST(SensorFile, EveryMalformedMetadataFileIsOneClearLine) {
+  const std::pair<const char*, const char*> cases[] = {
+      {"complete_but_all_zeros_legacy.json", "beam_altitude_angles are all 0.000000: the unit's calibration is missing"},
+      {"garbled_legacy_and_nonlegacy.json", "mixes the nested layout ('beam_intrinsics') with the flat one ('data_format')"},
+      {"incomplete_no_calref_nonlegacy.json", "lacks the 'calibration_status' section"},
+      {"incomplete_no_sensor_info_nonlegacy.json", "lacks the 'sensor_info' section"},
+      {"incorrect_nbeam_angles_legacy_113.json", "63 beam_altitude_angles but 64 beam_azimuth_angles"},
+  };
+  for (const auto& [file, fragment] : cases) {
+    SCOPED_TRACE(file);
+    expectLoadError(kMetadata + "malformed/" + file, fragment);
+    try {
+      loadSensorFile(kMetadata + "malformed/" + file);
+    } catch (const Error& e) {
+      EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos) << "one line: " << e.what();
+    }
+  }
 }
 
 }  // namespace

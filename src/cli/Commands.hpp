@@ -11,5 +11,6 @@ void addEvaluateCommand(CLI::App& app);
 void addBenchCommand(CLI::App& app);
 void addSceneCommands(CLI::App& app);  // validate, scene export, scene bench
 void addDatasetCommand(CLI::App& app);
+void addRealismCommand(CLI::App& app);  // real vs simulated scan statistics
 
 }  // namespace trellis::cli

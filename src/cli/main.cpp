@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
   trellis::cli::addBenchCommand(app);
   trellis::cli::addSceneCommands(app);
   trellis::cli::addDatasetCommand(app);
+  trellis::cli::addRealismCommand(app);
 
   try {
     app.parse(argc, argv);

@@ -1,8 +1,8 @@
 #pragma once
 // Per-pixel beam geometry in the lidar frame, exactly as the vendor's range-to-xyz table
 // (ARCHITECTURE.md, "Sensor"): measurement column m fires at encoder angle 2*pi*(1 - m/W); beam
-// `row` leaves its origin on the beam-origin ring towards altitude alt[row] and azimuth
-// enc - az[row].
+// `row` leaves its origin on the beam-origin ring (radius n, height z: beam_to_lidar_transform)
+// towards altitude alt[row] and azimuth enc - az[row].
 #include <vector>
 
 #include <Eigen/Core>
@@ -27,7 +27,7 @@ class BeamTable {
                        static_cast<std::size_t>(column)];
   }
   // The vendor's reported range counts the beam-origin offset: range = distance along the beam
-  // from its origin + this, and the point is origin + (range - offset) * direction.
+  // from its origin + this (hypot(n, z)), and the point is origin + (range - offset) * direction.
   float beamOriginOffset() const { return beamOrigin_; }
 
  private:

@@ -1,5 +1,6 @@
 #include "trellis/sensor/SensorFile.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -95,6 +96,7 @@ SensorSpec readTrellisSensor(const YAML::Node& root, const std::string& file, co
   }
   if (!haveBeams) top.fail("the sensor file needs 'beams' (or 'metadata')");
   s.beamOriginM = top.number("beam_origin_mm", s.beamOriginM * 1e3) * 1e-3;
+  s.beamOriginZM = top.number("beam_origin_z_mm", s.beamOriginZM * 1e3) * 1e-3;
   const long long columns = top.integer("columns_per_frame", s.columns);
   if (columns < 1 || columns > 16384)
     top.fail(top.child("columns_per_frame"), "'columns_per_frame' must be 1..16384");
@@ -143,16 +145,79 @@ SensorSpec readTrellisSensor(const YAML::Node& root, const std::string& file, co
   return s;
 }
 
+// The beam-origin ring: beam_to_lidar_transform (x = radius, z = height; FW 2.4+) when given, as
+// the SDK does, else lidar_origin_to_beam_origin_mm. Firmware before 2.0 wrote neither; the SDK
+// then takes its product line's design value (default_lidar_origin_to_beam_origin), and so do we.
+void readBeamOrigin(const YamlMap& top, const YAML::Node& root, SensorSpec& s) {
+  s.beamOriginZM = 0.0;
+  if (YAML::Node transform = ousterKey(root, "beam_intrinsics", "beam_to_lidar_transform")) {
+    const Pose beamToLidar = poseFromVendorMatrix(top, transform, "beam_to_lidar_transform");
+    if (std::abs(beamToLidar.translation().y()) > 1e-9 || !beamToLidar.linear().isIdentity(1e-9))
+      top.fail(transform, "beam_to_lidar_transform with a y offset or a rotation is not supported "
+                          "(every Ouster unit has identity rotation and offsets in x and z only)");
+    s.beamOriginM = beamToLidar.translation().x();
+    s.beamOriginZM = beamToLidar.translation().z();
+    return;
+  }
+  if (YAML::Node origin = ousterKey(root, "beam_intrinsics", "lidar_origin_to_beam_origin_mm")) {
+    s.beamOriginM = top.asNumber(origin, "lidar_origin_to_beam_origin_mm") * 1e-3;
+    return;
+  }
+  const YAML::Node product = ousterKey(root, "sensor_info", "prod_line");
+  auto startsWith = [](const std::string& text, const char* prefix) { return text.rfind(prefix, 0) == 0; };
+  if (!startsWith(s.firmware, "v1.") || !product || !product.IsScalar())
+    top.fail("Ouster metadata lacks 'lidar_origin_to_beam_origin_mm' (and 'beam_to_lidar_transform')");
+  const std::string line = product.Scalar();
+  s.beamOriginM = startsWith(line, "OS-0-")   ? 0.02767
+                  : startsWith(line, "OS-1-") ? 0.015806
+                  : startsWith(line, "OS-2-") ? 0.013762
+                                              : 0.012163;
+}
+
+// The firmware's rule, checked against the file's own shifts (they are the truth at its column
+// count): a file whose shifts follow the other rule keeps that one; shifts following neither (FW
+// 1.x) can only be used as they are.
+PixelShiftRule pixelShiftRuleOf(const YamlMap& top, const YAML::Node& root, const SensorSpec& s) {
+  PixelShiftRule byFirmware = PixelShiftRule::kSubtractMinimum;
+  if (!s.firmware.empty()) {
+    try {
+      byFirmware = pixelShiftRuleOfFirmware(s.firmware);
+    } catch (const Error& e) {
+      top.fail(ousterKey(root, "sensor_info", "build_rev"), std::string("build_rev: ") + e.what());
+    }
+  }
+  if (s.pixelShiftByRow.empty()) return byFirmware;
+  const PixelShiftRule other = byFirmware == PixelShiftRule::kSigned ? PixelShiftRule::kSubtractMinimum
+                                                                    : PixelShiftRule::kSigned;
+  for (PixelShiftRule rule : {byFirmware, other})
+    if (pixelShiftsFromAzimuths(s.azimuthDeg, s.columns, rule) == s.pixelShiftByRow) return rule;
+  return PixelShiftRule::kFileOnly;
+}
+
 }  // namespace
 
 SensorSpec sensorFromOusterMetadata(const YAML::Node& root, const std::string& file,
                                     SensorSpec s) {
   YamlMap top(root, file, "the Ouster metadata");
+  const YAML::Node buildRev = ousterKey(root, "sensor_info", "build_rev");
+  s.firmware = buildRev && buildRev.IsScalar() ? buildRev.Scalar() : "";
   auto require = [&](const char* section, const char* key) {
     YAML::Node n = ousterKey(root, section, key);
     if (!n) top.fail("Ouster metadata lacks '" + std::string(key) + "'");
     return n;
   };
+  // The nested layout (FW 2.4+, the SDK's) comes whole from the sensor or ouster-cli; a file that
+  // mixes in flat keys, or lacks a section, has been edited or cut short (the SDK rejects both).
+  if (childOf(root, "beam_intrinsics")) {
+    for (const char* flatKey : {"beam_altitude_angles", "data_format", "lidar_mode"})
+      if (childOf(root, flatKey))
+        top.fail("Ouster metadata mixes the nested layout ('beam_intrinsics') with the flat one ('" +
+                 std::string(flatKey) + "'): the file is garbled; write it again from the sensor or ouster-cli");
+    for (const char* section : {"sensor_info", "calibration_status", "config_params", "lidar_data_format", "lidar_intrinsics"})
+      if (!childOf(root, section))
+        top.fail("Ouster metadata lacks the '" + std::string(section) +
+                 "' section (every nested-layout file the sensor writes has it; the file is incomplete)");
+  }
   s.altitudeDeg = top.asNumbers(require("beam_intrinsics", "beam_altitude_angles"),
                                 "beam_altitude_angles");
   s.azimuthDeg = top.asNumbers(require("beam_intrinsics", "beam_azimuth_angles"),
@@ -161,8 +226,11 @@ SensorSpec sensorFromOusterMetadata(const YAML::Node& root, const std::string& f
     top.fail("Ouster metadata has " + std::to_string(s.altitudeDeg.size()) +
              " beam_altitude_angles but " + std::to_string(s.azimuthDeg.size()) +
              " beam_azimuth_angles");
-  s.beamOriginM = top.asNumber(require("beam_intrinsics", "lidar_origin_to_beam_origin_mm"),
-                               "lidar_origin_to_beam_origin_mm") * 1e-3;
+  if (s.altitudeDeg.size() > 1 &&
+      std::all_of(s.altitudeDeg.begin(), s.altitudeDeg.end(), [&](double a) { return a == s.altitudeDeg.front(); }))
+    top.fail("Ouster metadata's " + std::to_string(s.altitudeDeg.size()) + " beam_altitude_angles are all " +
+             std::to_string(s.altitudeDeg.front()) + ": the unit's calibration is missing (zeroed)");
+  readBeamOrigin(top, root, s);
   // columns_per_frame lives in data_format (FW 2.0-2.3) or lidar_data_format (FW 2.4+).
   // (yaml-cpp cannot re-assign an undefined node, so pick before constructing.)
   const bool legacyFormat = static_cast<bool>(childOf(root, "data_format"));
@@ -185,16 +253,16 @@ SensorSpec sensorFromOusterMetadata(const YAML::Node& root, const std::string& f
   } else {
     s.pixelShiftByRow.clear();
   }
+  s.pixelShiftRule = pixelShiftRuleOf(top, root, s);
   YAML::Node transform = ousterKey(root, "lidar_intrinsics", "lidar_to_sensor_transform");
   if (transform) s.lidarToSensor = poseFromVendorMatrix(top, transform, "lidar_to_sensor_transform");
   // lidar_mode "2048x10": the frame rate is the number after the x.
-  YAML::Node mode = ousterKey(root, "config_params", "lidar_mode");
-  if (mode && mode.IsScalar()) {
-    const std::string text = mode.Scalar();
-    const auto x = text.find('x');
-    if (x != std::string::npos) s.frameRateHz = std::atof(text.c_str() + x + 1);
-    if (!(s.frameRateHz > 0)) top.fail(mode, "lidar_mode '" + text + "' is not COLUMNSxHZ");
-  }
+  const YAML::Node mode = require("config_params", "lidar_mode");
+  const std::string modeText = mode.IsScalar() ? mode.Scalar() : "";
+  const auto x = modeText.find('x');
+  if (x != std::string::npos) s.frameRateHz = std::atof(modeText.c_str() + x + 1);
+  if (x == std::string::npos || !(s.frameRateHz > 0))
+    top.fail(mode, "lidar_mode '" + modeText + "' is not COLUMNSxHZ (e.g. 1024x10)");
   YAML::Node product = ousterKey(root, "sensor_info", "prod_line");
   s.name = product && product.IsScalar() ? product.Scalar() + " (" + file + ")" : file;
   return s;
@@ -205,8 +273,14 @@ namespace {
 SensorSpec readSensor(const YAML::Node& root, const std::string& source, const MetadataLoader& loadMetadata) {
   SensorSpec spec = looksLikeOusterMetadata(root) ? sensorFromOusterMetadata(root, source)
                                                   : readTrellisSensor(root, source, loadMetadata);
-  if (spec.pixelShiftByRow.empty())
-    spec.pixelShiftByRow = pixelShiftsFromAzimuths(spec.azimuthDeg, spec.columns);
+  if (spec.pixelShiftByRow.empty()) {
+    if (spec.pixelShiftRule == PixelShiftRule::kFileOnly)
+      throw Error(source + ": 'columns_per_frame' " + std::to_string(spec.columns) +
+                  " differs from the metadata's, whose pixel_shift_by_row (firmware " +
+                  (spec.firmware.empty() ? std::string("unknown") : spec.firmware) +
+                  ") does not follow from its beam azimuths; run it at the metadata's columns_per_frame");
+    spec.pixelShiftByRow = pixelShiftsFromAzimuths(spec.azimuthDeg, spec.columns, spec.pixelShiftRule);
+  }
   validateSensor(spec, source);
   return spec;
 }

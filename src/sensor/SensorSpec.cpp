@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "trellis/core/Error.hpp"
 
@@ -15,13 +16,27 @@ std::vector<double> uniformAltitudes(int beams, double topDeg, double bottomDeg)
   return altitudes;
 }
 
-std::vector<int> pixelShiftsFromAzimuths(const std::vector<double>& azimuthDeg, int columns) {
+std::vector<int> pixelShiftsFromAzimuths(const std::vector<double>& azimuthDeg, int columns,
+                                         PixelShiftRule rule) {
+  if (rule == PixelShiftRule::kFileOnly)
+    throw Error("pixel shifts of this firmware do not follow from its beam azimuths");
   std::vector<int> shifts;
   shifts.reserve(azimuthDeg.size());
   for (double az : azimuthDeg) shifts.push_back(static_cast<int>(std::lround(az * columns / 360.0)));
+  if (rule == PixelShiftRule::kSigned) return shifts;
   const int smallest = shifts.empty() ? 0 : *std::min_element(shifts.begin(), shifts.end());
   for (int& s : shifts) s -= smallest;
   return shifts;
+}
+
+PixelShiftRule pixelShiftRuleOfFirmware(const std::string& buildRev) {
+  int major = 0, minor = 0;
+  const std::size_t digit = buildRev.find_first_of("0123456789");
+  if (digit == std::string::npos ||
+      std::sscanf(buildRev.c_str() + digit, "%d.%d", &major, &minor) != 2)
+    throw Error("firmware version '" + buildRev + "' is not vMAJOR.MINOR...");
+  return major > 2 || (major == 2 && minor >= 4) ? PixelShiftRule::kSigned
+                                                 : PixelShiftRule::kSubtractMinimum;
 }
 
 void validateSensor(const SensorSpec& s, const std::string& source) {
@@ -43,6 +58,7 @@ void validateSensor(const SensorSpec& s, const std::string& source) {
   if (!(s.rangeNoiseSigma >= 0)) fail("range noise sigma must be >= 0");
   if (!(s.rangeResolution >= 0)) fail("range resolution must be >= 0");
   if (!(s.beamOriginM >= 0)) fail("beam origin offset must be >= 0");
+  if (!std::isfinite(s.beamOriginZM)) fail("beam origin z offset must be a number");
   if (!(s.divergenceFwhmDeg >= 0) || s.divergenceSamples < 0 || s.divergenceSamples > 64)
     fail("divergence needs fwhm_deg >= 0 and 0..64 samples");
   const auto& d = s.dropout;

@@ -33,12 +33,22 @@ struct MotionSpec {
   bool active() const { return !linearVelocity.isZero() || !angularVelocity.isZero(); }
 };
 
+// How the firmware derives pixel_shift_by_row from the beam azimuths (metadata README): up to FW 2.3
+// round(az * W / 360) minus the smallest of them (all >= 0); from FW 2.4 round(az * W / 360) itself.
+// kFileOnly: the file's shifts follow neither rule (FW 1.x), so none can be derived for another W.
+enum class PixelShiftRule { kSubtractMinimum, kSigned, kFileOnly };
+
 struct SensorSpec {
   std::string name = "OS1-128 (nominal)";
   std::vector<double> altitudeDeg;  // per beam, row 0 = top beam
   std::vector<double> azimuthDeg;   // per beam, vendor sign convention (direction = enc - az)
   std::vector<int> pixelShiftByRow; // destagger shift per row; derived from azimuths if empty
-  double beamOriginM = 0.015806;    // lidar_origin_to_beam_origin
+  PixelShiftRule pixelShiftRule = PixelShiftRule::kSubtractMinimum;
+  std::string firmware;             // the metadata's build_rev ("v2.3.0"), "" when not known
+  double beamOriginM = 0.015806;    // lidar_origin_to_beam_origin: radius of the beam-origin ring
+  // z of the beam origins above the lidar origin (beam_to_lidar_transform's z term; 0 on every
+  // real unit seen). The vendor's range then counts hypot(beamOriginM, beamOriginZM).
+  double beamOriginZM = 0.0;
   int columns = 512;
   double frameRateHz = 10.0;
   double minRange = 0.8;
@@ -64,8 +74,13 @@ struct SensorSpec {
 
 // Beam altitudes spread evenly from top to bottom (deg), row 0 = top.
 std::vector<double> uniformAltitudes(int beams, double topDeg, double bottomDeg);
-// The shifts the vendor's firmware reports: round(az * W / 360) minus the smallest of them.
-std::vector<int> pixelShiftsFromAzimuths(const std::vector<double>& azimuthDeg, int columns);
+// The shifts the vendor's firmware reports at `columns` under `rule` (kSubtractMinimum or kSigned;
+// kFileOnly throws trellis::Error).
+std::vector<int> pixelShiftsFromAzimuths(const std::vector<double>& azimuthDeg, int columns,
+                                         PixelShiftRule rule = PixelShiftRule::kSubtractMinimum);
+// The rule of a firmware version as metadata writes it ("v2.3.0", "v3.0.1-rc.1", "v1.14.0-beta.1-928-g6cc"):
+// 2.4 and later keep signed shifts. Throws trellis::Error for text without a MAJOR.MINOR version.
+PixelShiftRule pixelShiftRuleOfFirmware(const std::string& buildRev);
 // Throws trellis::Error (prefixed with `source`) when the spec is inconsistent.
 void validateSensor(const SensorSpec& spec, const std::string& source);
 
