@@ -112,6 +112,38 @@ void perpendiculars(const Eigen::Vector3f& d, Eigen::Vector3f& a, Eigen::Vector3
   b = d.cross(a);
 }
 
+struct Echo {
+  Hit hit;
+  double signal = 0;
+};
+
+// One pulse's footprint (the sub-rays, `rays` of them, `echoes` those that hit): echoes closer
+// together than `mergeDistance` form one peak at their signal-weighted range; the peak with the
+// most energy is the return, with its share of the pulse (sum of its signals / rays). `hit` gets
+// the peak's strongest echo (its surface and labels) at the peak's range.
+void strongestPeak(std::vector<Echo>& echoes, int rays, double mergeDistance, Hit& hit, double& signal) {
+  std::sort(echoes.begin(), echoes.end(), [](const Echo& a, const Echo& b) { return a.hit.distance < b.hit.distance; });
+  double bestEnergy = -1;
+  for (std::size_t first = 0; first < echoes.size();) {
+    std::size_t last = first;
+    while (last + 1 < echoes.size() && echoes[last + 1].hit.distance - echoes[last].hit.distance < mergeDistance) ++last;
+    double energy = 0, weightedDistance = 0;
+    const Echo* strongest = &echoes[first];
+    for (std::size_t i = first; i <= last; ++i) {
+      energy += echoes[i].signal;
+      weightedDistance += echoes[i].signal * echoes[i].hit.distance;
+      if (echoes[i].signal > strongest->signal) strongest = &echoes[i];
+    }
+    if (energy > bestEnergy) {
+      bestEnergy = energy;
+      hit = strongest->hit;
+      hit.distance = energy > 0 ? static_cast<float>(weightedDistance / energy) : strongest->hit.distance;
+    }
+    first = last + 1;
+  }
+  signal = bestEnergy / rays;
+}
+
 // Pose of the sensor at `seconds` into the sweep, for constant body-frame velocities.
 Pose poseAt(const Pose& start, const MotionSpec& motion, double seconds) {
   Pose pose = start;
@@ -155,6 +187,7 @@ Cloud Scanner::scan(const EmbreeScene& scene, const Pose& sensorPose, std::uint6
     _MM_SET_DENORMALS_ZERO_MODE(_MM_DENORMALS_ZERO_ON);
     std::vector<Eigen::Vector3f> worldDirections(static_cast<std::size_t>(rows));
     std::vector<Hit> hits(static_cast<std::size_t>(rows));
+    std::vector<Echo> echoes;
     for (int m = block.begin(); m != block.end(); ++m) {
       const double firingNs = s.columnTimeNs(m);
       const Pose worldFromLidar =
@@ -202,6 +235,7 @@ Cloud Scanner::scan(const EmbreeScene& scene, const Pose& sensorPose, std::uint6
           CounterRng cone(seed, cloudIndex, RngPurpose::kDivergence, r, c);
           Eigen::Vector3f a, b;
           perpendiculars(worldDirection, a, b);
+          if (s.realism.footprint) echoes.assign(hit.valid ? 1 : 0, Echo{hit, signal});
           for (int k = 0; k < s.divergenceSamples; ++k) {
             const auto da = static_cast<float>(cone.normal() * sigmaDivergence);
             const auto db = static_cast<float>(cone.normal() * sigmaDivergence);
@@ -209,17 +243,28 @@ Cloud Scanner::scan(const EmbreeScene& scene, const Pose& sensorPose, std::uint6
                                     (worldDirection + da * a + db * b).normalized(), maxCast);
             if (!sub.valid) continue;
             const double subSignal = signalOf(sub);
+            if (s.realism.footprint) echoes.push_back({sub, subSignal});
             if (!hit.valid || subSignal > signal) {
               hit = sub;
               signal = subSignal;
             }
           }
+          if (s.realism.footprint && !echoes.empty())
+            strongestPeak(echoes, s.divergenceSamples + 1, s.realism.mergeDistanceM, hit, signal);
         }
         if (!hit.valid) continue;
 
         const Surface& surface = scene.surface(hit.instance, hit.geometry);
         CounterRng noise(seed, cloudIndex, RngPurpose::kRangeNoise, r, c);
-        double range = hit.distance + beamOffset + s.rangeNoiseSigma * noise.normal();
+        double sigma = s.rangeNoiseSigma;
+        if (s.realism.signalNoiseAt10m > 0) {
+          // Relative to a reflectivity-0.5 target head-on at 10 m; below one photon nothing is
+          // detected, so that is the floor.
+          const double reference = s.intensity.signalAt1m * 0.5 / 100.0;
+          sigma = std::hypot(sigma, s.realism.signalNoiseAt10m *
+                                        std::pow(reference / std::max(signal, 1.0), s.realism.signalNoiseExponent));
+        }
+        double range = hit.distance + beamOffset + sigma * noise.normal();
         if (s.rangeResolution > 0) range = std::round(range / s.rangeResolution) * s.rangeResolution;
         if (range < s.minRange || range > s.maxRange) continue;
 

@@ -112,12 +112,16 @@ SensorSpec readTrellisSensor(const YAML::Node& root, const std::string& file, co
     s.maxRange = range.number("max_m", s.maxRange);
     s.rangeNoiseSigma = range.number("noise_sigma_m", s.rangeNoiseSigma);
     s.rangeResolution = range.number("resolution_m", s.rangeResolution);
+    s.realism.signalNoiseAt10m = range.number("signal_noise_at_10m_m", s.realism.signalNoiseAt10m);
+    s.realism.signalNoiseExponent = range.number("signal_noise_exponent", s.realism.signalNoiseExponent);
     range.finish();
   }
   if (const YAML::Node n = top.child("divergence")) {
     YamlMap divergence(n, file, "'divergence'");
     s.divergenceFwhmDeg = divergence.number("fwhm_deg", s.divergenceFwhmDeg);
     s.divergenceSamples = static_cast<int>(divergence.integer("samples", s.divergenceSamples));
+    s.realism.footprint = divergence.boolean("footprint", s.realism.footprint);
+    s.realism.mergeDistanceM = divergence.number("merge_distance_m", s.realism.mergeDistanceM);
     divergence.finish();
   }
   if (const YAML::Node n = top.child("intensity")) {

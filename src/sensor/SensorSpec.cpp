@@ -67,6 +67,12 @@ void validateSensor(const SensorSpec& s, const std::string& source) {
   if (!(d.grazingStartDeg >= 0 && d.grazingStartDeg < 90))
     fail("dropout grazing_start_deg must be within 0..90 (0 = off)");
   if (!(d.minSignal >= 0)) fail("dropout min_signal must be >= 0");
+  if (!(s.realism.signalNoiseAt10m >= 0)) fail("range signal_noise_at_10m_m must be >= 0 (0 = off)");
+  if (!(s.realism.signalNoiseExponent >= 0.5 && s.realism.signalNoiseExponent <= 1.0))
+    fail("range signal_noise_exponent must be within 0.5 (shot-noise limited) .. 1 (background limited)");
+  if (!(s.realism.mergeDistanceM >= 0)) fail("divergence merge_distance_m must be >= 0");
+  if (s.realism.footprint && s.divergenceSamples < 1)
+    fail("divergence footprint needs samples >= 1 (the sub-rays are the footprint)");
   if (!(s.intensity.signalAt1m > 0) || !(s.intensity.signalMax > 0))
     fail("intensity signal_at_1m and signal_max must be positive");
   const double frameNs = 1.0e9 / s.frameRateHz;

@@ -25,6 +25,25 @@ struct IntensitySpec {
   double skyAmbient = 50.0;     // ambient counts of a pixel with no return
 };
 
+// Effects of a real time-of-flight measurement that the ideal model leaves out; each is off by
+// default, so every sensor file that does not name them draws the same bytes (sensors/README.md,
+// "Realistic effects", gives the physics and the source of each).
+struct RealismSpec {
+  // Signal-limited ranging: a pulse's timing precision is its width over its SNR, so the range
+  // noise of a return grows as (reference / signal)^exponent: exponent 0.5 when the return's own
+  // shot noise dominates, 1 when background light does (daylight). signalNoiseAt10m is the extra
+  // sigma (m) of a reflectivity-0.5 target seen head-on at 10 m (the reference signal); it adds
+  // in quadrature to noise_sigma_m. 0 = off.
+  double signalNoiseAt10m = 0.0;
+  double signalNoiseExponent = 0.5;
+  // Beam footprint: the divergence sub-rays are one pulse, not rival pulses. Their echoes closer
+  // together than mergeDistanceM form one peak, reported at its energy-weighted range (a mixed
+  // pixel between a thin member and what is behind it); the strongest peak wins and carries only
+  // its share of the pulse energy (so a split footprint may fall below dropout.min_signal).
+  bool footprint = false;
+  double mergeDistanceM = 0.3;
+};
+
 struct MotionSpec {
   // Sensor-frame velocities held constant over one sweep; each column is cast from the pose at
   // its firing time, and points are reported in the moving sensor frame (as real scans are).
@@ -60,6 +79,7 @@ struct SensorSpec {
   DropoutSpec dropout;
   IntensitySpec intensity;
   MotionSpec motion;
+  RealismSpec realism;
   Pose lidarToSensor = Pose::Identity();
 
   int beams() const { return static_cast<int>(altitudeDeg.size()); }

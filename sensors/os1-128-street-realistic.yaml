@@ -1,0 +1,24 @@
+# sensors/os1-128-street.yaml with the realistic effects on (sensors/README.md, "Realistic
+# effects"): the beam's footprint (divergence sub-rays merged into one pulse), signal-limited
+# range noise and the weak-return threshold. The three numbers that are not the vendor's
+# (signal_noise_at_10m_m, signal_noise_exponent, merge_distance_m, min_signal) were fitted once against the real
+# frames of ../shared/reference/real-os1 with tools/realism-street.sh; README "Realism" shows the
+# residual differences.
+name: OS1-128 (unit 122201000998, 1024x10, low-bandwidth, moving, realistic effects)
+metadata: os1-128-122201000998.json
+range:
+  min_m: 0.5
+  max_m: 250.0
+  noise_sigma_m: 0.008
+  resolution_m: 0.008
+  signal_noise_at_10m_m: 0.0025
+  signal_noise_exponent: 0.75
+divergence:
+  fwhm_deg: 0.18
+  samples: 8
+  footprint: true
+  merge_distance_m: 0.3
+dropout:
+  min_signal: 2
+motion:
+  linear_velocity: [-0.7, 0, 0]

@@ -1,0 +1,16 @@
+# The real OS1-128 of ../shared/reference/real-os1 (serial 122201000998, FW 2.3.0), as Trellis
+# models it today (ideal measurement model), for comparing like with like against those frames
+# (`tools/realism-street.sh`, README "Realism"). The beam table is the unit's own metadata
+# (os1-128-122201000998.json, unchanged, from the Ouster SDK's public test data), run in its
+# 1024x10 mode; the low-bandwidth profile RNG15_RFL8_NIR8 reports range in 8 mm steps; the
+# recording's carrier moved at ~0.7 m/s towards -x of the sensor frame.
+name: OS1-128 (unit 122201000998, 1024x10, low-bandwidth, moving)
+metadata: os1-128-122201000998.json
+range:
+  min_m: 0.5
+  # The real frames hold returns to ~247 m; the encodable maximum of the profile is 262.136 m.
+  max_m: 250.0
+  noise_sigma_m: 0.008
+  resolution_m: 0.008
+motion:
+  linear_velocity: [-0.7, 0, 0]
