@@ -6,6 +6,7 @@
 #include <tbb/global_control.h>
 
 #include "TestScenes.hpp"
+#include "trellis/core/Error.hpp"
 #include "trellis/raycast/Scanner.hpp"
 
 namespace trellis {
@@ -113,6 +114,77 @@ TEST(Scan, RangeNoiseHasConfiguredSigma) {
   const double measured = std::sqrt(sumSquares / static_cast<double>(n) - mean * mean);
   EXPECT_NEAR(measured, sigma, 0.05 * sigma);
   EXPECT_NEAR(mean, 0.0, 5 * sigma / std::sqrt(static_cast<double>(n)));
+}
+
+// A wall facing the sensor at x = 20 m (reflectivity 0.5) and, with `pole`, a 5 cm square pole
+// at x = 10 m in front of it.
+Scene wallScene(bool pole) {
+  Scene scene;
+  addBox(scene, poseAt({25, 0, 0}), {10, 400, 400}, SemanticClass::kOther, 0.5f);
+  if (pole) addBox(scene, poseAt({10, 0, 0}), {0.05, 0.05, 100}, SemanticClass::kStructure, 0.5f);
+  return scene;
+}
+
+TEST(Realism, SignalNoiseFollowsTheSignalPowerLaw) {
+  const EmbreeScene embree(wallScene(false));
+  for (double exponent : {0.5, 1.0}) {
+    SCOPED_TRACE(exponent);
+    SensorSpec spec = idealSensor(64, 1024);
+    spec.realism.signalNoiseAt10m = 0.01;
+    spec.realism.signalNoiseExponent = exponent;
+    const Cloud cloud = Scanner(spec).scan(embree, poseAt({0, 0, 0}), 5, 0);
+    // Each return's error over the sigma the model gives it: unit variance if the law holds.
+    double sumSquares = 0;
+    std::size_t n = 0;
+    for (const OusterPoint& p : cloud.points) {
+      if (!std::isfinite(p.x)) continue;  // every return is the wall
+      const Eigen::Vector3d point(p.x, p.y, p.z);
+      const double expected = 20.0 * point.norm() / p.x;  // range to the plane x = 20 along the ray
+      const double cosIncidence = p.x / point.norm();
+      const double sigma = 0.01 * std::pow(expected * expected / (100.0 * cosIncidence), exponent);
+      const double z = (point.norm() - expected) / sigma;
+      sumSquares += z * z;
+      ++n;
+    }
+    ASSERT_GT(n, 10000u);
+    EXPECT_NEAR(sumSquares / static_cast<double>(n), 1.0, 0.05);
+  }
+}
+
+TEST(Realism, FootprintMixesAThinMemberWithWhatIsBehindIt) {
+  const EmbreeScene embree(wallScene(true));
+  SensorSpec spec = idealSensor(32, 2048);
+  spec.divergenceFwhmDeg = 1.0;
+  spec.divergenceSamples = 32;
+  auto between = [](const Cloud& cloud) {
+    std::size_t n = 0;
+    // Near the pole the wall is seen head-on, so its footprint spans millimetres of range.
+    for (const OusterPoint& p : cloud.points)
+      n += p.x > 10.2f && p.x < 19.8f && std::abs(p.y) < 1.0f && std::abs(p.z) < 2.0f ? 1 : 0;
+    return n;
+  };
+  auto onPole = [](const Cloud& cloud) {
+    std::size_t n = 0;
+    for (const OusterPoint& p : cloud.points) n += p.label == static_cast<std::uint32_t>(SemanticClass::kStructure) ? 1 : 0;
+    return n;
+  };
+  // Strongest sub-ray (the default): every return lies on the pole (x ~ 10 m) or on the wall.
+  const Cloud strongest = Scanner(spec).scan(embree, poseAt({0, 0, 0}), 2, 0);
+  EXPECT_EQ(between(strongest), 0u);
+  // Footprint, echoes 10 m apart kept apart: still no veil, but the pole's pixels carry only their
+  // share of the pulse, so fewer of them win over the wall.
+  spec.realism.footprint = true;
+  spec.realism.mergeDistanceM = 0.3;
+  const Cloud split = Scanner(spec).scan(embree, poseAt({0, 0, 0}), 2, 0);
+  EXPECT_EQ(between(split), 0u);
+  EXPECT_LT(onPole(split), onPole(strongest));
+  EXPECT_GT(onPole(split), 0u);
+  // A pulse long enough to merge the two: the veil between pole and wall.
+  spec.realism.mergeDistanceM = 15.0;
+  const Cloud merged = Scanner(spec).scan(embree, poseAt({0, 0, 0}), 2, 0);
+  EXPECT_GT(between(merged), 32u);
+  spec.divergenceSamples = 0;
+  EXPECT_THROW(validateSensor(spec, "footprint"), Error);
 }
 
 TEST(Scan, RangeIsQuantizedToResolution) {

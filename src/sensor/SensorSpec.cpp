@@ -70,7 +70,7 @@ void validateSensor(const SensorSpec& s, const std::string& source) {
   if (!(s.realism.signalNoiseAt10m >= 0)) fail("range signal_noise_at_10m_m must be >= 0 (0 = off)");
   if (!(s.realism.signalNoiseExponent >= 0.5 && s.realism.signalNoiseExponent <= 1.0))
     fail("range signal_noise_exponent must be within 0.5 (shot-noise limited) .. 1 (background limited)");
-  if (!(s.realism.mergeDistanceM >= 0)) fail("divergence merge_distance_m must be >= 0");
+  if (!(s.realism.mergeDistanceM > 0)) fail("divergence merge_distance_m must be > 0 (echoes of one surface merge)");
   if (s.realism.footprint && s.divergenceSamples < 1)
     fail("divergence footprint needs samples >= 1 (the sub-rays are the footprint)");
   if (!(s.intensity.signalAt1m > 0) || !(s.intensity.signalMax > 0))
