@@ -6,11 +6,12 @@
 # residual differences.
 name: OS1-128 (unit 122201000998, 1024x10, low-bandwidth, moving, realistic effects)
 metadata: os1-128-122201000998.json
+profile: RNG15_RFL8_NIR8
 range:
   min_m: 0.5
   max_m: 250.0
   noise_sigma_m: 0.008
-  resolution_m: 0.008
+  resolution_m: 0.001
   signal_noise_at_10m_m: 0.0025
   signal_noise_exponent: 0.75
 divergence:

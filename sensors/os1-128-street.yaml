@@ -2,15 +2,16 @@
 # models it today (ideal measurement model), for comparing like with like against those frames
 # (`tools/realism-street.sh`, README "Realism"). The beam table is the unit's own metadata
 # (os1-128-122201000998.json, unchanged, from the Ouster SDK's public test data), run in its
-# 1024x10 mode; the low-bandwidth profile RNG15_RFL8_NIR8 reports range in 8 mm steps; the
-# recording's carrier moved at ~0.7 m/s towards -x of the sensor frame.
+# 1024x10 mode with its low-bandwidth profile RNG15_RFL8_NIR8 (8 mm range steps, 8-bit near-IR,
+# no signal field); the recording's carrier moved at ~0.7 m/s towards -x of the sensor frame.
 name: OS1-128 (unit 122201000998, 1024x10, low-bandwidth, moving)
 metadata: os1-128-122201000998.json
+profile: RNG15_RFL8_NIR8
 range:
   min_m: 0.5
   # The real frames hold returns to ~247 m; the encodable maximum of the profile is 262.136 m.
   max_m: 250.0
   noise_sigma_m: 0.008
-  resolution_m: 0.008
+  resolution_m: 0.001
 motion:
   linear_velocity: [-0.7, 0, 0]

@@ -187,6 +187,28 @@ TEST(Realism, FootprintMixesAThinMemberWithWhatIsBehindIt) {
   EXPECT_THROW(validateSensor(spec, "footprint"), Error);
 }
 
+TEST(Scan, LowBandwidthProfileCarriesItsFields) {
+  const Scene scene = groundOnly();
+  const EmbreeScene embree(scene);
+  SensorSpec spec = idealSensor(32, 256);
+  spec.rangeNoiseSigma = 0.008;
+  spec.intensity.ambientLevel = 20000;  // beyond the 8-bit near-IR's 4080
+  spec.profile = DataProfile::kRng15Rfl8Nir8;
+  const Cloud cloud = Scanner(spec).scan(embree, poseAt({0, 0, 1.5}), 1, 0);
+  std::size_t returns = 0;
+  for (const OusterPoint& p : cloud.points) {
+    EXPECT_EQ(p.ambient % 16, 0) << p.ambient;
+    EXPECT_LE(p.ambient, 4080);
+    if (!std::isfinite(p.x)) continue;
+    ++returns;
+    EXPECT_EQ(p.range % 8, 0u) << p.range;
+    EXPECT_EQ(p.intensity, 0.0f);
+  }
+  EXPECT_GT(returns, 1000u);
+  spec.maxRange = 300;
+  EXPECT_THROW(validateSensor(spec, "lb"), Error);
+}
+
 TEST(Scan, RangeIsQuantizedToResolution) {
   const Scene scene = groundOnly();
   const EmbreeScene embree(scene);

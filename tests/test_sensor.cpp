@@ -150,6 +150,10 @@ TEST(SensorFile, YamlErrorsNameFileLineAndFix) {
   expectLoadError(writeTemp("bad-range.yaml", "beams: {count: 4}\nrange: {min_m: 5, max_m: 1}\n"),
                   "min range < max range");
   expectLoadError(writeTemp("bad-type.yaml", "beams: {count: four}\n"), ":1: 'count' must be a whole number");
+  expectLoadError(writeTemp("dual.yaml", "beams: {count: 4}\nprofile: RNG19_RFL8_SIG16_NIR16_DUAL\n"),
+                  ":2: profile 'RNG19_RFL8_SIG16_NIR16_DUAL': the dual-return profiles are not modelled yet");
+  expectLoadError(writeTemp("lb-range.yaml", "beams: {count: 4}\nprofile: RNG15_RFL8_NIR8\nrange: {max_m: 300}\n"),
+                  "encodes ranges up to 262.136 m");
   expectLoadError((std::filesystem::temp_directory_path() / "absent-sensor.yaml").string(), "cannot open");
 }
 

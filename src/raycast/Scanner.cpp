@@ -171,6 +171,11 @@ Cloud Scanner::scan(const EmbreeScene& scene, const Pose& sensorPose, std::uint6
   const float beamOffset = beams_.beamOriginOffset();
   const float maxCast = static_cast<float>(s.maxRange + 6.0 * s.rangeNoiseSigma + 1.0);
   const double sigmaDivergence = s.divergenceFwhmDeg * M_PI / 180.0 / 2.354820045;
+  // The low-bandwidth profile: 8 mm range steps, 8-bit near-IR (scaled by 16), no signal field.
+  const bool lowBandwidth = s.profile == DataProfile::kRng15Rfl8Nir8;
+  auto nearIr = [lowBandwidth](std::uint16_t counts) {
+    return lowBandwidth ? static_cast<std::uint16_t>(std::min(255, (counts + 8) / 16) * 16) : counts;
+  };
   const Eigen::Matrix4f lidarToOutput =
       options.frame == PointFrame::kSensor ? Eigen::Matrix4f(s.lidarToSensor.matrix().cast<float>())
                                            : Eigen::Matrix4f(Eigen::Matrix4f::Identity());
@@ -214,7 +219,7 @@ Cloud Scanner::scan(const EmbreeScene& scene, const Pose& sensorPose, std::uint6
         p.range = 0;
         p.label = 0;
         p.instance = 0;
-        p.ambient = toCounts(s.intensity.skyAmbient);
+        p.ambient = nearIr(toCounts(s.intensity.skyAmbient));
 
         const Eigen::Vector3f direction = beams_.direction(row, m);
         const Eigen::Vector3f& worldDirection = worldDirections[static_cast<std::size_t>(row)];
@@ -266,6 +271,7 @@ Cloud Scanner::scan(const EmbreeScene& scene, const Pose& sensorPose, std::uint6
         }
         double range = hit.distance + beamOffset + sigma * noise.normal();
         if (s.rangeResolution > 0) range = std::round(range / s.rangeResolution) * s.rangeResolution;
+        if (lowBandwidth) range = std::round(range / 0.008) * 0.008;
         if (range < s.minRange || range > s.maxRange) continue;
 
         // Photon shot noise on the signal, then the three dropout mechanisms.
@@ -290,11 +296,11 @@ Cloud Scanner::scan(const EmbreeScene& scene, const Pose& sensorPose, std::uint6
         p.y = out.y();
         p.z = out.z();
         p.range = static_cast<std::uint32_t>(std::lround(range * 1000.0));
-        p.intensity = static_cast<float>(signal);
+        p.intensity = lowBandwidth ? 0.0f : static_cast<float>(signal);
         p.reflectivity = static_cast<std::uint16_t>(
             std::clamp(std::lround(100.0 * surface.reflectivity * hit.cosIncidence), 0L, 255L));
         const double ambient = s.intensity.ambientLevel * surface.reflectivity;
-        p.ambient = toCounts(ambient + std::sqrt(ambient) * noise.normal());
+        p.ambient = nearIr(toCounts(ambient + std::sqrt(ambient) * noise.normal()));
         p.label = static_cast<std::uint32_t>(surface.semantic);
         p.instance = surface.instance;
       }

@@ -106,6 +106,18 @@ SensorSpec readTrellisSensor(const YAML::Node& root, const std::string& file, co
   if (const YAML::Node n = top.child("lidar_to_sensor_transform"))
     s.lidarToSensor = poseFromVendorMatrix(top, n, "lidar_to_sensor_transform");
 
+  if (top.has("profile")) {
+    const std::string profile = top.text("profile", "");
+    if (profile == "RNG19_RFL8_SIG16_NIR16")
+      s.profile = DataProfile::kRng19Rfl8Sig16Nir16;
+    else if (profile == "RNG15_RFL8_NIR8")
+      s.profile = DataProfile::kRng15Rfl8Nir8;
+    else if (profile.find("DUAL") != std::string::npos)
+      top.fail(top.child("profile"), "profile '" + profile + "': the dual-return profiles are not modelled yet "
+                                     "(write RNG19_RFL8_SIG16_NIR16 or RNG15_RFL8_NIR8)");
+    else
+      top.fail(top.child("profile"), "profile '" + profile + "' is not one of RNG19_RFL8_SIG16_NIR16, RNG15_RFL8_NIR8");
+  }
   if (const YAML::Node n = top.child("range")) {
     YamlMap range(n, file, "'range'");
     s.minRange = range.number("min_m", s.minRange);

@@ -57,6 +57,12 @@ struct MotionSpec {
 // kFileOnly: the file's shifts follow neither rule (FW 1.x), so none can be derived for another W.
 enum class PixelShiftRule { kSubtractMinimum, kSigned, kFileOnly };
 
+// Ouster lidar data profiles (the fields a packet carries). The default carries 19-bit range in
+// mm, 8-bit reflectivity, 16-bit signal and near-IR; the low-bandwidth profile 15-bit range in
+// 8 mm steps (at most 262.136 m), 8-bit reflectivity, 8-bit near-IR (the SDK scales it by 16) and
+// no signal (ouster-ros then writes intensity 0).
+enum class DataProfile { kRng19Rfl8Sig16Nir16, kRng15Rfl8Nir8 };
+
 struct SensorSpec {
   std::string name = "OS1-128 (nominal)";
   std::vector<double> altitudeDeg;  // per beam, row 0 = top beam
@@ -80,6 +86,7 @@ struct SensorSpec {
   IntensitySpec intensity;
   MotionSpec motion;
   RealismSpec realism;
+  DataProfile profile = DataProfile::kRng19Rfl8Sig16Nir16;
   Pose lidarToSensor = Pose::Identity();
 
   int beams() const { return static_cast<int>(altitudeDeg.size()); }
