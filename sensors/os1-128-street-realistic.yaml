@@ -21,5 +21,11 @@ divergence:
   merge_distance_m: 0.3
 dropout:
   min_signal: 2
+# Near-IR in daylight, set from the real frames: sky pixels read a median 480, surfaces of
+# reflectivity ~80 about 2400 (ambient = ambient_level x reflectivity has no skylight offset, so
+# dark surfaces stay below the real ~560).
+intensity:
+  ambient_level: 3000
+  sky_ambient: 480
 motion:
   linear_velocity: [-0.7, 0, 0]

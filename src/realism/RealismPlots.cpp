@@ -77,7 +77,7 @@ void drawPanel(RgbImage& image, int left, int top, int width, int height, const 
       if (i + 1 < y.size() && i + 1 < count && std::isfinite(y[i + 1]))
         line(image, xAt(i), yAt(y[i]), xAt(i + 1), yAt(y[i + 1]), colour);
     }
-    const int legendY = plotTop + plotHeight + 26 + 0 * static_cast<int>(s);
+    const int legendY = plotTop + plotHeight + 26;
     const int legendX = plotLeft + static_cast<int>(s) * (plotWidth / static_cast<int>(std::max<std::size_t>(1, panel.series.size())));
     line(image, legendX, legendY + 4, legendX + 16, legendY + 4, colour);
     drawText(image, legendX + 22, legendY, panel.series[s].name, colour);
