@@ -1,7 +1,7 @@
 # sensors/os1-128-street.yaml with the realistic effects on (sensors/README.md, "Realistic
 # effects"): the beam's footprint (divergence sub-rays merged into one pulse), signal-limited
 # range noise and the weak-return threshold. The three numbers that are not the vendor's
-# (signal_noise_at_10m_m, signal_noise_exponent, merge_distance_m, min_signal) were fitted once against the real
+# (signal_noise_at_10m_m, signal_noise_exponent, merge_distance_m, min_signal) were fitted in two passes against the real
 # frames of ../shared/reference/real-os1 with tools/realism-street.sh; README "Realism" shows the
 # residual differences.
 name: OS1-128 (unit 122201000998, 1024x10, low-bandwidth, moving, realistic effects)
