@@ -8,7 +8,7 @@ name: OS1-128 (unit 122201000998, 1024x10, low-bandwidth, moving, realistic effe
 metadata: os1-128-122201000998.json
 profile: RNG15_RFL8_NIR8
 range:
-  min_m: 0.5
+  min_m: 0.8   # the OS1 datasheet's minimum range (the nearest real return, the carrier, is at 1.26 m)
   max_m: 250.0
   noise_sigma_m: 0.008
   resolution_m: 0.001
