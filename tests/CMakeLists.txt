@@ -45,6 +45,10 @@ trellis_add_test(test_dataset_folder_cli SOURCES test_dataset_folder_cli.cpp LIB
 add_dependencies(test_dataset_folder_cli trellis)
 trellis_add_test(test_scene_authoring SOURCES test_scene_authoring.cpp LIBS trellis_raycast)
 trellis_add_test(test_render SOURCES test_render.cpp LIBS trellis_render)
+trellis_add_test(test_realism SOURCES test_realism.cpp LIBS trellis_realism)
+# `trellis realism` on a generated dataset.
+trellis_add_test(test_realism_cli SOURCES test_realism_cli.cpp LIBS trellis_core)
+add_dependencies(test_realism_cli trellis)
 trellis_add_test(test_scene_builders SOURCES test_scene_builders.cpp LIBS trellis_raycast)
 trellis_add_test(test_scene_cli SOURCES test_scene_cli.cpp LIBS trellis_core)
 add_dependencies(test_scene_cli trellis)

@@ -12,5 +12,6 @@ void addBenchCommand(CLI::App& app);
 void addSceneCommands(CLI::App& app);  // validate, scene export, scene bench
 void addDatasetCommand(CLI::App& app);
 void addExportCommand(CLI::App& app);  // clouds as PLY
+void addRealismCommand(CLI::App& app);  // real vs simulated scan statistics
 
 }  // namespace trellis::cli

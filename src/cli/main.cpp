@@ -27,6 +27,7 @@ int main(int argc, char** argv) {
   trellis::cli::addSceneCommands(app);
   trellis::cli::addDatasetCommand(app);
   trellis::cli::addExportCommand(app);
+  trellis::cli::addRealismCommand(app);
 
   try {
     app.parse(argc, argv);
