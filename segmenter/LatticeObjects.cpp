@@ -75,14 +75,59 @@ constexpr float kFringe = 0.1f;  // m
 
 // 3D cells of side `leaf`, keyed for an open-addressing table (21 bits per axis).
 using Cell = std::array<std::int64_t, 3>;
+// floor(v / leaf) as an integer. Coordinates are clamped to +-1e6 cells first, so a wild point
+// (1e30 m) folds into a far cell instead of overflowing the conversion; no lattice is that big.
+std::int64_t cellIndex(float v, float leaf) {
+  const float c = std::clamp(v / leaf, -1e6f, 1e6f);
+  const auto truncated = static_cast<std::int64_t>(c);  // toward zero; floor is one less below
+  return truncated - (c < static_cast<float>(truncated));
+}
 Cell cellOf(const Eigen::Vector3f& p, float leaf) {
-  return {static_cast<std::int64_t>(std::floor(p.x() / leaf)), static_cast<std::int64_t>(std::floor(p.y() / leaf)),
-          static_cast<std::int64_t>(std::floor(p.z() / leaf))};
+  return {cellIndex(p.x(), leaf), cellIndex(p.y(), leaf), cellIndex(p.z(), leaf)};
 }
 std::uint64_t cellKey(std::int64_t x, std::int64_t y, std::int64_t z) {
   return (static_cast<std::uint64_t>(x & 0x1FFFFF) << 42) | (static_cast<std::uint64_t>(y & 0x1FFFFF) << 21) |
          static_cast<std::uint64_t>(z & 0x1FFFFF);
 }
+std::uint64_t cellKey(const Cell& c) { return cellKey(c[0], c[1], c[2]); }
+
+// A set of cells in an open-addressing table (std::unordered_map's nodes cost more than the
+// whole object test), each holding one point index.
+class CellTable {
+ public:
+  static constexpr std::uint64_t kFree = ~0ull;
+  explicit CellTable(std::size_t cells) {
+    std::size_t slots = 64;
+    while (slots < 2 * cells) slots *= 2;
+    keys_.assign(slots, kFree);
+    holder_.assign(slots, -1);
+  }
+  // The slot of key k: where it is, or the free slot where it would go.
+  std::size_t slotOf(std::uint64_t k) const {
+    const std::size_t mask = keys_.size() - 1;
+    std::size_t s = static_cast<std::size_t>(mix64(k)) & mask;  // every key bit reaches the slot
+    while (keys_[s] != kFree && keys_[s] != k) s = (s + 1) & mask;
+    return s;
+  }
+  bool holds(std::size_t slot) const { return keys_[slot] != kFree; }
+  int holder(std::size_t slot) const { return holder_[slot]; }
+  void put(std::size_t slot, std::uint64_t k, int point) {
+    keys_[slot] = k;
+    holder_[slot] = point;
+  }
+
+ private:
+  std::vector<std::uint64_t> keys_;
+  std::vector<int> holder_;
+};
+
+// The 13 neighbours of a cell on one side of it: with the other 13 they make the 26, and a
+// symmetric relation (joining two objects) needs each pair once.
+constexpr std::array<std::array<int, 3>, 13> kHalfNeighbours = {{{1, -1, -1}, {1, -1, 0}, {1, -1, 1},
+                                                                 {1, 0, -1},  {1, 0, 0},  {1, 0, 1},
+                                                                 {1, 1, -1},  {1, 1, 0},  {1, 1, 1},
+                                                                 {0, 1, -1},  {0, 1, 0},  {0, 1, 1},
+                                                                 {0, 0, 1}}};
 
 class LatticeVote {
  public:
@@ -137,9 +182,10 @@ class LatticeVote {
     return std::max(static_cast<float>(config_.minLink),
                     static_cast<float>(config_.linkPixels) * footprint_ * range(i));
   }
+  // The point in row r, column c; c may be up to one image width outside [0, width): it wraps.
   int pixel(int r, int c) const {
-    c %= image_.width;
     if (c < 0) c += image_.width;
+    else if (c >= image_.width) c -= image_.width;
     return image_.point[static_cast<std::size_t>(r * image_.width + c)];
   }
 
@@ -184,7 +230,7 @@ class LatticeVote {
       const float widest = std::max(static_cast<float>(config_.maxMemberWidth), 2.0f * footprint_ * r);
       if (width > widest) {  // wide whatever lies beyond its ends
         for (int i : run_) ++wideDirections_[static_cast<std::size_t>(i)];
-        if (columns_) markFlat();
+        if (columns_ && joining_) markFlat();  // flatness only tells surfaces (run), not slenderShare
       } else if (run_.size() >= 2 && bounded(first, before) && bounded(last, beyond)) {
         // (a lone pixel shows no width: a member must span two to be seen as one)
         for (int i : run_) slender_[static_cast<std::size_t>(i)] = 1;
@@ -242,8 +288,10 @@ class LatticeVote {
     for (int c = 0; c < w; ++c) {  // columns and diagonals, from the top row down
       line_.assign(1, kBorder);
       bool any = false;
-      for (int r = 0; r < h; ++r) {
-        line_.push_back(pixel(r, c + d.dc * r));
+      for (int r = 0, column = c; r < h; ++r, column += d.dc) {
+        if (column < 0) column += w;  // a diagonal wraps around 360 deg
+        else if (column >= w) column -= w;
+        line_.push_back(pixel(r, column));
         any = any || isCandidate(line_.back());
       }
       line_.push_back(kBorder);
@@ -331,28 +379,30 @@ class LatticeVote {
     for (std::size_t i = 0; i < n; ++i) count += surface_[i];
     fringe_.assign(n, 0);
     if (count == 0) return;
-    std::size_t slots = 64;
-    while (slots < 2 * count) slots *= 2;
-    constexpr std::uint64_t kFree = ~0ull;
-    std::vector<std::uint64_t> keys(slots, kFree);
-    const auto slotOf = [&](std::uint64_t k) {
-      std::size_t s = static_cast<std::size_t>(mix64(k)) & (slots - 1);
-      while (keys[s] != kFree && keys[s] != k) s = (s + 1) & (slots - 1);
-      return s;
-    };
+    // The surface's cells, then those cells grown by one cell each way: a point is fringe when
+    // its own cell is in the grown set (one lookup per point instead of 27).
+    CellTable surfaceCells(count);
+    std::vector<Cell> cells;
     for (std::size_t i = 0; i < n; ++i) {
       if (!surface_[i]) continue;
       const Cell c = cellOf(cloud_.points[i], kFringe);
-      const std::uint64_t k = cellKey(c[0], c[1], c[2]);
-      keys[slotOf(k)] = k;
+      const std::uint64_t k = cellKey(c);
+      const std::size_t s = surfaceCells.slotOf(k);
+      if (surfaceCells.holds(s)) continue;
+      surfaceCells.put(s, k, 0);
+      cells.push_back(c);
     }
+    CellTable near(27 * cells.size());
+    for (const Cell& c : cells)
+      for (std::int64_t dx = -1; dx <= 1; ++dx)
+        for (std::int64_t dy = -1; dy <= 1; ++dy)
+          for (std::int64_t dz = -1; dz <= 1; ++dz) {
+            const std::uint64_t k = cellKey(c[0] + dx, c[1] + dy, c[2] + dz);
+            near.put(near.slotOf(k), k, 0);
+          }
     for (std::size_t i = 0; i < n; ++i) {
       if (surface_[i] || !isCandidate(static_cast<int>(i))) continue;
-      const Cell c = cellOf(cloud_.points[i], kFringe);
-      for (std::int64_t dx = -1; dx <= 1 && !fringe_[i]; ++dx)
-        for (std::int64_t dy = -1; dy <= 1 && !fringe_[i]; ++dy)
-          for (std::int64_t dz = -1; dz <= 1 && !fringe_[i]; ++dz)
-            fringe_[i] = keys[slotOf(cellKey(c[0] + dx, c[1] + dy, c[2] + dz))] != kFree;
+      fringe_[i] = near.holds(near.slotOf(cellKey(cellOf(cloud_.points[i], kFringe))));
     }
   }
 
@@ -369,47 +419,33 @@ class LatticeVote {
   }
 
   // Pieces of one object split in the image by something in front of them (a post across a
-  // beam) are joined when they come within join_distance in 3D: one voxel grid, 26 neighbours,
-  // in an open-addressing table (std::unordered_map's nodes cost more than the whole test).
-  // take(i): whether point i joins; join(a, b): unites two points' sets.
+  // beam) are joined when they come within join_distance in 3D: one voxel grid, each occupied
+  // cell joined to its occupied neighbours. take(i): whether point i joins; join(a, b): unites
+  // two points' sets.
   template <typename Take, typename Join>
   void joinInSpace(Take take, Join join) {
     const float leaf = static_cast<float>(config_.joinDistance);
     std::size_t count = 0;
     for (std::size_t i = 0; i < cloud_.points.size(); ++i) count += take(static_cast<int>(i));
-    std::size_t slots = 64;
-    while (slots < 2 * count) slots *= 2;
-    constexpr std::uint64_t kFree = ~0ull;
-    std::vector<std::uint64_t> keys(slots, kFree);
-    std::vector<int> holder(slots, -1);
-    const auto slotOf = [&](std::uint64_t k) {
-      std::size_t s = static_cast<std::size_t>(mix64(k)) & (slots - 1);  // every key bit reaches the slot
-      while (keys[s] != kFree && keys[s] != k) s = (s + 1) & (slots - 1);
-      return s;
-    };
-    std::vector<Cell> cells;
+    CellTable table(count);
+    std::vector<std::pair<Cell, int>> cells;  // each occupied cell and the point holding it
     for (std::size_t i = 0; i < cloud_.points.size(); ++i) {
       if (!take(static_cast<int>(i))) continue;
       const Cell cell = cellOf(cloud_.points[i], leaf);
-      const std::uint64_t k = cellKey(cell[0], cell[1], cell[2]);
-      const std::size_t s = slotOf(k);
-      if (keys[s] == kFree) {
-        keys[s] = k;
-        holder[s] = static_cast<int>(i);
-        cells.push_back(cell);
+      const std::uint64_t k = cellKey(cell);
+      const std::size_t s = table.slotOf(k);
+      if (!table.holds(s)) {
+        table.put(s, k, static_cast<int>(i));
+        cells.emplace_back(cell, static_cast<int>(i));
       } else {
-        join(holder[s], static_cast<int>(i));
+        join(table.holder(s), static_cast<int>(i));
       }
     }
-    for (const auto& cell : cells) {
-      const int here = holder[slotOf(cellKey(cell[0], cell[1], cell[2]))];
-      for (std::int64_t dx = -1; dx <= 1; ++dx)
-        for (std::int64_t dy = -1; dy <= 1; ++dy)
-          for (std::int64_t dz = -1; dz <= 1; ++dz) {
-            const std::size_t s = slotOf(cellKey(cell[0] + dx, cell[1] + dy, cell[2] + dz));
-            if (keys[s] != kFree) join(here, holder[s]);
-          }
-    }
+    for (const auto& [cell, here] : cells)
+      for (const auto& d : kHalfNeighbours) {
+        const std::size_t s = table.slotOf(cellKey(cell[0] + d[0], cell[1] + d[1], cell[2] + d[2]));
+        if (table.holds(s)) join(here, table.holder(s));
+      }
   }
 
   // An object stays when enough of it is slender, counting only points whose shape was seen:
