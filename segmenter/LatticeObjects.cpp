@@ -6,6 +6,7 @@
 #include <cstdint>
 
 #include "trellis/core/Rng.hpp"
+#include "trellis/segmenter/CellIndex.hpp"
 #include "trellis/segmenter/ClusterShape.hpp"
 
 namespace trellis::segmenter {
@@ -75,15 +76,8 @@ constexpr float kFringe = 0.1f;  // m
 
 // 3D cells of side `leaf`, keyed for an open-addressing table (21 bits per axis).
 using Cell = std::array<std::int64_t, 3>;
-// floor(v / leaf) as an integer. Coordinates are clamped to +-1e6 cells first, so a wild point
-// (1e30 m) folds into a far cell instead of overflowing the conversion; no lattice is that big.
-std::int64_t cellIndex(float v, float leaf) {
-  const float c = std::clamp(v / leaf, -1e6f, 1e6f);
-  const auto truncated = static_cast<std::int64_t>(c);  // toward zero; floor is one less below
-  return truncated - (c < static_cast<float>(truncated));
-}
 Cell cellOf(const Eigen::Vector3f& p, float leaf) {
-  return {cellIndex(p.x(), leaf), cellIndex(p.y(), leaf), cellIndex(p.z(), leaf)};
+  return {cellIndex(p.x() / leaf), cellIndex(p.y() / leaf), cellIndex(p.z() / leaf)};
 }
 std::uint64_t cellKey(std::int64_t x, std::int64_t y, std::int64_t z) {
   return (static_cast<std::uint64_t>(x & 0x1FFFFF) << 42) | (static_cast<std::uint64_t>(y & 0x1FFFFF) << 21) |

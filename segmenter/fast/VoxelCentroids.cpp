@@ -3,6 +3,8 @@
 #include <cmath>
 #include <cstdint>
 
+#include "trellis/segmenter/CellIndex.hpp"
+
 namespace trellis::segmenter {
 
 namespace {
@@ -40,7 +42,7 @@ void voxelCentroids(const std::vector<Eigen::Vector3f>& points, const std::vecto
     const Eigen::Vector3f& p = points[static_cast<std::size_t>(id)];
     // Leaf coordinates as pcl::VoxelGrid computes them (floor(p / leaf)), 21 bits per axis.
     const auto cell = [inverse](float v) {
-      return static_cast<std::uint64_t>(static_cast<std::int64_t>(std::floor(v * inverse)) + (1 << 20)) &
+      return static_cast<std::uint64_t>(cellIndex(v * inverse) + (1 << 20)) &
              0x1FFFFFull;
     };
     const std::uint64_t key = cell(p.x()) | (cell(p.y()) << 21) | (cell(p.z()) << 42);
