@@ -125,6 +125,6 @@ add_library(trellis_realism
   realism/ScanImage.cpp
   realism/RealismStats.cpp
   realism/RealismPlots.cpp)
-target_link_libraries(trellis_realism PUBLIC trellis_io PRIVATE trellis_render trellis_picture trellis_warnings)
+target_link_libraries(trellis_realism PUBLIC trellis_io PRIVATE trellis_picture trellis_warnings)
 target_sources(trellis PRIVATE cli/RealismCommand.cpp)
 target_link_libraries(trellis PRIVATE trellis_realism)

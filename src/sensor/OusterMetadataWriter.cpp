@@ -61,6 +61,9 @@ std::string ousterMetadataJson(const SensorSpec& sensor, const std::string& gene
       .raw("beam_to_lidar_transform", vendorMatrix(beamToLidar))
       .raw("lidar_origin_to_beam_origin_mm", millimetres(sensor.beamOriginM))
       .end();
+  // Every nested-layout file a sensor writes has this section (the reader requires it); a
+  // simulated sensor has no reflectivity calibration.
+  json.beginObject("calibration_status").beginObject("reflectivity").text("timestamp", "").boolean("valid", false).end().end();
   json.beginObject("config_params")
       .raw("azimuth_window", "[0, 360000]")
       .text("lidar_mode", std::to_string(sensor.columns) + "x" + exactNumber(sensor.frameRateHz))
@@ -72,7 +75,14 @@ std::string ousterMetadataJson(const SensorSpec& sensor, const std::string& gene
       .count("pixels_per_column", static_cast<std::uint64_t>(sensor.beams()))
       .end();
   json.beginObject("lidar_intrinsics").raw("lidar_to_sensor_transform", vendorMatrix(sensor.lidarToSensor)).end();
-  json.beginObject("sensor_info").text("build_rev", generator).text("prod_line", sensor.name).end();
+  // build_rev is the firmware, and readers take the pixel-shift convention from it: the nested
+  // layout written here is firmware 2.4's, so it says v2.4.0 (shifts kept signed). The generator
+  // goes to image_rev, the firmware image's name in real files.
+  json.beginObject("sensor_info")
+      .text("build_rev", "v2.4.0")
+      .text("image_rev", generator)
+      .text("prod_line", sensor.name)
+      .end();
   json.end();
   return json.str();
 }

@@ -13,8 +13,9 @@ namespace trellis {
 // The file every dataset folder holds beside dataset.yaml.
 inline constexpr const char* kSensorMetadataFile = "sensor-metadata.json";
 
-// `generator` goes to sensor_info.build_rev (e.g. "trellis 0.1.0"). Numbers are written in their
-// shortest exact form, so reading the file back gives the same doubles.
+// `generator` goes to sensor_info.image_rev (e.g. "trellis 0.1.0"; build_rev, the firmware, is
+// v2.4.0, the first with this layout). Numbers are written in their shortest exact form, so
+// reading the file back gives the same doubles.
 std::string ousterMetadataJson(const SensorSpec& sensor, const std::string& generator);
 
 }  // namespace trellis

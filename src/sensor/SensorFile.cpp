@@ -184,10 +184,12 @@ void readBeamOrigin(const YamlMap& top, const YAML::Node& root, SensorSpec& s) {
   if (!startsWith(s.firmware, "v1.") || !product || !product.IsScalar())
     top.fail("Ouster metadata lacks 'lidar_origin_to_beam_origin_mm' (and 'beam_to_lidar_transform')");
   const std::string line = product.Scalar();
-  s.beamOriginM = startsWith(line, "OS-0-")   ? 0.02767
-                  : startsWith(line, "OS-1-") ? 0.015806
-                  : startsWith(line, "OS-2-") ? 0.013762
-                                              : 0.012163;
+  // In millimetres, converted as a file's value is (so a written and re-read file matches).
+  const double designMm = startsWith(line, "OS-0-")   ? 27.67
+                          : startsWith(line, "OS-1-") ? 15.806
+                          : startsWith(line, "OS-2-") ? 13.762
+                                                      : 12.163;
+  s.beamOriginM = designMm * 1e-3;
 }
 
 // The firmware's rule, checked against the file's own shifts (they are the truth at its column

@@ -38,7 +38,7 @@ void expectSameGeometry(const SensorSpec& a, const SensorSpec& b, const std::str
 
 std::vector<fs::path> sensorFiles() {
   std::vector<fs::path> files;
-  for (const char* folder : {"/sensors", "/../shared/reference/ouster-metadata"}) {
+  for (const char* folder : {"/sensors", "/tests/data/ouster-metadata"}) {
     const fs::path dir = fs::path(kSource + folder);
     if (!fs::is_directory(dir)) continue;
     for (const auto& entry : fs::directory_iterator(dir))
@@ -79,7 +79,8 @@ TEST(OusterMetadataWriter, HoldsTheVendorSections) {
   EXPECT_EQ(root["lidar_data_format"]["pixel_shift_by_row"][0].as<int>(), 12);
   EXPECT_EQ(root["lidar_intrinsics"]["lidar_to_sensor_transform"][11].as<double>(), 36.18);
   EXPECT_EQ(root["config_params"]["lidar_mode"].as<std::string>(), "512x10");
-  EXPECT_EQ(root["sensor_info"]["build_rev"].as<std::string>(), "trellis 1.2.3");
+  EXPECT_EQ(root["sensor_info"]["image_rev"].as<std::string>(), "trellis 1.2.3");
+  EXPECT_EQ(root["sensor_info"]["build_rev"].as<std::string>(), "v2.4.0");
 }
 
 TEST(OusterMetadataWriter, DatasetMetadataRegeneratesTheSameClouds) {
