@@ -13,6 +13,8 @@ packages=(
   python3 python3-numpy python3-open3d python3-yaml pcl-tools chromium cloudcompare xvfb xauth
   # The Python package (src/python/): pybind11 bindings, its pytest tests, the PyTorch stream.
   python3-dev pybind11-dev python3-pybind11 python3-pytest python3-torch
+  # tools/bench-segment-instructions.sh counts instructions with callgrind.
+  valgrind
   # The Slurm self-test runs a one-node cluster.
   slurm-wlm munge
 )
