@@ -14,6 +14,7 @@ add_library(trellis_sensor
   sensor/SensorSpec.cpp
   sensor/SensorFile.cpp
   sensor/BeamTable.cpp
+  sensor/PointFrame.cpp
   sensor/ScanGeometryOf.cpp
   sensor/OusterMetadataWriter.cpp)
 
@@ -77,7 +78,8 @@ target_include_directories(trellis_scene SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})
 
 add_library(trellis_raycast
   raycast/EmbreeScene.cpp
-  raycast/Scanner.cpp)
+  raycast/Scanner.cpp
+  raycast/ScanOptionNames.cpp)
 target_link_libraries(trellis_raycast PUBLIC trellis_scene trellis_sensor embree TBB::tbb
   PRIVATE trellis_warnings)
 

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <exception>
 #include <filesystem>
-#include <fstream>
 #include <map>
 
 #include <tbb/parallel_for.h>
@@ -25,14 +24,8 @@ struct ClassifiedCloud {
 // dataset; empty otherwise.
 std::map<std::string, Pose> manifestPoses(const std::string& truthDir) {
   std::map<std::string, Pose> poses;
-  const std::filesystem::path path = std::filesystem::path(truthDir) / kManifestFile;
-  std::ifstream manifest(path);
-  std::string line;
-  for (int n = 1; std::getline(manifest, line); ++n) {
-    if (line.empty()) continue;
-    const CloudRecord record = parseRecordLine(line, path.string() + ":" + std::to_string(n));
+  for (const CloudRecord& record : readManifest(truthDir))
     if (!record.files.empty()) poses[std::filesystem::path(record.files.front().first).stem().string()] = record.sensorPose;
-  }
   return poses;
 }
 

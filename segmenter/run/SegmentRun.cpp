@@ -51,9 +51,8 @@ std::optional<ScanGeometry> datasetScanGeometry(const std::string& inputDir) {
   // still what they are, only their grid is unknown, as for any other folder of clouds.
   if (metadata.empty() && !sensorTextMetadataName(info->sensorFile).empty()) return std::nullopt;
   const SensorSpec sensor = sensorFromText(info->sensorFile, source, metadata);
-  // The frame the points were written in (generate --frame): the lidar frame, or Ouster's sensor
-  // frame, whose origin sits lidarToSensor below the beams.
-  return scanGeometryOf(sensor, info->frame == "lidar" ? Pose::Identity() : sensor.lidarToSensor);
+  // The frame the points were written in (generate --frame).
+  return scanGeometryOf(sensor, pointFrameNamed(info->frame, (fs::path(inputDir) / kDatasetYamlFile).string() + ": frame"));
 }
 
 SegmentRunResult segmentDataset(const Segmenter& segmenter, const SegmentRunOptions& options) {

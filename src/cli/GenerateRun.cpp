@@ -2,7 +2,6 @@
 
 #include <unistd.h>
 
-#include <array>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -26,17 +25,6 @@ namespace trellis::cli {
 namespace {
 
 namespace fs = std::filesystem;
-
-template <typename Enum, std::size_t N>
-Enum choose(const std::string& option, const std::string& value,
-            const std::array<std::pair<const char*, Enum>, N>& choices) {
-  std::string names;
-  for (const auto& [name, e] : choices) {
-    if (value == name) return e;
-    names += (names.empty() ? "" : ", ") + std::string(name);
-  }
-  throw Error(option + ": unknown value '" + value + "' (" + names + ")");
-}
 
 // Everything a cloud depends on, and nothing a run or shard differs in (no threads, no paths of
 // the output), so that shards merge into exactly a one-process run.
@@ -108,15 +96,9 @@ class ProgressPrinter {
 void runGenerate(const GenerateArgs& args) {
   if (args.count < 1) throw Error("--count must be at least 1 (got " + std::to_string(args.count) + ")");
   if (args.threads < 0) throw Error("--threads must be >= 0 (0 = all cores)");
-  ScanOptions scan;
-  scan.frame = choose<PointFrame, 2>("--frame", args.frame, {{{"sensor", PointFrame::kSensor}, {"lidar", PointFrame::kLidar}}});
-  scan.layout = choose<CloudLayoutKind, 2>(
-      "--layout", args.layout, {{{"organized", CloudLayoutKind::kOrganized}, {"dense", CloudLayoutKind::kDense}}});
-  scan.order = choose<ColumnOrder, 2>(
-      "--order", args.order, {{{"destaggered", ColumnOrder::kDestaggered}, {"staggered", ColumnOrder::kStaggered}}});
+  const ScanOptions scan = scanOptionsNamed(args.frame, args.layout, args.order, "--");
   DatasetOptions options;
-  if (!parsePcdEncoding(args.encoding, options.encoding))
-    throw Error("--encoding: unknown value '" + args.encoding + "' (binary, binary_compressed, ascii)");
+  options.encoding = pcdEncodingNamed(args.encoding, "--encoding");
   if (!args.shard.empty()) options.shard = parseShard(args.shard, args.contiguous);
 
   // Read and check every input before touching the output folder.

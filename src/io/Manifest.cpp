@@ -1,6 +1,8 @@
 #include "trellis/io/Manifest.hpp"
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 
 #include <yaml-cpp/yaml.h>
 
@@ -69,6 +71,16 @@ CloudRecord parseRecordLine(const std::string& line, const std::string& where) {
   }
   if (record.files.empty()) throw Error(where + ": manifest record lists no files");
   return record;
+}
+
+std::vector<CloudRecord> readManifest(const std::string& dir) {
+  const std::string path = (std::filesystem::path(dir) / kManifestFile).string();
+  std::vector<CloudRecord> records;
+  std::ifstream in(path);
+  std::string line;
+  for (std::size_t n = 1; std::getline(in, line); ++n)
+    if (!line.empty()) records.push_back(parseRecordLine(line, path + ":" + std::to_string(n)));
+  return records;
 }
 
 }  // namespace trellis

@@ -6,16 +6,16 @@
 #include <pcl/io/pcd_io.h>
 
 #include "trellis/core/Error.hpp"
+#include "trellis/core/NamedChoice.hpp"
 #include "trellis/io/AtomicFile.hpp"
 
 namespace trellis {
 
-bool parsePcdEncoding(const std::string& name, PcdEncoding& out) {
-  if (name == "binary") out = PcdEncoding::kBinary;
-  else if (name == "binary_compressed") out = PcdEncoding::kBinaryCompressed;
-  else if (name == "ascii") out = PcdEncoding::kAscii;
-  else return false;
-  return true;
+PcdEncoding pcdEncodingNamed(const std::string& name, const std::string& option) {
+  return namedChoice<PcdEncoding, 3>(option, name,
+                                     {{{"binary", PcdEncoding::kBinary},
+                                       {"binary_compressed", PcdEncoding::kBinaryCompressed},
+                                       {"ascii", PcdEncoding::kAscii}}});
 }
 
 void writeCloud(const std::string& path, const Cloud& cloud, PcdEncoding encoding) {

@@ -9,8 +9,8 @@ namespace trellis {
 
 enum class PcdEncoding { kBinary, kBinaryCompressed, kAscii };
 
-// Parses "binary", "binary_compressed" or "ascii"; false when unknown.
-bool parsePcdEncoding(const std::string& name, PcdEncoding& out);
+// "binary", "binary_compressed" or "ascii"; throws trellis::Error naming `option` otherwise.
+PcdEncoding pcdEncodingNamed(const std::string& name, const std::string& option);
 
 // Throws trellis::Error naming `path` when the file cannot be written.
 void writeCloud(const std::string& path, const Cloud& cloud, PcdEncoding encoding);

@@ -139,9 +139,7 @@ Cloud Scanner::scan(const EmbreeScene& scene, const Pose& sensorPose, std::uint6
   const float beamOffset = beams_.beamOriginOffset();
   const float maxCast = static_cast<float>(s.maxRange + 6.0 * s.rangeNoiseSigma + 1.0);
   const double sigmaDivergence = s.divergenceFwhmDeg * M_PI / 180.0 / 2.354820045;
-  const Eigen::Matrix4f lidarToOutput =
-      options.frame == PointFrame::kSensor ? Eigen::Matrix4f(s.lidarToSensor.matrix().cast<float>())
-                                           : Eigen::Matrix4f(Eigen::Matrix4f::Identity());
+  const Eigen::Matrix4f lidarToOutput = cloudFromLidar(s, options.frame).matrix().cast<float>();
 
   Cloud cloud;
   cloud.width = static_cast<std::uint32_t>(columns);

@@ -4,23 +4,29 @@
 // intensity, ambient, dropout, divergence, motion). Every random draw is keyed by
 // (seed, cloud, row, column), so the scan is identical whatever the thread count.
 #include <cstdint>
+#include <string>
 
 #include "trellis/core/Point.hpp"
 #include "trellis/raycast/EmbreeScene.hpp"
 #include "trellis/sensor/BeamTable.hpp"
+#include "trellis/sensor/PointFrame.hpp"
 #include "trellis/sensor/SensorSpec.hpp"
 
 namespace trellis {
 
-enum class PointFrame { kSensor, kLidar };        // Ouster "sensor" frame (default) or lidar frame
 enum class CloudLayoutKind { kOrganized, kDense };  // rows x columns with NaN holes, or returns only
 enum class ColumnOrder { kDestaggered, kStaggered }; // one column per azimuth, or as fired
 
 struct ScanOptions {
-  PointFrame frame = PointFrame::kSensor;
+  PointFrame frame = PointFrame::kSensor;  // Ouster "sensor" frame (default) or lidar frame
   CloudLayoutKind layout = CloudLayoutKind::kOrganized;
   ColumnOrder order = ColumnOrder::kDestaggered;
 };
+// From the names users write (`trellis generate --frame/--layout/--order`, trellis.Generator's
+// keywords, the values dataset.yaml records); throws trellis::Error naming the option as
+// `optionPrefix` + "frame" and so on ("--" on the command line, "" in Python).
+ScanOptions scanOptionsNamed(const std::string& frame, const std::string& layout, const std::string& order,
+                             const std::string& optionPrefix);
 
 class Scanner {
  public:

@@ -30,7 +30,7 @@ CloudParts cloudParts(pcl::PCLPointCloud2 raw, const std::string& name);
 //  "label_convention", "scan": ScanGeometry or None}: the keyword arguments of trellis.Cloud.
 py::dict cloudDict(const CloudParts& parts);
 
-// A 4x4 float64 array of a pose (world from sensor).
+// A 4x4 float64 array of a pose (world from the cloud's frame).
 py::array_t<double> poseArray(const Pose& pose);
 
 // What the scene drew for a cloud: {"objects[0].count": 20.0, "terrain": "hills", ...}.

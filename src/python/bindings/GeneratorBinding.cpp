@@ -1,6 +1,5 @@
 // Clouds made in-process: the scene and sensor readers, the scanner and dataset/CloudFactory,
 // exactly as `trellis generate` calls them, so cloud i equals OUT/clouds/NNNNNN.pcd.
-#include <array>
 #include <mutex>
 
 #include <pcl/conversions.h>
@@ -19,37 +18,16 @@ namespace trellis::python {
 
 namespace {
 
-template <typename Enum, std::size_t N>
-Enum choose(const char* option, const std::string& value, const std::array<std::pair<const char*, Enum>, N>& choices) {
-  std::string names;
-  for (const auto& [name, e] : choices) {
-    if (value == name) return e;
-    names += (names.empty() ? "" : ", ") + std::string(name);
-  }
-  throw Error(std::string(option) + ": unknown value '" + value + "' (" + names + ")");
-}
-
-ScanOptions scanOptions(const std::string& frame, const std::string& layout, const std::string& order) {
-  ScanOptions options;
-  options.frame = choose<PointFrame, 2>("frame", frame, {{{"sensor", PointFrame::kSensor}, {"lidar", PointFrame::kLidar}}});
-  options.layout = choose<CloudLayoutKind, 2>(
-      "layout", layout, {{{"organized", CloudLayoutKind::kOrganized}, {"dense", CloudLayoutKind::kDense}}});
-  options.order = choose<ColumnOrder, 2>(
-      "order", order, {{{"destaggered", ColumnOrder::kDestaggered}, {"staggered", ColumnOrder::kStaggered}}});
-  return options;
-}
-
 // One scene and sensor, read once; clouds made one at a time (the scanner itself is parallel).
 class Generator {
  public:
   Generator(const std::string& scene, const std::string& sensor, std::uint64_t seed, const std::string& frame,
             const std::string& layout, const std::string& order)
-      : options_(scanOptions(frame, layout, order)),
+      : options_(scanOptionsNamed(frame, layout, order, "")),
         scene_(loadSceneTemplate(scene)),
         scanner_(loadSensorFile(sensor)),
-        // The frame the points are written in, as segmenter/run's datasetScanGeometry reads it.
-        scan_(scanGeometryOf(scanner_.spec(),
-                             options_.frame == PointFrame::kLidar ? Pose::Identity() : scanner_.spec().lidarToSensor)),
+        // The grid in the points' frame, as segmenter/run's datasetScanGeometry reads it.
+        scan_(scanGeometryOf(scanner_.spec(), options_.frame)),
         factory_(scene_, scanner_, options_, seed, 1) {}
 
   py::dict cloud(std::uint64_t index) {
@@ -75,9 +53,7 @@ class Generator {
   }
 
   void write(std::uint64_t index, const std::string& path, const std::string& encodingName) {
-    PcdEncoding encoding;
-    if (!parsePcdEncoding(encodingName, encoding))
-      throw Error("encoding: unknown value '" + encodingName + "' (binary, binary_compressed, ascii)");
+    const PcdEncoding encoding = pcdEncodingNamed(encodingName, "encoding");
     py::gil_scoped_release released;
     writeCloud(path, make(index).cloud, encoding);
   }

@@ -2,7 +2,6 @@
 // folder listing (io/DatasetFolder), manifest records (io/Manifest), and the clouds' scan
 // geometry as `trellis segment` derives it (segmenter/run).
 #include <filesystem>
-#include <fstream>
 
 #include <pybind11/stl.h>
 #include <pybind11/stl/filesystem.h>
@@ -75,15 +74,8 @@ py::dict recordDict(const CloudRecord& record) {
 
 // DIR/manifest.jsonl's records in file order; empty when DIR has none (a plain folder of clouds).
 py::list manifestRecords(const fs::path& dir) {
-  const fs::path path = dir / kManifestFile;
   py::list records;
-  std::ifstream in(path);
-  if (!in) return records;
-  std::string line;
-  for (std::size_t n = 1; std::getline(in, line); ++n) {
-    if (line.empty()) continue;
-    records.append(recordDict(parseRecordLine(line, path.string() + ":" + std::to_string(n))));
-  }
+  for (const CloudRecord& record : readManifest(dir.string())) records.append(recordDict(record));
   return records;
 }
 

@@ -17,7 +17,8 @@ class Cloud:
     labels            semantic class ids (rows, columns) uint32 (CLASSES); the authors' layouts
                       mapped (label > 0 -> structure, else ground); None for an unlabelled cloud
     label_convention  "trellis", "authors_label", "authors_intensity" or "unlabelled"
-    pose              4x4 float64 world-from-sensor (row-major), when known (dataset, generator)
+    pose              4x4 float64 world from the cloud's frame (the manifest pose, README "Pose"),
+                      when known (dataset, generator)
     draws             what the scene drew for this cloud ({"objects[0].count": 20.0, ...})
     scan              ScanGeometry of the sensor, when known; the segmenter uses it
     positive_classes  the dataset's classes that count as structure, when known

@@ -11,6 +11,8 @@ Each DataLoader worker makes its own clouds in-process (a Generator per worker),
 set of indices: worker k of n takes start + k, start + k + n, ... Cloud i is a pure function of
 (scene, sensor, seed, i), so a stream is the same whatever the worker count, up to order.
 """
+import itertools
+
 try:
     import torch
     from torch.utils.data import IterableDataset, get_worker_info
@@ -63,7 +65,7 @@ class CloudStream(IterableDataset):
         """The cloud indices worker `worker` of `workers` makes, in order."""
         first = self.start + self.epoch * (self.count or 0) + worker
         if self.count is None:
-            return _every(first, workers)
+            return itertools.count(first, workers)
         return range(first, self.start + (self.epoch + 1) * self.count, workers)
 
     def __iter__(self):
@@ -74,10 +76,3 @@ class CloudStream(IterableDataset):
         for i in self.indices(worker, workers):
             cloud = generator[i]
             yield self.transform(cloud) if self.transform is not None else range_sample(cloud, self.channels)
-
-
-def _every(first, step):
-    i = first
-    while True:
-        yield i
-        i += step
