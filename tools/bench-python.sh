@@ -4,6 +4,6 @@
 # of interleaved runs. Usage: tools/bench-python.sh [--scene FILE] [--count N] [--repeats R] [--workers W]
 set -euo pipefail
 cd "$(dirname "$0")/.."
-[ -x build/src/trellis ] && [ -d build/python/trellis ] || { tools/install-deps.sh; tools/build.sh; }
+[ -x build/src/trellis ] && [ -d build/python/trellis ] || { tools/install-deps.sh; tools/build.sh -DTRELLIS_PYTHON=ON; }
 echo "machine: $(nproc) cores, load $(cut -d' ' -f1-3 /proc/loadavg)"
 PYTHONPATH=build/python exec /usr/bin/python3 tools/bench-python.py --trellis build/src/trellis "$@"

@@ -5,7 +5,6 @@
 #include <pcl/conversions.h>
 #include <pybind11/stl.h>
 
-#include "trellis/core/Error.hpp"
 #include "trellis/dataset/CloudFactory.hpp"
 #include "trellis/io/PcdFile.hpp"
 #include "trellis/python/Bindings.hpp"
