@@ -24,7 +24,9 @@ struct ClassifiedCloud {
 // dataset; empty otherwise.
 std::map<std::string, Pose> manifestPoses(const std::string& truthDir) {
   std::map<std::string, Pose> poses;
-  for (const CloudRecord& record : readManifest(truthDir))
+  const std::filesystem::path path = std::filesystem::path(truthDir) / kManifestFile;
+  if (!std::filesystem::is_regular_file(path)) return poses;
+  for (const CloudRecord& record : readManifest(path.string()))
     if (!record.files.empty()) poses[std::filesystem::path(record.files.front().first).stem().string()] = record.sensorPose;
   return poses;
 }

@@ -73,12 +73,12 @@ CloudRecord parseRecordLine(const std::string& line, const std::string& where) {
   return record;
 }
 
-std::vector<CloudRecord> readManifest(const std::string& dir) {
-  const std::string path = (std::filesystem::path(dir) / kManifestFile).string();
+std::vector<CloudRecord> readManifest(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error(path + ": cannot read");
   std::vector<CloudRecord> records;
-  std::ifstream in(path);
   std::string line;
-  for (std::size_t n = 1; std::getline(in, line); ++n)
+  for (int n = 1; std::getline(in, line); ++n)
     if (!line.empty()) records.push_back(parseRecordLine(line, path + ":" + std::to_string(n)));
   return records;
 }

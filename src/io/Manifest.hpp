@@ -39,9 +39,8 @@ struct CloudRecord {
 std::string toJsonLine(const CloudRecord& record);
 // Reads what toJsonLine wrote; throws trellis::Error "WHERE: ..." for anything else.
 CloudRecord parseRecordLine(const std::string& line, const std::string& where);
-// DIR/manifest.jsonl's records in file order; empty when DIR has no manifest (a plain folder of
-// clouds). Throws trellis::Error "DIR/manifest.jsonl:LINE: ..." for a line that is not a record.
-std::vector<CloudRecord> readManifest(const std::string& dir);
+// Every record of a manifest file in file order; throws "PATH:LINE: ..." at the first bad line.
+std::vector<CloudRecord> readManifest(const std::string& path);
 // Fills `returns` and `pointsPerClass` from the cloud's finite points.
 void countPoints(const Cloud& cloud, CloudRecord& record);
 

@@ -75,7 +75,9 @@ py::dict recordDict(const CloudRecord& record) {
 // DIR/manifest.jsonl's records in file order; empty when DIR has none (a plain folder of clouds).
 py::list manifestRecords(const fs::path& dir) {
   py::list records;
-  for (const CloudRecord& record : readManifest(dir.string())) records.append(recordDict(record));
+  const fs::path path = dir / kManifestFile;
+  if (!fs::is_regular_file(path)) return records;
+  for (const CloudRecord& record : readManifest(path.string())) records.append(recordDict(record));
   return records;
 }
 
