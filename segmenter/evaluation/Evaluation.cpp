@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <exception>
 #include <filesystem>
-#include <fstream>
 #include <map>
 
 #include <tbb/parallel_for.h>
@@ -26,13 +25,9 @@ struct ClassifiedCloud {
 std::map<std::string, Pose> manifestPoses(const std::string& truthDir) {
   std::map<std::string, Pose> poses;
   const std::filesystem::path path = std::filesystem::path(truthDir) / kManifestFile;
-  std::ifstream manifest(path);
-  std::string line;
-  for (int n = 1; std::getline(manifest, line); ++n) {
-    if (line.empty()) continue;
-    const CloudRecord record = parseRecordLine(line, path.string() + ":" + std::to_string(n));
+  if (!std::filesystem::is_regular_file(path)) return poses;
+  for (const CloudRecord& record : readManifest(path.string()))
     if (!record.files.empty()) poses[std::filesystem::path(record.files.front().first).stem().string()] = record.sensorPose;
-  }
   return poses;
 }
 

@@ -176,9 +176,7 @@ Cloud Scanner::scan(const EmbreeScene& scene, const Pose& sensorPose, std::uint6
   auto nearIr = [lowBandwidth](std::uint16_t counts) {
     return lowBandwidth ? static_cast<std::uint16_t>(std::min(255, (counts + 8) / 16) * 16) : counts;
   };
-  const Eigen::Matrix4f lidarToOutput =
-      options.frame == PointFrame::kSensor ? Eigen::Matrix4f(s.lidarToSensor.matrix().cast<float>())
-                                           : Eigen::Matrix4f(Eigen::Matrix4f::Identity());
+  const Eigen::Matrix4f lidarToOutput = cloudFromLidar(s, options.frame).matrix().cast<float>();
 
   Cloud cloud;
   cloud.width = static_cast<std::uint32_t>(columns);
