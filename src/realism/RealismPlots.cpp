@@ -5,7 +5,7 @@
 #include <cstdio>
 
 #include "trellis/picture/RgbImage.hpp"
-#include "trellis/render/PixelFont.hpp"
+#include "trellis/picture/PixelFont.hpp"
 
 namespace trellis {
 
