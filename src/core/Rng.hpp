@@ -16,6 +16,10 @@ enum class RngPurpose : std::uint64_t {
   kSensorPose,
   kSceneDraw,
   kPaperCut,
+  // The second return of a dual-return profile draws its own noise and dropout.
+  kSecondRangeNoise,
+  kSecondRandomDropout,
+  kSecondGrazingDropout,
 };
 
 inline std::uint64_t mix64(std::uint64_t z) {

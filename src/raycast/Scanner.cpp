@@ -1,6 +1,7 @@
 #include "trellis/raycast/Scanner.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -117,13 +118,19 @@ struct Echo {
   double signal = 0;
 };
 
-// One pulse's footprint (the sub-rays, `rays` of them, `echoes` those that hit): echoes closer
-// together than `mergeDistance` form one peak at their signal-weighted range; the peak with the
-// most energy is the return, with its share of the pulse (sum of its signals / rays). `hit` gets
-// the peak's strongest echo (its surface and labels) at the peak's range.
-void strongestPeak(std::vector<Echo>& echoes, int rays, double mergeDistance, Hit& hit, double& signal) {
+// A peak of one pulse's echoes: the surface of its strongest echo at the peak's signal-weighted
+// range, and its energy (the sum of its echoes' signals).
+struct Peak {
+  Hit hit;
+  double energy = 0;
+};
+
+// One pulse's footprint (the sub-rays that hit): echoes closer together along the beam than
+// `mergeDistance` (the pulse length) form one peak, so two peaks lie at least `mergeDistance`
+// apart. `peaks` gets them in range order.
+void peaksOf(std::vector<Echo>& echoes, double mergeDistance, std::vector<Peak>& peaks) {
   std::sort(echoes.begin(), echoes.end(), [](const Echo& a, const Echo& b) { return a.hit.distance < b.hit.distance; });
-  double bestEnergy = -1;
+  peaks.clear();
   for (std::size_t first = 0; first < echoes.size();) {
     std::size_t last = first;
     while (last + 1 < echoes.size() && echoes[last + 1].hit.distance - echoes[last].hit.distance < mergeDistance) ++last;
@@ -134,14 +141,32 @@ void strongestPeak(std::vector<Echo>& echoes, int rays, double mergeDistance, Hi
       weightedDistance += echoes[i].signal * echoes[i].hit.distance;
       if (echoes[i].signal > strongest->signal) strongest = &echoes[i];
     }
-    if (energy > bestEnergy) {
-      bestEnergy = energy;
-      hit = strongest->hit;
-      hit.distance = energy > 0 ? static_cast<float>(weightedDistance / energy) : strongest->hit.distance;
-    }
+    Peak peak{strongest->hit, energy};
+    peak.hit.distance = energy > 0 ? static_cast<float>(weightedDistance / energy) : strongest->hit.distance;
+    peaks.push_back(peak);
     first = last + 1;
   }
-  signal = bestEnergy / rays;
+}
+
+// The returns a pulse reports (Ouster firmware manual, "Return Order": the sensor keeps the two
+// strongest returns and orders them by return_order): the two strongest peaks (of equal ones the
+// nearer), strongest, nearest or farthest first. Returns how many: 1, or 2 when there are two
+// peaks. `peaks` is not empty.
+int reportedPeaks(const std::vector<Peak>& peaks, ReturnOrder order, std::array<Peak, 2>& reported) {
+  std::size_t strongest = 0;
+  for (std::size_t i = 1; i < peaks.size(); ++i)
+    if (peaks[i].energy > peaks[strongest].energy) strongest = i;
+  reported[0] = peaks[strongest];
+  if (peaks.size() < 2) return 1;
+  std::size_t next = strongest == 0 ? 1 : 0;
+  for (std::size_t i = next + 1; i < peaks.size(); ++i)
+    if (i != strongest && peaks[i].energy > peaks[next].energy) next = i;
+  reported[1] = peaks[next];
+  const bool nearerFirst = next > strongest;  // peaks are in range order
+  if ((order == ReturnOrder::kNearestToFarthest && !nearerFirst) ||
+      (order == ReturnOrder::kFarthestToNearest && nearerFirst))
+    std::swap(reported[0], reported[1]);
+  return 2;
 }
 
 // Pose of the sensor at `seconds` into the sweep, for constant body-frame velocities.
@@ -163,16 +188,16 @@ std::uint16_t toCounts(double value) {
 
 Scanner::Scanner(SensorSpec spec) : spec_(std::move(spec)), beams_(spec_) {}
 
-Cloud Scanner::scan(const EmbreeScene& scene, const Pose& sensorPose, std::uint64_t seed,
-                    std::uint64_t cloudIndex, const ScanOptions& options) const {
+ScanReturns Scanner::scanReturns(const EmbreeScene& scene, const Pose& sensorPose, std::uint64_t seed,
+                                 std::uint64_t cloudIndex, const ScanOptions& options) const {
   const int rows = beams_.rows();
   const int columns = beams_.columns();
   const SensorSpec& s = spec_;
   const float beamOffset = beams_.beamOriginOffset();
   const float maxCast = static_cast<float>(s.maxRange + 6.0 * s.rangeNoiseSigma + 1.0);
   const double sigmaDivergence = s.divergenceFwhmDeg * M_PI / 180.0 / 2.354820045;
-  // The low-bandwidth profile: 8 mm range steps, 8-bit near-IR (scaled by 16), no signal field.
-  const bool lowBandwidth = s.profile == DataProfile::kRng15Rfl8Nir8;
+  // The low-bandwidth profiles: 8 mm range steps, 8-bit near-IR (scaled by 16), no signal field.
+  const bool lowBandwidth = isLowBandwidth(s.profile);
   auto nearIr = [lowBandwidth](std::uint16_t counts) {
     return lowBandwidth ? static_cast<std::uint16_t>(std::min(255, (counts + 8) / 16) * 16) : counts;
   };
@@ -180,11 +205,14 @@ Cloud Scanner::scan(const EmbreeScene& scene, const Pose& sensorPose, std::uint6
       options.frame == PointFrame::kSensor ? Eigen::Matrix4f(s.lidarToSensor.matrix().cast<float>())
                                            : Eigen::Matrix4f(Eigen::Matrix4f::Identity());
 
-  Cloud cloud;
+  ScanReturns returns;
+  Cloud& cloud = returns.first;
   cloud.width = static_cast<std::uint32_t>(columns);
   cloud.height = static_cast<std::uint32_t>(rows);
   cloud.is_dense = false;
   cloud.points.resize(static_cast<std::size_t>(rows) * static_cast<std::size_t>(columns));
+  if (isDualReturn(s.profile)) returns.second = cloud;
+  Cloud* const secondCloud = returns.second ? &*returns.second : nullptr;
 
   tbb::parallel_for(tbb::blocked_range<int>(0, columns, 8), [&](const tbb::blocked_range<int>& block) {
     // Embree's advice: denormals off on every thread that traces.
@@ -193,6 +221,7 @@ Cloud Scanner::scan(const EmbreeScene& scene, const Pose& sensorPose, std::uint6
     std::vector<Eigen::Vector3f> worldDirections(static_cast<std::size_t>(rows));
     std::vector<Hit> hits(static_cast<std::size_t>(rows));
     std::vector<Echo> echoes;
+    std::vector<Peak> peaks;
     for (int m = block.begin(); m != block.end(); ++m) {
       const double firingNs = s.columnTimeNs(m);
       const Pose worldFromLidar =
@@ -208,8 +237,9 @@ Cloud Scanner::scan(const EmbreeScene& scene, const Pose& sensorPose, std::uint6
 
       for (int row = 0; row < rows; ++row) {
         const int column = options.order == ColumnOrder::kDestaggered ? s.destaggeredColumn(row, m) : m;
-        OusterPoint& p = cloud.points[static_cast<std::size_t>(row) * static_cast<std::size_t>(columns) +
-                                      static_cast<std::size_t>(column)];
+        const std::size_t pixel =
+            static_cast<std::size_t>(row) * static_cast<std::size_t>(columns) + static_cast<std::size_t>(column);
+        OusterPoint& p = cloud.points[pixel];
         p.x = p.y = p.z = kNaN;
         p.data[3] = 1.0f;
         p.intensity = 0;
@@ -220,6 +250,7 @@ Cloud Scanner::scan(const EmbreeScene& scene, const Pose& sensorPose, std::uint6
         p.label = 0;
         p.instance = 0;
         p.ambient = nearIr(toCounts(s.intensity.skyAmbient));
+        if (secondCloud) secondCloud->points[pixel] = p;
 
         const Eigen::Vector3f direction = beams_.direction(row, m);
         const Eigen::Vector3f& worldDirection = worldDirections[static_cast<std::size_t>(row)];
@@ -229,6 +260,8 @@ Cloud Scanner::scan(const EmbreeScene& scene, const Pose& sensorPose, std::uint6
         // The strongest of the sub-rays inside the beam cone is the return (datasheet: strongest).
         Hit hit = hits[static_cast<std::size_t>(row)];
         double signal = 0;
+        Hit secondHit;  // with the footprint: the other of the two strongest peaks, if any
+        double secondSignal = 0;
         auto signalOf = [&](const Hit& h) {
           const float refl = scene.surface(h.instance, h.geometry).reflectivity;
           const double distance = std::max(0.1, static_cast<double>(h.distance + beamOffset));
@@ -254,69 +287,98 @@ Cloud Scanner::scan(const EmbreeScene& scene, const Pose& sensorPose, std::uint6
               signal = subSignal;
             }
           }
-          if (s.realism.footprint && !echoes.empty())
-            strongestPeak(echoes, s.divergenceSamples + 1, s.realism.mergeDistanceM, hit, signal);
+          if (s.realism.footprint && !echoes.empty()) {
+            // Each peak carries its share of the pulse: its energy over the rays cast.
+            const double rays = s.divergenceSamples + 1;
+            peaksOf(echoes, s.realism.mergeDistanceM, peaks);
+            std::array<Peak, 2> reported;
+            const int count = reportedPeaks(peaks, s.returnOrder, reported);
+            hit = reported[0].hit;
+            signal = reported[0].energy / rays;
+            if (count == 2) {
+              secondHit = reported[1].hit;
+              secondSignal = reported[1].energy / rays;
+            }
+          }
         }
         if (!hit.valid) continue;
 
-        const Surface& surface = scene.surface(hit.instance, hit.geometry);
+        // One return's measurement: range noise (signal-limited when set), quantization, the range
+        // gate, photon shot noise, then the three dropout mechanisms (drawn from `dropouts`' streams,
+        // `noise` from the caller's, who goes on drawing from it). False when it is not reported.
+        auto measure = [&](const Hit& echo, double echoSignal, CounterRng& noise,
+                           std::array<RngPurpose, 2> dropouts, OusterPoint& q) {
+          const Surface& surface = scene.surface(echo.instance, echo.geometry);
+          double sigma = s.rangeNoiseSigma;
+          if (s.realism.signalNoiseAt10m > 0) {
+            // Relative to a reflectivity-0.5 target head-on at 10 m; below one photon nothing is
+            // detected, so that is the floor.
+            const double reference = s.intensity.signalAt1m * 0.5 / 100.0;
+            sigma = std::hypot(sigma, s.realism.signalNoiseAt10m *
+                                          std::pow(reference / std::max(echoSignal, 1.0), s.realism.signalNoiseExponent));
+          }
+          double range = echo.distance + beamOffset + sigma * noise.normal();
+          if (s.rangeResolution > 0) range = std::round(range / s.rangeResolution) * s.rangeResolution;
+          if (lowBandwidth) range = std::round(range / 0.008) * 0.008;
+          if (range < s.minRange || range > s.maxRange) return false;
+
+          echoSignal = std::max(0.0, echoSignal + std::sqrt(echoSignal) * noise.normal());
+          if (s.dropout.randomProbability > 0 &&
+              CounterRng(seed, cloudIndex, dropouts[0], r, c).uniform() < s.dropout.randomProbability)
+            return false;
+          if (s.dropout.grazingStartDeg > 0) {
+            const double incidenceDeg = std::acos(std::min(1.0f, echo.cosIncidence)) * 180.0 / M_PI;
+            const double ramp = (incidenceDeg - s.dropout.grazingStartDeg) / (90.0 - s.dropout.grazingStartDeg);
+            if (ramp > 0 && CounterRng(seed, cloudIndex, dropouts[1], r, c).uniform() < ramp) return false;
+          }
+          if (s.dropout.minSignal > 0 && echoSignal < s.dropout.minSignal) return false;
+
+          // Vendor convention: the point lies (range - beam offset) along the nominal beam.
+          const Eigen::Vector3f lidarPoint = beamOrigin + static_cast<float>(range - beamOffset) * direction;
+          const Eigen::Vector3f out = lidarToOutput.topLeftCorner<3, 3>() * lidarPoint +
+                                      lidarToOutput.topRightCorner<3, 1>();
+          q.x = out.x();
+          q.y = out.y();
+          q.z = out.z();
+          q.range = static_cast<std::uint32_t>(std::lround(range * 1000.0));
+          q.intensity = lowBandwidth ? 0.0f : static_cast<float>(echoSignal);
+          q.reflectivity = static_cast<std::uint16_t>(
+              std::clamp(std::lround(100.0 * surface.reflectivity * echo.cosIncidence), 0L, 255L));
+          q.label = static_cast<std::uint32_t>(surface.semantic);
+          q.instance = surface.instance;
+          return true;
+        };
         CounterRng noise(seed, cloudIndex, RngPurpose::kRangeNoise, r, c);
-        double sigma = s.rangeNoiseSigma;
-        if (s.realism.signalNoiseAt10m > 0) {
-          // Relative to a reflectivity-0.5 target head-on at 10 m; below one photon nothing is
-          // detected, so that is the floor.
-          const double reference = s.intensity.signalAt1m * 0.5 / 100.0;
-          sigma = std::hypot(sigma, s.realism.signalNoiseAt10m *
-                                        std::pow(reference / std::max(signal, 1.0), s.realism.signalNoiseExponent));
-        }
-        double range = hit.distance + beamOffset + sigma * noise.normal();
-        if (s.rangeResolution > 0) range = std::round(range / s.rangeResolution) * s.rangeResolution;
-        if (lowBandwidth) range = std::round(range / 0.008) * 0.008;
-        if (range < s.minRange || range > s.maxRange) continue;
-
-        // Photon shot noise on the signal, then the three dropout mechanisms.
-        signal = std::max(0.0, signal + std::sqrt(signal) * noise.normal());
-        if (s.dropout.randomProbability > 0 &&
-            CounterRng(seed, cloudIndex, RngPurpose::kRandomDropout, r, c).uniform() <
-                s.dropout.randomProbability)
-          continue;
-        if (s.dropout.grazingStartDeg > 0) {
-          const double incidenceDeg = std::acos(std::min(1.0f, hit.cosIncidence)) * 180.0 / M_PI;
-          const double ramp = (incidenceDeg - s.dropout.grazingStartDeg) / (90.0 - s.dropout.grazingStartDeg);
-          if (ramp > 0 && CounterRng(seed, cloudIndex, RngPurpose::kGrazingDropout, r, c).uniform() < ramp)
-            continue;
-        }
-        if (s.dropout.minSignal > 0 && signal < s.dropout.minSignal) continue;
-
-        // Vendor convention: the point lies (range - beam offset) along the nominal beam.
-        const Eigen::Vector3f lidarPoint = beamOrigin + static_cast<float>(range - beamOffset) * direction;
-        const Eigen::Vector3f out = lidarToOutput.topLeftCorner<3, 3>() * lidarPoint +
-                                    lidarToOutput.topRightCorner<3, 1>();
-        p.x = out.x();
-        p.y = out.y();
-        p.z = out.z();
-        p.range = static_cast<std::uint32_t>(std::lround(range * 1000.0));
-        p.intensity = lowBandwidth ? 0.0f : static_cast<float>(signal);
-        p.reflectivity = static_cast<std::uint16_t>(
-            std::clamp(std::lround(100.0 * surface.reflectivity * hit.cosIncidence), 0L, 255L));
-        const double ambient = s.intensity.ambientLevel * surface.reflectivity;
+        if (!measure(hit, signal, noise, {RngPurpose::kRandomDropout, RngPurpose::kGrazingDropout}, p)) continue;
+        const double ambient = s.intensity.ambientLevel * scene.surface(hit.instance, hit.geometry).reflectivity;
         p.ambient = nearIr(toCounts(ambient + std::sqrt(ambient) * noise.normal()));
-        p.label = static_cast<std::uint32_t>(surface.semantic);
-        p.instance = surface.instance;
+        // The second return is reported only beside a first (a pixel's one return is its first),
+        // with the pixel's one near-IR measurement.
+        if (secondCloud && secondHit.valid) {
+          OusterPoint& q = secondCloud->points[pixel];
+          CounterRng secondNoise(seed, cloudIndex, RngPurpose::kSecondRangeNoise, r, c);
+          measure(secondHit, secondSignal, secondNoise,
+                  {RngPurpose::kSecondRandomDropout, RngPurpose::kSecondGrazingDropout}, q);
+          q.ambient = p.ambient;
+        }
       }
     }
   });
 
-  if (options.layout == CloudLayoutKind::kDense) {
-    // Keep returns in row-major image order, so dense clouds stay deterministic too.
-    auto last = std::remove_if(cloud.points.begin(), cloud.points.end(),
+  // Keep returns in row-major image order, so dense clouds stay deterministic too.
+  auto makeDense = [](Cloud& dense) {
+    auto last = std::remove_if(dense.points.begin(), dense.points.end(),
                                [](const OusterPoint& p) { return !std::isfinite(p.x); });
-    cloud.points.erase(last, cloud.points.end());
-    cloud.width = static_cast<std::uint32_t>(cloud.points.size());
-    cloud.height = 1;
-    cloud.is_dense = true;
+    dense.points.erase(last, dense.points.end());
+    dense.width = static_cast<std::uint32_t>(dense.points.size());
+    dense.height = 1;
+    dense.is_dense = true;
+  };
+  if (options.layout == CloudLayoutKind::kDense) {
+    makeDense(cloud);
+    if (secondCloud) makeDense(*secondCloud);
   }
-  return cloud;
+  return returns;
 }
 
 }  // namespace trellis

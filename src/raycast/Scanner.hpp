@@ -1,9 +1,11 @@
 #pragma once
 // Turns a sensor pose in a scene into one labelled scan: casts every (beam, column) ray with
 // Embree and applies the measurement model of the SensorSpec (noise, quantization, range gate,
-// intensity, ambient, dropout, divergence, motion). Every random draw is keyed by
-// (seed, cloud, row, column), so the scan is identical whatever the thread count.
+// intensity, ambient, dropout, divergence and footprint, first and second return, motion). Every
+// random draw is keyed by (seed, cloud, row, column), so the scan is identical whatever the
+// thread count.
 #include <cstdint>
+#include <optional>
 
 #include "trellis/core/Point.hpp"
 #include "trellis/raycast/EmbreeScene.hpp"
@@ -22,6 +24,15 @@ struct ScanOptions {
   ColumnOrder order = ColumnOrder::kDestaggered;
 };
 
+// One scan's returns. With a dual-return profile (SensorSpec::profile) `second` holds each pixel's
+// second return, laid out as `first` (the same pixel order, NaN where a pixel has none); as
+// ouster-ros, which publishes it as a second cloud (`points2`) with the same fields, the near-IR
+// (`ambient`) shared by both returns of a pixel.
+struct ScanReturns {
+  Cloud first;
+  std::optional<Cloud> second;
+};
+
 class Scanner {
  public:
   explicit Scanner(SensorSpec spec);
@@ -30,8 +41,13 @@ class Scanner {
   const BeamTable& beams() const { return beams_; }
 
   // `sensorPose` is the sensor frame in the world at the start of the sweep.
+  ScanReturns scanReturns(const EmbreeScene& scene, const Pose& sensorPose, std::uint64_t seed,
+                          std::uint64_t cloudIndex, const ScanOptions& options = {}) const;
+  // The first return only.
   Cloud scan(const EmbreeScene& scene, const Pose& sensorPose, std::uint64_t seed,
-             std::uint64_t cloudIndex, const ScanOptions& options = {}) const;
+             std::uint64_t cloudIndex, const ScanOptions& options = {}) const {
+    return scanReturns(scene, sensorPose, seed, cloudIndex, options).first;
+  }
 
  private:
   SensorSpec spec_;

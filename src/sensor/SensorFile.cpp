@@ -73,6 +73,18 @@ void readBeams(YamlMap& beams, SensorSpec& s) {
   beams.finish();
 }
 
+// The value of a word-valued key (`profile: RNG15_RFL8_NIR8`), or a one-line error listing the words.
+template <typename T, std::size_t N>
+T namedChoice(YamlMap& map, const char* key, const std::pair<const char*, T> (&choices)[N]) {
+  const std::string word = map.text(key, "");
+  std::string list;
+  for (const auto& [name, value] : choices) {
+    if (word == name) return value;
+    list += (list.empty() ? "" : ", ") + std::string(name);
+  }
+  map.fail(map.child(key), std::string(key) + " '" + word + "' is not one of " + list);
+}
+
 // Reads the vendor metadata file a Trellis sensor YAML names (`relative` to the YAML's folder).
 using MetadataLoader = std::function<YAML::Node(const std::string& relative, std::string& source)>;
 
@@ -107,16 +119,19 @@ SensorSpec readTrellisSensor(const YAML::Node& root, const std::string& file, co
     s.lidarToSensor = poseFromVendorMatrix(top, n, "lidar_to_sensor_transform");
 
   if (top.has("profile")) {
-    const std::string profile = top.text("profile", "");
-    if (profile == "RNG19_RFL8_SIG16_NIR16")
-      s.profile = DataProfile::kRng19Rfl8Sig16Nir16;
-    else if (profile == "RNG15_RFL8_NIR8")
-      s.profile = DataProfile::kRng15Rfl8Nir8;
-    else if (profile.find("DUAL") != std::string::npos)
-      top.fail(top.child("profile"), "profile '" + profile + "': the dual-return profiles are not modelled yet "
-                                     "(write RNG19_RFL8_SIG16_NIR16 or RNG15_RFL8_NIR8)");
-    else
-      top.fail(top.child("profile"), "profile '" + profile + "' is not one of RNG19_RFL8_SIG16_NIR16, RNG15_RFL8_NIR8");
+    static const std::pair<const char*, DataProfile> kProfiles[] = {
+        {"RNG19_RFL8_SIG16_NIR16", DataProfile::kRng19Rfl8Sig16Nir16},
+        {"RNG15_RFL8_NIR8", DataProfile::kRng15Rfl8Nir8},
+        {"RNG19_RFL8_SIG16_NIR16_DUAL", DataProfile::kRng19Rfl8Sig16Nir16Dual},
+        {"RNG15_RFL8_NIR8_DUAL", DataProfile::kRng15Rfl8Nir8Dual}};
+    s.profile = namedChoice(top, "profile", kProfiles);
+  }
+  if (top.has("return_order")) {
+    static const std::pair<const char*, ReturnOrder> kOrders[] = {
+        {"STRONGEST_TO_WEAKEST", ReturnOrder::kStrongestToWeakest},
+        {"NEAREST_TO_FARTHEST", ReturnOrder::kNearestToFarthest},
+        {"FARTHEST_TO_NEAREST", ReturnOrder::kFarthestToNearest}};
+    s.returnOrder = namedChoice(top, "return_order", kOrders);
   }
   if (const YAML::Node n = top.child("range")) {
     YamlMap range(n, file, "'range'");

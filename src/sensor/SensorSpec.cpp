@@ -73,8 +73,14 @@ void validateSensor(const SensorSpec& s, const std::string& source) {
   if (!(s.realism.mergeDistanceM > 0)) fail("divergence merge_distance_m must be > 0 (echoes of one surface merge)");
   if (s.realism.footprint && s.divergenceSamples < 1)
     fail("divergence footprint needs samples >= 1 (the sub-rays are the footprint)");
-  if (s.profile == DataProfile::kRng15Rfl8Nir8 && s.maxRange > 262.136)
+  if (isLowBandwidth(s.profile) && s.maxRange > 262.136)
     fail("profile RNG15_RFL8_NIR8 encodes ranges up to 262.136 m (15 bits of 8 mm): set range max_m to at most that");
+  // One ray meets one surface: only a footprint's echoes can make two returns to choose from.
+  if (isDualReturn(s.profile) && !s.realism.footprint)
+    fail("a dual-return profile needs divergence footprint: true (with samples >= 1): a single ray has no second return");
+  if (s.returnOrder != ReturnOrder::kStrongestToWeakest && !s.realism.footprint)
+    fail("return_order other than STRONGEST_TO_WEAKEST needs divergence footprint: true (with samples >= 1): "
+         "a single ray has one return to order");
   if (!(s.intensity.signalAt1m > 0) || !(s.intensity.signalMax > 0))
     fail("intensity signal_at_1m and signal_max must be positive");
   const double frameNs = 1.0e9 / s.frameRateHz;

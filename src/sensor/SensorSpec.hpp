@@ -60,8 +60,18 @@ enum class PixelShiftRule { kSubtractMinimum, kSigned, kFileOnly };
 // Ouster lidar data profiles (the fields a packet carries). The default carries 19-bit range in
 // mm, 8-bit reflectivity, 16-bit signal and near-IR; the low-bandwidth profile 15-bit range in
 // 8 mm steps (at most 262.136 m), 8-bit reflectivity, 8-bit near-IR (the SDK scales it by 16) and
-// no signal (ouster-ros then writes intensity 0).
-enum class DataProfile { kRng19Rfl8Sig16Nir16, kRng15Rfl8Nir8 };
+// no signal (ouster-ros then writes intensity 0). The _DUAL profiles carry a second return per
+// pixel with the same fields (one near-IR for both); ouster-ros publishes it as a second cloud.
+enum class DataProfile { kRng19Rfl8Sig16Nir16, kRng15Rfl8Nir8, kRng19Rfl8Sig16Nir16Dual, kRng15Rfl8Nir8Dual };
+inline bool isLowBandwidth(DataProfile p) { return p == DataProfile::kRng15Rfl8Nir8 || p == DataProfile::kRng15Rfl8Nir8Dual; }
+inline bool isDualReturn(DataProfile p) {
+  return p == DataProfile::kRng19Rfl8Sig16Nir16Dual || p == DataProfile::kRng15Rfl8Nir8Dual;
+}
+
+// Ouster's return_order (FW 3.1+, "Return Order" in the firmware manual): the sensor keeps the two
+// strongest returns of a pulse and reports them strongest first (the default), nearest first or
+// farthest first; a single-return profile reports the first of them.
+enum class ReturnOrder { kStrongestToWeakest, kNearestToFarthest, kFarthestToNearest };
 
 struct SensorSpec {
   std::string name = "OS1-128 (nominal)";
@@ -87,6 +97,7 @@ struct SensorSpec {
   MotionSpec motion;
   RealismSpec realism;
   DataProfile profile = DataProfile::kRng19Rfl8Sig16Nir16;
+  ReturnOrder returnOrder = ReturnOrder::kStrongestToWeakest;
   Pose lidarToSensor = Pose::Identity();
 
   int beams() const { return static_cast<int>(altitudeDeg.size()); }
