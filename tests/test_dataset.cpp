@@ -187,6 +187,66 @@ TEST(DatasetRun, ResumeRemakesOnlyMissingOrCorruptClouds) {
   EXPECT_TRUE(verifyDataset(out).empty());
 }
 
+// fakeCloud with a second return on every other return of the first.
+CloudProduct fakeDualCloud(std::uint64_t index, std::size_t worker) {
+  CloudProduct product = fakeCloud(index, worker);
+  Cloud second = product.cloud;
+  for (std::size_t i = 0; i < second.size(); i += 2) second[i].x = std::numeric_limits<float>::quiet_NaN();
+  product.secondCloud = second;
+  return product;
+}
+
+TEST(DatasetRun, SecondReturnsAreListedVerifiedResumedAndMerged) {
+  const fs::path out = scratch("dual");
+  DatasetOptions o = options(out, 4);
+  runDataset(o, fakeDualCloud, nullptr);
+  EXPECT_TRUE(verifyDataset(out).empty());
+  const std::string manifest = slurp(out / "manifest.jsonl");
+  EXPECT_NE(manifest.find("\"clouds2/000003.pcd\": \""), std::string::npos) << manifest;
+  // The second returns are no clouds of their own: segment, evaluate and cut read clouds/ only.
+  const CloudListing listing = listDatasetClouds(out);
+  ASSERT_EQ(listing.clouds.size(), 4u);
+  for (const fs::path& cloud : listing.clouds) EXPECT_EQ(cloud.parent_path().filename(), "clouds");
+  // A corrupt or missing second return is found, and --resume remakes only its cloud.
+  std::ofstream(out / "clouds2" / "000001.pcd", std::ios::app) << "x";
+  fs::remove(out / "clouds2" / "000002.pcd");
+  const auto problems = verifyDataset(out);
+  ASSERT_EQ(problems.size(), 2u);
+  EXPECT_NE(problems[0].find("clouds2/000001.pcd: corrupt"), std::string::npos) << problems[0];
+  EXPECT_NE(problems[1].find("clouds2/000002.pcd: missing"), std::string::npos) << problems[1];
+  std::vector<std::uint64_t> made;
+  o.resume = true;
+  o.workers = 1;
+  runDataset(o, [&](std::uint64_t i, std::size_t w) { made.push_back(i); return fakeDualCloud(i, w); }, nullptr);
+  EXPECT_EQ(made, (std::vector<std::uint64_t>{1, 2}));
+  EXPECT_EQ(slurp(out / "manifest.jsonl"), manifest);
+  EXPECT_TRUE(verifyDataset(out).empty());
+  // A stray second return is not part of the dataset.
+  std::ofstream(out / "clouds2" / "000009.pcd") << "x";
+  EXPECT_EQ(verifyDataset(out).size(), 1u);
+  fs::remove(out / "clouds2" / "000009.pcd");
+  // Shards merge into the one-process run, second returns included.
+  std::vector<fs::path> shards;
+  for (std::uint64_t k = 0; k < 2; ++k) {
+    DatasetOptions shard = options(scratch("dual-shard" + std::to_string(k)), 4);
+    shard.shard = parseShard(std::to_string(k) + "/2", false);
+    runDataset(shard, fakeDualCloud, nullptr);
+    shards.push_back(shard.out);
+  }
+  const fs::path merged = scratch("dual-merged");
+  mergeDatasets(shards, merged);
+  for (const auto& entry : fs::recursive_directory_iterator(out)) {
+    if (!entry.is_regular_file()) continue;
+    const fs::path relative = fs::relative(entry.path(), out);
+    EXPECT_EQ(slurp(merged / relative), slurp(entry.path())) << relative;
+  }
+  EXPECT_TRUE(fs::is_regular_file(merged / "clouds2" / "000002.pcd"));
+  // A single-return run writes no second-return folder.
+  const fs::path single = scratch("single");
+  runDataset(options(single, 2), fakeCloud, nullptr);
+  EXPECT_FALSE(fs::exists(single / "clouds2"));
+}
+
 TEST(DatasetRun, ShardSpecs) {
   EXPECT_THROW(parseShard("4/4", false), Error);
   EXPECT_THROW(parseShard("x", false), Error);

@@ -187,6 +187,134 @@ TEST(Realism, FootprintMixesAThinMemberWithWhatIsBehindIt) {
   EXPECT_THROW(validateSensor(spec, "footprint"), Error);
 }
 
+// The pole-and-wall scene seen through a wide footprint, with the second return on.
+SensorSpec dualSensor() {
+  SensorSpec spec = idealSensor(32, 2048);
+  spec.divergenceFwhmDeg = 1.0;
+  spec.divergenceSamples = 32;
+  spec.realism.footprint = true;
+  spec.realism.mergeDistanceM = 0.3;
+  spec.profile = DataProfile::kRng19Rfl8Sig16Nir16Dual;
+  return spec;
+}
+
+std::size_t finitePoints(const Cloud& cloud) {
+  std::size_t n = 0;
+  for (const OusterPoint& p : cloud.points) n += std::isfinite(p.x) ? 1 : 0;
+  return n;
+}
+
+TEST(Realism, SecondReturnIsTheWallBehindABarsEdge) {
+  const EmbreeScene embree(wallScene(true));
+  const SensorSpec spec = dualSensor();
+  const ScanReturns returns = Scanner(spec).scanReturns(embree, poseAt({0, 0, 0}), 2, 0);
+  ASSERT_TRUE(returns.second);
+  const Cloud& first = returns.first;
+  const Cloud& second = *returns.second;
+  ASSERT_EQ(second.width, first.width);
+  ASSERT_EQ(second.height, first.height);
+  const auto structure = static_cast<std::uint32_t>(SemanticClass::kStructure);
+  const auto wall = static_cast<std::uint32_t>(SemanticClass::kOther);
+  std::size_t wallBehindBar = 0, seconds = 0;
+  for (std::size_t i = 0; i < first.size(); ++i) {
+    const OusterPoint& p = first[i];
+    const OusterPoint& q = second[i];
+    // One near-IR measurement, one firing time and one beam per pixel.
+    EXPECT_EQ(q.ambient, p.ambient);
+    EXPECT_EQ(q.t, p.t);
+    EXPECT_EQ(q.ring, p.ring);
+    if (!std::isfinite(q.x)) {
+      EXPECT_EQ(q.range, 0u);
+      EXPECT_EQ(q.label, 0u);
+      continue;
+    }
+    ++seconds;
+    ASSERT_TRUE(std::isfinite(p.x)) << "a second return without a first at pixel " << i;
+    // Two surfaces: the pole (x = 10 m) and the wall (x = 20 m) behind it, at least a pulse
+    // length apart, only where the footprint reaches the pole.
+    EXPECT_NE(q.label, p.label);
+    EXPECT_TRUE((p.label == structure && q.label == wall) || (p.label == wall && q.label == structure));
+    EXPECT_GE(std::abs(static_cast<double>(q.range) - p.range), 300.0);
+    EXPECT_LT(std::abs(q.y), 1.0f);
+    wallBehindBar += p.label == structure && q.label == wall ? 1 : 0;
+  }
+  EXPECT_GT(seconds, 32u);
+  EXPECT_GT(wallBehindBar, 16u);
+  // The first return is the single-return profile's, bit for bit.
+  SensorSpec single = spec;
+  single.profile = DataProfile::kRng19Rfl8Sig16Nir16;
+  const ScanReturns one = Scanner(single).scanReturns(embree, poseAt({0, 0, 0}), 2, 0);
+  EXPECT_FALSE(one.second);
+  ASSERT_EQ(one.first.size(), first.size());
+  EXPECT_EQ(std::memcmp(one.first.points.data(), first.points.data(), first.size() * sizeof(OusterPoint)), 0);
+  // Dense clouds keep the returns only, each cloud its own.
+  const ScanReturns dense = Scanner(spec).scanReturns(embree, poseAt({0, 0, 0}), 2, 0, {PointFrame::kSensor, CloudLayoutKind::kDense});
+  EXPECT_EQ(dense.first.size(), finitePoints(first));
+  EXPECT_EQ(dense.second->size(), seconds);
+}
+
+TEST(Realism, AFlatWallAloneGivesNoSecondReturn) {
+  const EmbreeScene embree(wallScene(false));
+  const ScanReturns returns = Scanner(dualSensor()).scanReturns(embree, poseAt({0, 0, 0}), 2, 0);
+  ASSERT_TRUE(returns.second);
+  EXPECT_GT(finitePoints(returns.first), 10000u);
+  EXPECT_EQ(finitePoints(*returns.second), 0u);
+}
+
+TEST(Realism, ReturnOrderChoosesWhichPeakComesFirst) {
+  const EmbreeScene embree(wallScene(true));
+  SensorSpec spec = dualSensor();
+  const ScanReturns strongest = Scanner(spec).scanReturns(embree, poseAt({0, 0, 0}), 2, 0);
+  spec.returnOrder = ReturnOrder::kNearestToFarthest;
+  const ScanReturns nearest = Scanner(spec).scanReturns(embree, poseAt({0, 0, 0}), 2, 0);
+  spec.returnOrder = ReturnOrder::kFarthestToNearest;
+  const ScanReturns farthest = Scanner(spec).scanReturns(embree, poseAt({0, 0, 0}), 2, 0);
+  std::size_t pairs = 0;
+  for (std::size_t i = 0; i < strongest.first.size(); ++i) {
+    const OusterPoint& q = (*strongest.second)[i];
+    const OusterPoint& nearFirst = nearest.first[i];
+    const OusterPoint& nearSecond = (*nearest.second)[i];
+    const OusterPoint& farFirst = farthest.first[i];
+    const OusterPoint& farSecond = (*farthest.second)[i];
+    // The same two peaks, in another order (this sensor has no range noise).
+    ASSERT_EQ(std::isfinite(q.x), std::isfinite(nearSecond.x));
+    ASSERT_EQ(std::isfinite(q.x), std::isfinite(farSecond.x));
+    if (!std::isfinite(q.x)) continue;
+    ++pairs;
+    EXPECT_LT(nearFirst.range, nearSecond.range);
+    EXPECT_GT(farFirst.range, farSecond.range);
+    EXPECT_EQ(nearFirst.range, farSecond.range);
+    EXPECT_EQ(nearFirst.label, static_cast<std::uint32_t>(SemanticClass::kStructure));
+    EXPECT_EQ(farFirst.label, static_cast<std::uint32_t>(SemanticClass::kOther));
+    const std::uint32_t a = strongest.first[i].range, b = q.range;
+    EXPECT_EQ(std::min(a, b), nearFirst.range);
+    EXPECT_EQ(std::max(a, b), farFirst.range);
+  }
+  EXPECT_GT(pairs, 32u);
+  // Strongest versus first return in a single-return profile: first return shows more of the pole.
+  auto onPole = [](const Cloud& cloud) {
+    std::size_t n = 0;
+    for (const OusterPoint& p : cloud.points) n += p.label == static_cast<std::uint32_t>(SemanticClass::kStructure) ? 1 : 0;
+    return n;
+  };
+  spec.profile = DataProfile::kRng19Rfl8Sig16Nir16;
+  spec.returnOrder = ReturnOrder::kNearestToFarthest;
+  const Cloud first = Scanner(spec).scan(embree, poseAt({0, 0, 0}), 2, 0);
+  EXPECT_GT(onPole(first), onPole(strongest.first));
+}
+
+TEST(Realism, DualReturnAndReturnOrderNeedTheFootprint) {
+  SensorSpec spec = dualSensor();
+  EXPECT_NO_THROW(validateSensor(spec, "dual"));
+  spec.realism.footprint = false;
+  EXPECT_THROW(validateSensor(spec, "dual"), Error);
+  spec.profile = DataProfile::kRng19Rfl8Sig16Nir16;
+  spec.returnOrder = ReturnOrder::kNearestToFarthest;
+  EXPECT_THROW(validateSensor(spec, "order"), Error);
+  spec.returnOrder = ReturnOrder::kStrongestToWeakest;
+  EXPECT_NO_THROW(validateSensor(spec, "single"));
+}
+
 TEST(Scan, LowBandwidthProfileCarriesItsFields) {
   const Scene scene = groundOnly();
   const EmbreeScene embree(scene);

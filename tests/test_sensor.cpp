@@ -82,6 +82,19 @@ TEST(SensorFile, BundledSensorsLoad) {
   EXPECT_DOUBLE_EQ(nominal.rangeNoiseSigma, 0.008);
   EXPECT_DOUBLE_EQ(nominal.maxRange, 30.0);
   EXPECT_DOUBLE_EQ(nominal.azimuthDeg[5], 1.42);
+  const SensorSpec dual = loadSensorFile(kSource + "/sensors/os1-128-dual.yaml");
+  EXPECT_EQ(dual.profile, DataProfile::kRng19Rfl8Sig16Nir16Dual);
+  EXPECT_EQ(dual.returnOrder, ReturnOrder::kStrongestToWeakest);
+  EXPECT_TRUE(dual.realism.footprint);
+}
+
+TEST(SensorFile, LowBandwidthDualProfileAndReturnOrder) {
+  const SensorSpec spec = loadSensorFile(writeTemp(
+      "lb-dual.yaml", "beams: {count: 4}\nprofile: RNG15_RFL8_NIR8_DUAL\nreturn_order: FARTHEST_TO_NEAREST\n"
+                      "divergence: {samples: 4, footprint: true}\n"));
+  EXPECT_TRUE(isLowBandwidth(spec.profile));
+  EXPECT_TRUE(isDualReturn(spec.profile));
+  EXPECT_EQ(spec.returnOrder, ReturnOrder::kFarthestToNearest);
 }
 
 // A second unit in the nested FW 2.4+ layout, another mode, built from known angles.
@@ -151,7 +164,14 @@ TEST(SensorFile, YamlErrorsNameFileLineAndFix) {
                   "min range < max range");
   expectLoadError(writeTemp("bad-type.yaml", "beams: {count: four}\n"), ":1: 'count' must be a whole number");
   expectLoadError(writeTemp("dual.yaml", "beams: {count: 4}\nprofile: RNG19_RFL8_SIG16_NIR16_DUAL\n"),
-                  ":2: profile 'RNG19_RFL8_SIG16_NIR16_DUAL': the dual-return profiles are not modelled yet");
+                  "a dual-return profile needs divergence footprint: true");
+  expectLoadError(writeTemp("profile.yaml", "beams: {count: 4}\nprofile: RNG19_DUAL\n"),
+                  ":2: profile 'RNG19_DUAL' is not one of RNG19_RFL8_SIG16_NIR16, RNG15_RFL8_NIR8, "
+                  "RNG19_RFL8_SIG16_NIR16_DUAL, RNG15_RFL8_NIR8_DUAL");
+  expectLoadError(writeTemp("order.yaml", "beams: {count: 4}\nreturn_order: FIRST\n"),
+                  ":2: return_order 'FIRST' is not one of STRONGEST_TO_WEAKEST, NEAREST_TO_FARTHEST, FARTHEST_TO_NEAREST");
+  expectLoadError(writeTemp("order-single-ray.yaml", "beams: {count: 4}\nreturn_order: NEAREST_TO_FARTHEST\n"),
+                  "return_order other than STRONGEST_TO_WEAKEST needs divergence footprint: true");
   expectLoadError(writeTemp("lb-range.yaml", "beams: {count: 4}\nprofile: RNG15_RFL8_NIR8\nrange: {max_m: 300}\n"),
                   "encodes ranges up to 262.136 m");
   expectLoadError((std::filesystem::temp_directory_path() / "absent-sensor.yaml").string(), "cannot open");

@@ -148,7 +148,13 @@ void runGenerate(const GenerateArgs& args) {
         if (made.pointsPerClass[static_cast<std::size_t>(c)] > 0)
           line << "  " << className(static_cast<SemanticClass>(c)) << " "
                << made.pointsPerClass[static_cast<std::size_t>(c)];
-      line << "  -> " << (fs::path(args.out) / kCloudsFolder / (cloudStem(made.index) + ".pcd")).string() << "\n";
+      const char* separator = "  -> ";  // the cloud, and a dual-return profile's second returns
+      for (const auto& file : made.files)
+        if (fs::path(file.first).extension() == ".pcd") {
+          line << separator << (fs::path(args.out) / file.first).string();
+          separator = ", ";
+        }
+      line << "\n";
       std::cout << line.str() << std::flush;
     };
   const RunSummary summary = runDataset(

@@ -22,7 +22,9 @@ CloudProduct CloudFactory::make(std::uint64_t index, std::size_t worker) {
   else if (!static_)
     embree->update(drawn.scene);
   CloudProduct product;
-  product.cloud = scanner_.scan(*embree, drawn.sensorPose, seed_, index, options_);
+  ScanReturns returns = scanner_.scanReturns(*embree, drawn.sensorPose, seed_, index, options_);
+  product.cloud = std::move(returns.first);
+  product.secondCloud = std::move(returns.second);
   // The manifest's pose maps the cloud's own frame to the world (README, "Pose"): with
   // --frame lidar that is the lidar frame, not the sensor frame the scene placed.
   product.sensorPose = options_.frame == PointFrame::kLidar ? drawn.sensorPose * scanner_.spec().lidarToSensor

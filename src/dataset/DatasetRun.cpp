@@ -28,9 +28,9 @@ namespace {
 
 constexpr const char* kRecords = "records";  // one finished record per cloud while a run is going
 // The folders a run writes into, and so the only ones where it removes its own temporaries.
-constexpr const char* kRunFolders[] = {"",         kCloudsFolder,           kRecords,
-                                       "previews", "sequences/00",          "sequences/00/velodyne",
-                                       "sequences/00/labels", "sequences/00/rowcol"};
+constexpr const char* kRunFolders[] = {"",         kCloudsFolder,           kSecondReturnFolder,
+                                       kRecords,   "previews",              "sequences/00",
+                                       "sequences/00/velodyne", "sequences/00/labels", "sequences/00/rowcol"};
 
 bool filesMatch(const fs::path& folder, const CloudRecord& record) {
   for (const auto& [relative, sha] : record.files) {
@@ -295,6 +295,12 @@ RunSummary runDataset(const DatasetOptions& options, const CloudMaker& maker,
         const std::string cloudFile = std::string(kCloudsFolder) + "/" + stem + ".pcd";
         writeCloud((out / cloudFile).string(), product.cloud, options.encoding);
         record.files.emplace_back(cloudFile, sha256OfFile((out / cloudFile).string()));
+        if (product.secondCloud) {
+          const std::string secondFile = std::string(kSecondReturnFolder) + "/" + stem + ".pcd";
+          createFolder(out / kSecondReturnFolder);
+          writeCloud((out / secondFile).string(), *product.secondCloud, options.encoding);
+          record.files.emplace_back(secondFile, sha256OfFile((out / secondFile).string()));
+        }
         if (kitti)
           for (const std::string& file : kitti->writeCloud(out, stem, product.cloud))
             record.files.emplace_back(file, sha256OfFile((out / file).string()));

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -29,6 +30,9 @@ ShardSpec parseShard(const std::string& text, bool contiguous);
 
 struct CloudProduct {
   Cloud cloud;
+  // A dual-return profile's second returns (Scanner's ScanReturns), written to
+  // clouds2/NNNNNN.pcd beside the cloud; absent otherwise.
+  std::optional<Cloud> secondCloud;
   Pose sensorPose = Pose::Identity();  // world from the cloud's frame (sensor or lidar) at sweep start
   std::vector<DrawRecord> draws;  // what the scene drew for this cloud, in draw order
 };

@@ -228,7 +228,7 @@ CloudListing listDatasetClouds(const fs::path& dir) {
   for (const CloudRecord& record : readManifest(listing.manifest))
     for (const auto& file : record.files) {
       const fs::path path = dir / file.first;
-      if (path.extension() != ".pcd") continue;
+      if (path.extension() != ".pcd" || *fs::path(file.first).begin() == kSecondReturnFolder) continue;
       if (!fs::is_regular_file(path, ec))
         throw Error(path.string() + ": listed in " + listing.manifest +
                     " but missing (trellis generate --resume with the same options remakes it)");

@@ -17,6 +17,9 @@ namespace trellis {
 
 inline constexpr const char* kDatasetYamlFile = "dataset.yaml";
 inline constexpr const char* kCloudsFolder = "clouds";
+// A dual-return dataset's second returns, one cloud per first-return cloud, named alike (as
+// ouster-ros's second topic: points, points2). Never listed as clouds of the dataset.
+inline constexpr const char* kSecondReturnFolder = "clouds2";
 
 // Everything a cloud depends on, and nothing a run or shard differs in (no threads, no output
 // paths), so that shards merge into exactly a one-process run. Defaults are generate's.
@@ -66,7 +69,8 @@ std::optional<DatasetInfo> readDatasetInfo(const std::filesystem::path& dir);
 // prediction folder), else DIR itself (e.g. the authors' files).
 std::filesystem::path cloudFolderOf(const std::filesystem::path& dir);
 // The clouds of a folder, sorted by name: the *.pcd files DIR/manifest.jsonl lists when DIR has
-// one (a finished Trellis dataset: any other file in clouds/ is not part of it), else the *.pcd
+// one (a finished Trellis dataset: any other file in clouds/ is not part of it; the second
+// returns in kSecondReturnFolder are not clouds of their own), else the *.pcd
 // files of cloudFolderOf(dir). Throws trellis::Error "DIR: no such folder", "FOLDER: cannot list
 // (...)", "FOLDER: no .pcd clouds in this folder", "MANIFEST:LINE: ..." for a bad record, or
 // "FILE: listed in MANIFEST but missing".

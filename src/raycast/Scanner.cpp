@@ -148,19 +148,25 @@ void peaksOf(std::vector<Echo>& echoes, double mergeDistance, std::vector<Peak>&
   }
 }
 
+bool sameSurface(const Hit& a, const Hit& b) { return a.geometry == b.geometry && a.instance == b.instance; }
+
 // The returns a pulse reports (Ouster firmware manual, "Return Order": the sensor keeps the two
-// strongest returns and orders them by return_order): the two strongest peaks (of equal ones the
-// nearer), strongest, nearest or farthest first. Returns how many: 1, or 2 when there are two
-// peaks. `peaks` is not empty.
+// strongest returns and orders them by return_order): the strongest peak (of equal ones the
+// nearer) and the strongest peak of another surface, strongest, nearest or farthest first.
+// Another surface, because the sub-rays sample a continuous footprint: on an oblique face their
+// ranges can leave gaps longer than the pulse where a real echo is one broadened peak. Every
+// lattice member, box, tree, mesh and the ground is a surface of its own. Returns how many:
+// 1, or 2. `peaks` is not empty.
 int reportedPeaks(const std::vector<Peak>& peaks, ReturnOrder order, std::array<Peak, 2>& reported) {
   std::size_t strongest = 0;
   for (std::size_t i = 1; i < peaks.size(); ++i)
     if (peaks[i].energy > peaks[strongest].energy) strongest = i;
   reported[0] = peaks[strongest];
-  if (peaks.size() < 2) return 1;
-  std::size_t next = strongest == 0 ? 1 : 0;
-  for (std::size_t i = next + 1; i < peaks.size(); ++i)
-    if (i != strongest && peaks[i].energy > peaks[next].energy) next = i;
+  std::size_t next = peaks.size();
+  for (std::size_t i = 0; i < peaks.size(); ++i)
+    if (!sameSurface(peaks[i].hit, peaks[strongest].hit) && (next == peaks.size() || peaks[i].energy > peaks[next].energy))
+      next = i;
+  if (next == peaks.size()) return 1;
   reported[1] = peaks[next];
   const bool nearerFirst = next > strongest;  // peaks are in range order
   if ((order == ReturnOrder::kNearestToFarthest && !nearerFirst) ||
@@ -352,14 +358,15 @@ ScanReturns Scanner::scanReturns(const EmbreeScene& scene, const Pose& sensorPos
         if (!measure(hit, signal, noise, {RngPurpose::kRandomDropout, RngPurpose::kGrazingDropout}, p)) continue;
         const double ambient = s.intensity.ambientLevel * scene.surface(hit.instance, hit.geometry).reflectivity;
         p.ambient = nearIr(toCounts(ambient + std::sqrt(ambient) * noise.normal()));
-        // The second return is reported only beside a first (a pixel's one return is its first),
-        // with the pixel's one near-IR measurement.
-        if (secondCloud && secondHit.valid) {
+        // A pixel has one near-IR measurement for both returns, and its second return is
+        // reported only beside a first (a pixel's one return is its first).
+        if (secondCloud) {
           OusterPoint& q = secondCloud->points[pixel];
-          CounterRng secondNoise(seed, cloudIndex, RngPurpose::kSecondRangeNoise, r, c);
-          measure(secondHit, secondSignal, secondNoise,
-                  {RngPurpose::kSecondRandomDropout, RngPurpose::kSecondGrazingDropout}, q);
           q.ambient = p.ambient;
+          CounterRng secondNoise(seed, cloudIndex, RngPurpose::kSecondRangeNoise, r, c);
+          if (secondHit.valid)
+            measure(secondHit, secondSignal, secondNoise,
+                    {RngPurpose::kSecondRandomDropout, RngPurpose::kSecondGrazingDropout}, q);
         }
       }
     }
