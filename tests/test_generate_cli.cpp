@@ -143,6 +143,40 @@ TEST(DatasetCli, ThreadsAndShardsGiveTheSameBytes) {
   EXPECT_EQ(runTrellis("dataset verify " + (dir / "merged").string(), dir).exitCode, 0);
 }
 
+TEST(DatasetCli, DualReturnSensorWritesASecondCloudPerFirst) {
+  const fs::path dir = scratch("dual");
+  const std::string args = "generate --scene scenes/eval_reticular.yaml --count 2 --seed 4 --out ";
+  const CliRun dual = runTrellis(args + (dir / "dual").string() + " --sensor sensors/os1-128-dual.yaml", dir);
+  ASSERT_EQ(dual.exitCode, 0) << dual.err;
+  EXPECT_NE(dual.out.find("clouds2/000001.pcd"), std::string::npos) << dual.out;
+  EXPECT_NE(slurp(dir / "dual" / "manifest.jsonl").find("\"clouds2/000001.pcd\": \""), std::string::npos);
+  EXPECT_EQ(runTrellis("dataset verify " + (dir / "dual").string(), dir).exitCode, 0);
+  // The first return is the single-return sensor's (the same file without the profile).
+  ASSERT_EQ(runTrellis(args + (dir / "single").string() + " --sensor sensors/os1-128-realistic.yaml", dir).exitCode, 0);
+  EXPECT_EQ(slurp(dir / "dual" / "clouds" / "000001.pcd"), slurp(dir / "single" / "clouds" / "000001.pcd"));
+  EXPECT_FALSE(fs::exists(dir / "single" / "clouds2"));
+  // Organized like the first, with second returns where the footprint meets two surfaces.
+  trellis::Cloud first, second;
+  ASSERT_EQ(pcl::io::loadPCDFile((dir / "dual" / "clouds" / "000001.pcd").string(), first), 0);
+  ASSERT_EQ(pcl::io::loadPCDFile((dir / "dual" / "clouds2" / "000001.pcd").string(), second), 0);
+  ASSERT_EQ(second.width, first.width);
+  ASSERT_EQ(second.height, first.height);
+  std::size_t seconds = 0;
+  for (std::size_t i = 0; i < first.size(); ++i) {
+    if (!std::isfinite(second[i].x)) continue;
+    ++seconds;
+    EXPECT_TRUE(std::isfinite(first[i].x));
+    EXPECT_NE(second[i].label, 0u);
+  }
+  EXPECT_GT(seconds, 50u);
+  // Segment reads the first returns only.
+  const CliRun segment = runTrellis("segment --config improved --in " + (dir / "dual").string() + " --out " +
+                                    (dir / "pred").string(), dir);
+  ASSERT_EQ(segment.exitCode, 0) << segment.err;
+  EXPECT_FALSE(fs::exists(dir / "pred" / "clouds2"));
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir / "pred" / "clouds"), fs::directory_iterator()), 2);
+}
+
 TEST(DatasetCli, ResumeAfterSigkillEqualsAnUninterruptedRun) {
   const fs::path dir = scratch("sigkill");
   const std::string args = "generate --scene scenes/eval_reticular.yaml --count 120 --seed 8 --out ";

@@ -303,6 +303,24 @@ TEST(Realism, ReturnOrderChoosesWhichPeakComesFirst) {
   EXPECT_GT(onPole(first), onPole(strongest.first));
 }
 
+TEST(Realism, LowBandwidthDualProfileQuantizesBothReturns) {
+  const EmbreeScene embree(wallScene(true));
+  SensorSpec spec = dualSensor();
+  spec.profile = DataProfile::kRng15Rfl8Nir8Dual;
+  spec.maxRange = 200;
+  const ScanReturns returns = Scanner(spec).scanReturns(embree, poseAt({0, 0, 0}), 2, 0);
+  ASSERT_TRUE(returns.second);
+  std::size_t seconds = 0;
+  for (const OusterPoint& q : returns.second->points) {
+    EXPECT_EQ(q.ambient % 16, 0);
+    if (!std::isfinite(q.x)) continue;
+    ++seconds;
+    EXPECT_EQ(q.range % 8, 0u);
+    EXPECT_EQ(q.intensity, 0.0f);
+  }
+  EXPECT_GT(seconds, 32u);
+}
+
 TEST(Realism, DualReturnAndReturnOrderNeedTheFootprint) {
   SensorSpec spec = dualSensor();
   EXPECT_NO_THROW(validateSensor(spec, "dual"));
