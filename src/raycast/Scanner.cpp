@@ -266,7 +266,7 @@ ScanReturns Scanner::scanReturns(const EmbreeScene& scene, const Pose& sensorPos
         // The strongest of the sub-rays inside the beam cone is the return (datasheet: strongest).
         Hit hit = hits[static_cast<std::size_t>(row)];
         double signal = 0;
-        Hit secondHit;  // with the footprint: the other of the two strongest peaks, if any
+        Hit secondHit;  // with the footprint: the strongest peak of another surface, if any
         double secondSignal = 0;
         auto signalOf = [&](const Hit& h) {
           const float refl = scene.surface(h.instance, h.geometry).reflectivity;
@@ -363,10 +363,11 @@ ScanReturns Scanner::scanReturns(const EmbreeScene& scene, const Pose& sensorPos
         if (secondCloud) {
           OusterPoint& q = secondCloud->points[pixel];
           q.ambient = p.ambient;
-          CounterRng secondNoise(seed, cloudIndex, RngPurpose::kSecondRangeNoise, r, c);
-          if (secondHit.valid)
+          if (secondHit.valid) {
+            CounterRng secondNoise(seed, cloudIndex, RngPurpose::kSecondRangeNoise, r, c);
             measure(secondHit, secondSignal, secondNoise,
                     {RngPurpose::kSecondRandomDropout, RngPurpose::kSecondGrazingDropout}, q);
+          }
         }
       }
     }
