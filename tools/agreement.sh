@@ -44,29 +44,14 @@ for config in "$OUT/split.yaml" "${CONFIGS[@]}"; do
   done
 done
 
-"$PYTHON" - "$OUT" "${CONFIGS[@]}" <<'EOF'
+PYTHONPATH=tools "$PYTHON" - "$OUT" "${CONFIGS[@]}" <<'EOF'
 import json, os, sys
 import numpy as np
+from pcd_fields import read_pcd
 
 def read_labels(path):
-    """x and label of a binary PCD, parsing the header (the prediction writer's layout)."""
-    with open(path, "rb") as f:
-        header = {}
-        while True:
-            line = f.readline().decode("ascii").strip()
-            if not line or line.startswith("#"):
-                continue
-            key, _, value = line.partition(" ")
-            header[key] = value.split()
-            if key == "DATA":
-                break
-        if header["DATA"][0] != "binary":
-            raise SystemExit(f"{path}: DATA {header['DATA'][0]} is not supported")
-        kinds = {("F", "4"): "<f4", ("F", "8"): "<f8", ("U", "1"): "<u1", ("U", "2"): "<u2", ("U", "4"): "<u4",
-                 ("I", "1"): "<i1", ("I", "2"): "<i2", ("I", "4"): "<i4"}
-        dtype = np.dtype([(n, kinds[(t, s)], (int(c),) if int(c) > 1 else ())
-                          for n, t, s, c in zip(header["FIELDS"], header["TYPE"], header["SIZE"], header["COUNT"])])
-        data = np.frombuffer(f.read(), dtype=dtype, count=int(header["POINTS"][0]))
+    """x and label of a binary PCD (tools/pcd_fields.py)."""
+    data = read_pcd(path)
     return np.isfinite(data["x"]), data["label"]
 
 def micro_f1(pred_dir):

@@ -35,31 +35,12 @@ for scene in "${scenes[@]}"; do
   [ -d "$data/clouds2" ] || { echo "second-returns.sh: $sensor wrote no second returns (not a _DUAL profile?)" >&2; exit 2; }
   echo "### $(basename "$scene"), $count clouds, seed $seed, $(basename "$sensor")"
   echo
-  /usr/bin/python3 - "$data" <<'EOF'
+  PYTHONPATH=tools /usr/bin/python3 - "$data" <<'EOF'
 import os, sys
 import numpy as np
+from pcd_fields import read_pcd
 
 CLASSES = ["none", "ground", "structure", "parallelepiped", "tree", "robot", "other"]
-TYPES = {("F", 4): "f4", ("F", 8): "f8", ("U", 1): "u1", ("U", 2): "u2", ("U", 4): "u4",
-         ("I", 1): "i1", ("I", 2): "i2", ("I", 4): "i4"}
-
-def read_pcd(path):
-    """The fields of a binary PCD as a numpy record array, from its own header."""
-    with open(path, "rb") as f:
-        header = {}
-        while True:
-            line = f.readline().decode("ascii").strip()
-            if not line or line.startswith("#"):
-                continue
-            key, _, value = line.partition(" ")
-            header[key] = value.split()
-            if key == "DATA":
-                break
-        if header["DATA"] != ["binary"]:
-            sys.exit(f"{path}: DATA {header['DATA'][0]}, this count reads binary PCDs (generate's default)")
-        dtype = [(name if name != "_" else f"_pad{i}", TYPES[(kind, int(size))], (int(n),) if int(n) > 1 else ())
-                 for i, (name, size, kind, n) in enumerate(zip(header["FIELDS"], header["SIZE"], header["TYPE"], header["COUNT"]))]
-        return np.frombuffer(f.read(), dtype=np.dtype(dtype), count=int(header["POINTS"][0]))
 
 data = sys.argv[1]
 firsts = seconds = structure_firsts = structure_with_second = 0
