@@ -248,7 +248,8 @@ TEST(Realism, SecondReturnIsTheWallBehindABarsEdge) {
   ASSERT_EQ(one.first.size(), first.size());
   EXPECT_EQ(std::memcmp(one.first.points.data(), first.points.data(), first.size() * sizeof(OusterPoint)), 0);
   // Dense clouds keep the returns only, each cloud its own.
-  const ScanReturns dense = Scanner(spec).scanReturns(embree, poseAt({0, 0, 0}), 2, 0, {PointFrame::kSensor, CloudLayoutKind::kDense});
+  const ScanReturns dense =
+      Scanner(spec).scanReturns(embree, poseAt({0, 0, 0}), 2, 0, {PointFrame::kSensor, CloudLayoutKind::kDense});
   EXPECT_EQ(dense.first.size(), finitePoints(first));
   EXPECT_EQ(dense.second->size(), seconds);
 }

@@ -164,7 +164,8 @@ int reportedPeaks(const std::vector<Peak>& peaks, ReturnOrder order, std::array<
   reported[0] = peaks[strongest];
   std::size_t next = peaks.size();
   for (std::size_t i = 0; i < peaks.size(); ++i)
-    if (!sameSurface(peaks[i].hit, peaks[strongest].hit) && (next == peaks.size() || peaks[i].energy > peaks[next].energy))
+    if (!sameSurface(peaks[i].hit, peaks[strongest].hit) &&
+        (next == peaks.size() || peaks[i].energy > peaks[next].energy))
       next = i;
   if (next == peaks.size()) return 1;
   reported[1] = peaks[next];

@@ -63,7 +63,9 @@ enum class PixelShiftRule { kSubtractMinimum, kSigned, kFileOnly };
 // no signal (ouster-ros then writes intensity 0). The _DUAL profiles carry a second return per
 // pixel with the same fields (one near-IR for both); ouster-ros publishes it as a second cloud.
 enum class DataProfile { kRng19Rfl8Sig16Nir16, kRng15Rfl8Nir8, kRng19Rfl8Sig16Nir16Dual, kRng15Rfl8Nir8Dual };
-inline bool isLowBandwidth(DataProfile p) { return p == DataProfile::kRng15Rfl8Nir8 || p == DataProfile::kRng15Rfl8Nir8Dual; }
+inline bool isLowBandwidth(DataProfile p) {
+  return p == DataProfile::kRng15Rfl8Nir8 || p == DataProfile::kRng15Rfl8Nir8Dual;
+}
 inline bool isDualReturn(DataProfile p) {
   return p == DataProfile::kRng19Rfl8Sig16Nir16Dual || p == DataProfile::kRng15Rfl8Nir8Dual;
 }
