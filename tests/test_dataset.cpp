@@ -145,24 +145,35 @@ TEST(Previews, BirdsEyeViewIsInWorldAxes) {
   EXPECT_FALSE(sensorX.r == structure.r && sensorX.g == structure.g) << "drawn in sensor axes";
 }
 
-TEST(DatasetRun, ShardsMergeToTheOneProcessRun) {
-  const fs::path whole = scratch("whole");
-  runDataset(options(whole, 10), fakeCloud, nullptr);
+// Runs shard k/N of a `count`-cloud dataset into its own folder for every k; returns the folders.
+std::vector<fs::path> runShards(const std::string& name, std::uint64_t count, std::uint64_t n, const CloudMaker& maker) {
   std::vector<fs::path> shards;
-  for (std::uint64_t k = 0; k < 4; ++k) {
-    DatasetOptions o = options(scratch("shard" + std::to_string(k)), 10);
-    o.shard = parseShard(std::to_string(k) + "/4", false);
-    runDataset(o, fakeCloud, nullptr);
+  for (std::uint64_t k = 0; k < n; ++k) {
+    DatasetOptions o = options(scratch(name + std::to_string(k)), count);
+    o.shard = parseShard(std::to_string(k) + "/" + std::to_string(n), false);
+    runDataset(o, maker, nullptr);
     shards.push_back(o.out);
   }
-  const fs::path merged = scratch("merged");
-  mergeDatasets(shards, merged);
-  EXPECT_EQ(slurp(merged / "manifest.jsonl"), slurp(whole / "manifest.jsonl"));
+  return shards;
+}
+
+// Every file of `whole` has the same bytes in `other`.
+void expectSameFiles(const fs::path& whole, const fs::path& other) {
   for (const auto& entry : fs::recursive_directory_iterator(whole)) {
     if (!entry.is_regular_file()) continue;
     const fs::path relative = fs::relative(entry.path(), whole);
-    EXPECT_EQ(slurp(merged / relative), slurp(entry.path())) << relative;
+    EXPECT_EQ(slurp(other / relative), slurp(entry.path())) << relative;
   }
+}
+
+TEST(DatasetRun, ShardsMergeToTheOneProcessRun) {
+  const fs::path whole = scratch("whole");
+  runDataset(options(whole, 10), fakeCloud, nullptr);
+  const std::vector<fs::path> shards = runShards("shard", 10, 4, fakeCloud);
+  const fs::path merged = scratch("merged");
+  mergeDatasets(shards, merged);
+  EXPECT_EQ(slurp(merged / "manifest.jsonl"), slurp(whole / "manifest.jsonl"));
+  expectSameFiles(whole, merged);
   EXPECT_THROW(mergeDatasets({shards[0], shards[0]}, scratch("twice")), Error);
 }
 
@@ -226,20 +237,9 @@ TEST(DatasetRun, SecondReturnsAreListedVerifiedResumedAndMerged) {
   EXPECT_EQ(verifyDataset(out).size(), 1u);
   fs::remove(out / "clouds2" / "000009.pcd");
   // Shards merge into the one-process run, second returns included.
-  std::vector<fs::path> shards;
-  for (std::uint64_t k = 0; k < 2; ++k) {
-    DatasetOptions shard = options(scratch("dual-shard" + std::to_string(k)), 4);
-    shard.shard = parseShard(std::to_string(k) + "/2", false);
-    runDataset(shard, fakeDualCloud, nullptr);
-    shards.push_back(shard.out);
-  }
   const fs::path merged = scratch("dual-merged");
-  mergeDatasets(shards, merged);
-  for (const auto& entry : fs::recursive_directory_iterator(out)) {
-    if (!entry.is_regular_file()) continue;
-    const fs::path relative = fs::relative(entry.path(), out);
-    EXPECT_EQ(slurp(merged / relative), slurp(entry.path())) << relative;
-  }
+  mergeDatasets(runShards("dual-shard", 4, 2, fakeDualCloud), merged);
+  expectSameFiles(out, merged);
   EXPECT_TRUE(fs::is_regular_file(merged / "clouds2" / "000002.pcd"));
   // A single-return run writes no second-return folder.
   const fs::path single = scratch("single");
