@@ -60,6 +60,17 @@ double positive(YamlMap& map, const std::string& key, double fallback) {
   return v;
 }
 
+// Cell sizes: the cell arithmetic (floor(p / leaf) as int64) stays exact for coordinates up to the
+// 1e6 m the cloud reader keeps with cells of at least 1 mm.
+double cellSize(YamlMap& map, const std::string& key, double fallback, bool zeroAllowed) {
+  const YAML::Node n = map.child(key);
+  if (!n) return fallback;
+  const double v = map.asNumber(n, key);
+  if (!(v >= 0.001 || (zeroAllowed && v == 0)))
+    map.fail(n, "'" + key + "' must be at least 0.001 m" + (zeroAllowed ? " (or 0 = off)" : ""));
+  return v;
+}
+
 // Sections are optional; an absent one keeps its defaults.
 template <typename ReadSection>
 void section(YamlMap& top, const std::string& key, ReadSection read) {
@@ -72,7 +83,7 @@ void section(YamlMap& top, const std::string& key, ReadSection read) {
 
 void readCoarse(YamlMap& m, CoarseConfig& c) {
   c.enabled = m.boolean("enabled", c.enabled);
-  c.voxelLeaf = nonNegative(m, "voxel_leaf", c.voxelLeaf);
+  c.voxelLeaf = cellSize(m, "voxel_leaf", c.voxelLeaf, true);
   c.distance = positive(m, "distance", c.distance);
   c.iterations = positiveInt(m, "iterations", c.iterations);
   c.optimizeCoefficients = m.boolean("optimize_coefficients", c.optimizeCoefficients);
@@ -119,10 +130,15 @@ void readObjects(YamlMap& m, ObjectConfig& c) {
   c.rejectLoneMembers = m.boolean("reject_lone_members", c.rejectLoneMembers);
   c.linkPixels = positive(m, "link_pixels", c.linkPixels);
   c.minLink = positive(m, "min_link", c.minLink);
-  c.joinDistance = positive(m, "join_distance", c.joinDistance);
+  c.joinDistance = cellSize(m, "join_distance", c.joinDistance, false);
   c.columns = positiveInt(m, "columns", c.columns);
+  if (c.columns > 16384) m.fail(m.child("columns"), "'columns' must be 1..16384");
   c.rows = positiveInt(m, "rows", c.rows);
-  if (c.rows < 2) m.fail(m.child("rows"), "'rows' must be >= 2");
+  if (c.rows < 2 || c.rows > 65535) m.fail(m.child("rows"), "'rows' must be 2..65535");
+  // The grid a dense cloud is projected onto is allocated whole (as a sensor's frame is).
+  constexpr long long kMaxGridPixels = 1LL << 22;
+  if (static_cast<long long>(c.rows) * c.columns > kMaxGridPixels)
+    m.fail(m.child("rows"), "'rows' x 'columns' must be at most " + std::to_string(kMaxGridPixels) + " pixels");
   c.verticalFovDeg = positive(m, "vertical_fov_deg", c.verticalFovDeg);
   c.lidarHeight = m.number("lidar_height", c.lidarHeight);
   c.beamRadius = nonNegative(m, "beam_radius", c.beamRadius);

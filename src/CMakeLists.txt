@@ -45,6 +45,8 @@ find_package(CLI11 REQUIRED)
 
 find_package(assimp REQUIRED)
 find_package(urdfdom REQUIRED)
+# urdfdom reports through console_bridge; UrdfMount captures those messages.
+find_package(console_bridge REQUIRED)
 add_library(trellis_scene
   scene/Scene.cpp
   scene/Builders.cpp
@@ -69,7 +71,7 @@ add_library(trellis_scene
   scene/SceneExport.cpp
   scene/Primitives.cpp
   scene/SceneFile.cpp)
-target_link_libraries(trellis_scene PUBLIC trellis_core PRIVATE assimp::assimp ${urdfdom_LIBRARIES} trellis_warnings)
+target_link_libraries(trellis_scene PUBLIC trellis_core PRIVATE assimp::assimp ${urdfdom_LIBRARIES} console_bridge::console_bridge trellis_warnings)
 target_include_directories(trellis_scene SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})
 
 add_library(trellis_raycast

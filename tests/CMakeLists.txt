@@ -22,6 +22,8 @@ add_subdirectory(segmenter)
 add_subdirectory(evaluation)
 add_subdirectory(io)
 add_subdirectory(core)
+# Every reader of user files replayed over its fuzz seeds and kept crash inputs (tests/fuzz).
+add_subdirectory(fuzz)
 
 trellis_add_test(test_sensor SOURCES test_sensor.cpp LIBS trellis_sensor)
 # segmentDataset on folders it writes itself; with the CLI built, also on generated datasets.

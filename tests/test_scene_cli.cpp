@@ -102,4 +102,68 @@ TEST(GenerateCli, RandomScenesAreDrawnPerCloudAndReproducible) {
   EXPECT_NE(first.find("\"objects[0].boxes[19].size.x\": "), std::string::npos) << first;
 }
 
+// A robot whose joints `extra` appends to a two-link chain; the scene mounts the lidar on it.
+std::string robotUrdf(const std::string& extra, const std::string& axis = "0 0 1") {
+  return "<robot name=\"r\">\n  <link name=\"base_link\"/>\n  <link name=\"lidar_link\"/>\n"
+         "  <joint name=\"pan\" type=\"revolute\"><parent link=\"base_link\"/><child link=\"lidar_link\"/>"
+         "<axis xyz=\"" + axis + "\"/><limit lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"1\"/></joint>\n" +
+         extra + "</robot>\n";
+}
+
+CliRun validateUrdfScene(const fs::path& dir, const std::string& urdf) {
+  std::ofstream(dir / "robot.urdf") << urdf;
+  std::ofstream(dir / "scene.yaml") << "objects:\n  - type: truss\nsensor:\n  placement: on_structure\n  urdf:\n"
+                                       "    file: robot.urdf\n";
+  return runTrellis("validate " + (dir / "scene.yaml").string(), dir);
+}
+
+void expectOneLine(const CliRun& run, const std::string& expected) {
+  EXPECT_EQ(run.exitCode, 1) << run.err;
+  EXPECT_NE(run.err.find(expected), std::string::npos) << run.err;
+  EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << run.err;
+}
+
+// Issue 12: a loop of joints beside the tree hung `validate` and `generate` forever.
+TEST(ValidateCli, UrdfWithALoopOfJointsIsOneLine) {
+  const fs::path dir = sceneScratch("urdf-cycle");
+  const std::string loop =
+      "  <link name=\"a\"/>\n  <link name=\"b\"/>\n"
+      "  <joint name=\"ab\" type=\"fixed\"><parent link=\"a\"/><child link=\"b\"/></joint>\n"
+      "  <joint name=\"ba\" type=\"fixed\"><parent link=\"b\"/><child link=\"a\"/></joint>\n";
+  expectOneLine(validateUrdfScene(dir, robotUrdf(loop)), "is on a loop of joints; a URDF must be a tree");
+}
+
+// A zero axis made the sensor pose no rotation (det 0.985).
+TEST(ValidateCli, UrdfJointWithAZeroAxisIsOneLine) {
+  const fs::path dir = sceneScratch("urdf-axis");
+  expectOneLine(validateUrdfScene(dir, robotUrdf("", "0 0 0")), "joint 'pan' has a zero axis");
+}
+
+// urdfdom's own stderr lines (3-5 per failure) are kept from the terminal; the first one is the
+// reason in our one line.
+TEST(ValidateCli, UrdfdomsReasonIsInTheOneLine) {
+  const fs::path dir = sceneScratch("urdf-reason");
+  const CliRun run = validateUrdfScene(dir, "<robot name=\"r\"><joint name=\"j\" type=\"bogus\"/></robot>\n");
+  expectOneLine(run, "robot.urdf' is not a valid URDF: ");
+  EXPECT_EQ(run.err.find("urdfdom could not parse it"), std::string::npos) << run.err;
+}
+
+// NaN vertices were accepted into the scene.
+TEST(ValidateCli, MeshWithANaNVertexIsOneLine) {
+  const fs::path dir = sceneScratch("mesh-nan");
+  std::ofstream(dir / "bad.ply") << "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                                    "property float z\nelement face 1\nproperty list uchar int vertex_indices\n"
+                                    "end_header\n0 0 0\n1 0 nan\n0 1 0\n3 0 1 2\n";
+  std::ofstream(dir / "scene.yaml") << "objects:\n  - type: mesh\n    file: bad.ply\n    class: tree\n"
+                                       "    position: [0, 0, 0]\nsensor:\n  region: {min: [-3, -3, 1], max: [3, 3, 2]}\n";
+  expectOneLine(runTrellis("validate " + (dir / "scene.yaml").string(), dir), "is not finite (NaN or infinite coordinates)");
+}
+
+// A folder where a file belongs read "internal error: basic_filebuf::underflow".
+TEST(ValidateCli, FolderPassedAsTheSceneIsOneLine) {
+  const fs::path dir = sceneScratch("folder");
+  fs::create_directory(dir / "scene.yaml");
+  expectOneLine(runTrellis("validate " + (dir / "scene.yaml").string(), dir), "scene.yaml: is a folder, not a file");
+}
+
 }  // namespace

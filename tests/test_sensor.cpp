@@ -3,6 +3,8 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <utility>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -151,6 +153,40 @@ TEST(SensorFile, YamlErrorsNameFileLineAndFix) {
                   "min range < max range");
   expectLoadError(writeTemp("bad-type.yaml", "beams: {count: four}\n"), ":1: 'count' must be a whole number");
   expectLoadError((std::filesystem::temp_directory_path() / "absent-sensor.yaml").string(), "cannot open");
+}
+
+// Extreme values that overflowed (undefined behaviour under UBSan), wrapped or were accepted
+// (issue 12): each is one error naming the file, the line where it has one, and the bound.
+TEST(SensorFile, ExtremeValuesAreRejectedWithTheBound) {
+  const std::string beams = "beams: {count: 4}\n";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"beams: {count: 4, pixel_shift_by_row: [2147483647, 0, 0, 0]}\n",
+       ":1: 'pixel_shift_by_row' entries must lie within -16384..16384"},
+      {"beams: {count: 4, azimuth_deg: [1e300]}\n", "beam azimuths must lie within -360..360 deg"},
+      {beams + "divergence: {samples: 4294967297}\n", ":2: 'samples' must be 0..64"},
+      {beams + "frame_rate_hz: 1e308\n", "frame rate must be at most 1000 Hz"},
+      {beams + "range: {resolution_m: 1e300}\n", "resolution must not exceed max range"},
+      {beams + "divergence: {fwhm_deg: 1e300}\n", "fwhm_deg must be at most 90"},
+      {beams + "beam_origin_mm: 1e300\n", "beam origin offset must be at most 1000 mm"},
+      {beams + "intensity: {signal_max: 1e300}\n", "signal_max must be at most 1e12"},
+      {beams + "motion: {linear_velocity: [1e300, 0, 0]}\n", "motion velocities must be at most"},
+      {"beams: {count: 65535}\ncolumns_per_frame: 16384\n",
+       "beams x columns per frame must be at most 4194304 pixels (65535 x 16384 given)"},
+  };
+  int i = 0;
+  for (const auto& [text, expected] : cases) expectLoadError(writeTemp("extreme" + std::to_string(i++) + ".yaml", text), expected);
+  // Vendor metadata's own integers are range-checked before they are narrowed.
+  std::string wrapped = nestedMetadata(32);
+  const std::string columns = "\"columns_per_frame\": 1024";  // 2^32 + 1024 wrapped to 1024
+  wrapped.replace(wrapped.find(columns), columns.size(), "\"columns_per_frame\": 4294968320");
+  expectLoadError(writeTemp("wrapped-columns.json", wrapped), "columns_per_frame must be 1..16384");
+}
+
+TEST(SensorFile, FolderPassedAsTheFileIsNamedSo) {
+  const std::string folder = writeTemp("a-folder", "");
+  std::filesystem::remove(folder);
+  std::filesystem::create_directory(folder);
+  expectLoadError(folder, "is a folder, not a file");
 }
 
 }  // namespace

@@ -20,6 +20,8 @@ struct ClassifiedCloud {
 ClassifiedCloud readAndClassify(const CloudPair& pair, const PositiveClasses& positive) {
   ClassifiedCloud result;
   result.truth = readLabelledCloud(pair.truthPath);
+  if (result.truth.points.empty())
+    throw Error(pair.truthPath + ": truth cloud has no points, nothing to score");
   if (result.truth.classes.empty()) {
     throw Error(pair.truthPath + ": truth cloud has no label field (only x y z), nothing to score");
   }

@@ -1,6 +1,7 @@
 #include "trellis/core/Yaml.hpp"
 
 #include <algorithm>
+#include <filesystem>
 #include <fstream>
 
 #include "trellis/core/Error.hpp"
@@ -14,12 +15,17 @@ std::string where(const std::string& file, const YAML::Node& node) {
 }
 
 YAML::Node loadYamlFile(const std::string& path) {
+  // A folder opens as a stream on Linux, then fails deep in the parser ("basic_filebuf::underflow").
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw Error(path + ": is a folder, not a file");
   std::ifstream in(path);
   if (!in) throw Error(path + ": cannot open file");
   try {
     return YAML::Load(in);
   } catch (const YAML::Exception& e) {
     throw Error(path + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax error: " + e.msg);
+  } catch (const std::ios_base::failure&) {
+    throw Error(path + ": cannot read the file (I/O error)");
   }
 }
 

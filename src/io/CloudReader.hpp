@@ -8,7 +8,9 @@
 
 namespace trellis {
 
-// Throws trellis::Error "PATH: what is wrong" for a missing, unreadable or field-less file.
+// Coordinates that are not finite or lie beyond 1e6 m (1000 km) are read as NaN (no return).
+// Throws trellis::Error "PATH: what is wrong" for a missing, unreadable or field-less file, and for
+// a label that is no class: NaN, or in Trellis's layout not a whole number 0..2^32-1.
 LabelledCloud readLabelledCloud(const std::string& path);
 
 }  // namespace trellis

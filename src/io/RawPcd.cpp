@@ -4,6 +4,9 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <vector>
 
 #include <pcl/common/io.h>
 #include <pcl/io/pcd_io.h>
@@ -19,14 +22,121 @@ double valueAt(const std::uint8_t* at) {
   std::memcpy(&value, at, sizeof(T));
   return static_cast<double>(value);
 }
+
+// What a PCD header claims, read without PCL: PCL's readHeader already allocates the points the
+// header claims, so those must first be bounded by what the file holds.
+struct ClaimedLayout {
+  std::uintmax_t points = 0;     // the larger of POINTS and WIDTH x HEIGHT
+  std::uintmax_t pointStep = 0;  // bytes per point: sum of SIZE x COUNT
+  std::uintmax_t values = 0;     // numbers per point: sum of COUNT
+  std::string data;              // ascii, binary, binary_compressed
+  std::uintmax_t dataOffset = 0;
+};
+
+std::uintmax_t headerNumber(const std::string& token) {
+  return token.find_first_not_of("0123456789") == std::string::npos && token.size() <= 19
+             ? std::stoull(token) : 0;
+}
+
+ClaimedLayout readClaimedLayout(std::istream& in) {
+  ClaimedLayout layout;
+  std::vector<std::uintmax_t> sizes, counts;
+  std::uintmax_t width = 0, height = 0;
+  std::string line;
+  // A header is a few hundred bytes; one without DATA in its first 1 MB is no PCD header.
+  for (std::size_t lines = 0; lines < 10000 && in.tellg() < (1 << 20) && std::getline(in, line); ++lines) {
+    std::istringstream words(line);
+    std::string key, token;
+    words >> key;
+    std::vector<std::string> tokens;
+    while (words >> token) tokens.push_back(token);
+    const std::uintmax_t first = tokens.empty() ? 0 : headerNumber(tokens[0]);
+    if (key == "SIZE" || key == "COUNT") {
+      auto& list = key == "SIZE" ? sizes : counts;
+      for (const auto& t : tokens) list.push_back(std::min<std::uintmax_t>(headerNumber(t), 1u << 20));
+    } else if (key == "WIDTH") {
+      width = first;
+    } else if (key == "HEIGHT") {
+      height = first;
+    } else if (key == "POINTS") {
+      layout.points = first;
+    } else if (key == "DATA") {
+      layout.data = tokens.empty() ? "" : tokens[0];
+      layout.dataOffset = static_cast<std::uintmax_t>(std::max<std::streamoff>(in.tellg(), 0));
+      break;
+    }
+  }
+  const std::uintmax_t cap = std::uintmax_t{1} << 32;
+  layout.points = std::max(layout.points, std::min(width, cap) * std::min(height, cap));
+  for (std::size_t i = 0; i < sizes.size(); ++i) {
+    const std::uintmax_t count = i < counts.size() ? std::max<std::uintmax_t>(counts[i], 1) : 1;
+    layout.pointStep += sizes[i] * count;
+    layout.values += count;
+  }
+  return layout;
+}
+
+void checkClaimedSize(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  const ClaimedLayout claimed = readClaimedLayout(in);
+  std::error_code ec;
+  const std::uintmax_t fileSize = std::filesystem::file_size(path, ec);
+  if (ec || claimed.dataOffset == 0 || claimed.dataOffset > fileSize)
+    throw Error(path + ": not a readable PCD file (no DATA line in the header)");
+  const std::uintmax_t held = fileSize - claimed.dataOffset;
+  const std::uintmax_t step = std::max<std::uintmax_t>(claimed.pointStep, 1);
+  const auto tooMany = [&](const std::string& what) {
+    return Error(path + ": the header claims " + std::to_string(claimed.points) + " points, more than its " +
+                 std::to_string(held) + " data bytes " + what);
+  };
+  if (claimed.data == "ascii") {
+    // Every value takes at least one character and a separator.
+    if (claimed.points > held / (2 * std::max<std::uintmax_t>(claimed.values, 1)) + 1)
+      throw tooMany("can hold as text");
+  } else if (claimed.data == "binary_compressed") {
+    // Compressed and uncompressed sizes (uint32 each), then LZF data, which expands at most ~88
+    // times (a 3-byte back reference copies up to 264 bytes).
+    std::uint32_t sizes[2] = {0, 0};
+    in.clear();
+    in.seekg(static_cast<std::streamoff>(claimed.dataOffset));
+    if (held < sizeof sizes || !in.read(reinterpret_cast<char*>(sizes), sizeof sizes) ||
+        sizes[0] > held - sizeof sizes)
+      throw Error(path + ": binary_compressed PCD data is truncated");
+    const std::uintmax_t expandable = 100 * static_cast<std::uintmax_t>(sizes[0]) + 1024;
+    if (claimed.points > expandable / step || sizes[1] > expandable)
+      throw Error(path + ": binary_compressed PCD claims " + std::to_string(claimed.points) + " points (" +
+                  std::to_string(sizes[1]) + " bytes) from " + std::to_string(sizes[0]) +
+                  " compressed bytes, more than LZF can expand them to");
+  } else if (claimed.points > held / step) {
+    throw tooMany("hold (truncated file?)");
+  }
+}
+
+// Fields the readers look up by name must exist once and have a readable type.
+void checkFields(const std::string& path, const pcl::PCLPointCloud2& cloud) {
+  for (std::size_t i = 0; i < cloud.fields.size(); ++i) {
+    const pcl::PCLPointField& f = cloud.fields[i];
+    if (pcl::getFieldSize(f.datatype) == 0)
+      throw Error(path + ": PCD field '" + f.name + "' has an unsupported SIZE/TYPE (SIZE must be 1, 2, 4 or 8)");
+    for (std::size_t j = 0; j < i; ++j)
+      if (cloud.fields[j].name == f.name && f.name != "_")
+        throw Error(path + ": PCD field '" + f.name + "' appears twice in FIELDS");
+    if (f.offset + static_cast<std::size_t>(pcl::getFieldSize(f.datatype)) * std::max<std::uint32_t>(f.count, 1) >
+        cloud.point_step)
+      throw Error(path + ": PCD field '" + f.name + "' lies outside the point");
+  }
+}
+
 }  // namespace
 
 pcl::PCLPointCloud2 readRawPcd(const std::string& path) {
   std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw Error(path + ": is a folder, not a PCD file");
   if (!std::filesystem::is_regular_file(path, ec)) throw Error(path + ": no such file");
   Eigen::Vector4f origin;
   Eigen::Quaternionf orientation;
   int version = 0;
+  checkClaimedSize(path);
   pcl::PCDReader reader;
   pcl::PCLPointCloud2 header;
   int dataType = 0;
@@ -37,14 +147,12 @@ pcl::PCLPointCloud2 readRawPcd(const std::string& path) {
                                 static_cast<std::uintmax_t>(header.width) * header.height * header.point_step >
                             std::filesystem::file_size(path, ec)))
     throw Error(path + ": not a readable PCD file (bad or truncated header)");
+  checkFields(path, header);
   pcl::PCLPointCloud2 raw;
   if (reader.read(path, raw, origin, orientation, version) < 0) throw Error(path + ": not a readable PCD file");
   if (raw.data.size() < static_cast<std::size_t>(raw.width) * raw.height * raw.point_step)
     throw Error(path + ": PCD data is truncated");
-  for (const auto& f : raw.fields)
-    if (f.offset + static_cast<std::size_t>(pcl::getFieldSize(f.datatype)) * std::max<std::uint32_t>(f.count, 1) >
-        raw.point_step)
-      throw Error(path + ": PCD field '" + f.name + "' lies outside the point");
+  checkFields(path, raw);
   return raw;
 }
 

@@ -8,9 +8,11 @@
 
 namespace trellis {
 
-// The file's fields and data. PCL's reader can crash on arbitrary bytes, so the header must parse
-// and fit the file first. Throws trellis::Error "PATH: not a readable PCD file (...)" for a missing,
-// unreadable or truncated file.
+// The file's fields and data. PCL's reader can crash on arbitrary bytes and allocates what the
+// header claims, so the header must parse and its points fit the file's bytes first (ascii: two
+// characters a value; binary_compressed: LZF's largest expansion). Throws trellis::Error
+// "PATH: ..." for a missing, unreadable or truncated file, a header claiming more points than the
+// file holds, and fields of an unknown SIZE/TYPE or named twice.
 pcl::PCLPointCloud2 readRawPcd(const std::string& path);
 
 const pcl::PCLPointField* findField(const pcl::PCLPointCloud2& cloud, const char* name);

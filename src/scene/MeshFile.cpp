@@ -33,11 +33,19 @@ std::shared_ptr<const MeshGroup> loadMeshFile(const std::string& path, const Sur
     TriangleMesh mesh;
     mesh.surface = surface;
     mesh.vertices.reserve(in->mNumVertices);
-    for (unsigned v = 0; v < in->mNumVertices; ++v)
+    for (unsigned v = 0; v < in->mNumVertices; ++v) {
       mesh.vertices.emplace_back(in->mVertices[v].x, in->mVertices[v].y, in->mVertices[v].z);
+      if (!mesh.vertices.back().allFinite())
+        throw Error(path + ": vertex " + std::to_string(v) + " of mesh " + std::to_string(m) +
+                    " is not finite (NaN or infinite coordinates)");
+    }
     for (unsigned f = 0; f < in->mNumFaces; ++f) {
       const aiFace& face = in->mFaces[f];
       if (face.mNumIndices != 3) continue;  // points and lines have no surface
+      for (unsigned k = 0; k < 3; ++k)
+        if (face.mIndices[k] >= in->mNumVertices)
+          throw Error(path + ": face " + std::to_string(f) + " of mesh " + std::to_string(m) + " names vertex " +
+                      std::to_string(face.mIndices[k]) + " of " + std::to_string(in->mNumVertices));
       mesh.triangles.emplace_back(static_cast<int>(face.mIndices[0]), static_cast<int>(face.mIndices[1]),
                                   static_cast<int>(face.mIndices[2]));
     }

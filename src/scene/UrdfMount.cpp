@@ -1,8 +1,11 @@
 #include "trellis/scene/UrdfMount.hpp"
 
+#include <cmath>
 #include <filesystem>
 #include <map>
+#include <mutex>
 
+#include <console_bridge/console.h>
 #include <urdf_parser/urdf_parser.h>
 
 #include "trellis/core/Error.hpp"
@@ -88,6 +91,50 @@ class UrdfMount : public SensorMount {
   }
 };
 
+// urdfdom reports why a file fails on stderr, several lines per failure; the first error is kept
+// here instead, for the one-line error.
+class UrdfdomMessages : public console_bridge::OutputHandler {
+ public:
+  UrdfdomMessages() { console_bridge::useOutputHandler(this); }
+  ~UrdfdomMessages() override { console_bridge::restorePreviousOutputHandler(); }
+  UrdfdomMessages(const UrdfdomMessages&) = delete;
+  UrdfdomMessages& operator=(const UrdfdomMessages&) = delete;
+  void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
+    if (level < console_bridge::CONSOLE_BRIDGE_LOG_ERROR || !firstError.empty()) return;
+    firstError = text;
+    for (char& c : firstError)
+      if (c == '\n' || c == '\r') c = ' ';
+  }
+  std::string firstError;
+};
+
+urdf::ModelInterfaceSharedPtr parseUrdf(const std::string& path, std::string& reason) {
+  // console_bridge's handler is process-wide.
+  static std::mutex mutex;
+  const std::lock_guard<std::mutex> lock(mutex);
+  UrdfdomMessages messages;
+  urdf::ModelInterfaceSharedPtr model = urdf::parseURDFFile(path);
+  reason = messages.firstError;
+  return model;
+}
+
+// urdfdom accepts joints whose links form a loop beside the tree (a -> b -> a); every walk up the
+// tree would then never end. Names a link on such a loop, or "" when every link reaches the root.
+std::string linkOnACycle(const urdf::ModelInterface& model) {
+  for (const auto& [name, link] : model.links_) {
+    std::size_t steps = 0;
+    for (auto l = link; l; l = l->getParent())
+      if (++steps > model.links_.size()) return name;
+  }
+  return "";
+}
+
+bool finite(const urdf::Vector3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+bool finite(const urdf::Pose& p) {
+  return finite(p.position) && std::isfinite(p.rotation.x) && std::isfinite(p.rotation.y) &&
+         std::isfinite(p.rotation.z) && std::isfinite(p.rotation.w);
+}
+
 // Whether `link` is `ancestor` or below it.
 bool below(const urdf::LinkConstSharedPtr& link, const std::string& ancestor) {
   for (auto l = link; l; l = l->getParent())
@@ -105,8 +152,21 @@ std::unique_ptr<SensorMount> readUrdfMount(YamlMap& sensor, const YAML::Node& no
   const std::string path = context.resolve(fileNode.Scalar());
   if (!std::filesystem::exists(path))
     map.fail(fileNode, "URDF file '" + path + "' not found; paths are relative to the scene file's folder");
-  m->model = urdf::parseURDFFile(path);
-  if (!m->model) map.fail(fileNode, "'" + path + "' is not a valid URDF (urdfdom could not parse it)");
+  if (std::filesystem::is_directory(path)) map.fail(fileNode, "URDF file '" + path + "' is a folder, not a file");
+  std::string reason;
+  m->model = parseUrdf(path, reason);
+  if (!m->model)
+    map.fail(fileNode, "'" + path + "' is not a valid URDF: " + (reason.empty() ? "urdfdom could not parse it" : reason));
+  if (const std::string link = linkOnACycle(*m->model); !link.empty())
+    map.fail(fileNode, "'" + path + "': link '" + link + "' is on a loop of joints; a URDF must be a tree");
+  for (const auto& [name, joint] : m->model->joints_) {
+    if (!finite(joint->parent_to_joint_origin_transform) || !finite(joint->axis))
+      map.fail(fileNode, "'" + path + "': joint '" + name + "' has a non-finite origin or axis");
+    const urdf::Vector3& a = joint->axis;
+    if (joint->type != urdf::Joint::FIXED && joint->type != urdf::Joint::FLOATING &&
+        joint->type != urdf::Joint::PLANAR && !(a.x * a.x + a.y * a.y + a.z * a.z > 1e-12))
+      map.fail(fileNode, "'" + path + "': joint '" + name + "' has a zero axis; give its <axis xyz=\"...\"/> a direction");
+  }
   std::vector<std::string> linkNames;
   for (const auto& [name, link] : m->model->links_) linkNames.push_back(name);
   auto linkKey = [&](const std::string& key, const std::string& fallback) {
@@ -169,6 +229,7 @@ std::unique_ptr<SensorMount> readUrdfMount(YamlMap& sensor, const YAML::Node& no
             // package://pkg/path: resolved beside the URDF, as the package's own folder.
             if (prefix == "package://") file = file.substr(file.find('/') + 1);
           }
+        if (file.empty()) map.fail(fileNode, "'" + path + "': a mesh of link '" + name + "' names no file");
         const std::filesystem::path resolved = std::filesystem::path(path).parent_path() / file;
         try {
           v.file = loadMeshFile(file.front() == '/' ? file : resolved.string(), v.mesh.surface);

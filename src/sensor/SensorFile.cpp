@@ -31,7 +31,11 @@ Pose poseFromVendorMatrix(const YamlMap& map, const YAML::Node& n, const std::st
 std::vector<int> asInts(const YamlMap& map, const YAML::Node& n, const std::string& key) {
   if (!n.IsSequence()) map.fail(n, "'" + key + "' must be a list of whole numbers");
   std::vector<int> values;
-  for (const auto& item : n) values.push_back(static_cast<int>(map.asInteger(item, key)));
+  for (const auto& item : n) {
+    const long long value = map.asInteger(item, key);
+    if (value < -16384 || value > 16384) map.fail(item, "'" + key + "' entries must lie within -16384..16384");
+    values.push_back(static_cast<int>(value));
+  }
   return values;
 }
 
@@ -115,7 +119,9 @@ SensorSpec readTrellisSensor(const YAML::Node& root, const std::string& file, co
   if (const YAML::Node n = top.child("divergence")) {
     YamlMap divergence(n, file, "'divergence'");
     s.divergenceFwhmDeg = divergence.number("fwhm_deg", s.divergenceFwhmDeg);
-    s.divergenceSamples = static_cast<int>(divergence.integer("samples", s.divergenceSamples));
+    const long long samples = divergence.integer("samples", s.divergenceSamples);
+    if (samples < 0 || samples > 64) divergence.fail(divergence.child("samples"), "'samples' must be 0..64");
+    s.divergenceSamples = static_cast<int>(samples);
     divergence.finish();
   }
   if (const YAML::Node n = top.child("intensity")) {
@@ -174,9 +180,9 @@ SensorSpec sensorFromOusterMetadata(const YAML::Node& root, const std::string& f
                     static_cast<long long>(s.altitudeDeg.size()))
     top.fail(pixels, "pixels_per_column disagrees with the " +
                          std::to_string(s.altitudeDeg.size()) + " beam angles");
-  s.columns = static_cast<int>(top.asInteger(formatMap.requireChild("columns_per_frame"),
-                                              "columns_per_frame"));
-  if (s.columns < 1 || s.columns > 16384) top.fail(format, "columns_per_frame must be 1..16384");
+  const long long columns = top.asInteger(formatMap.requireChild("columns_per_frame"), "columns_per_frame");
+  if (columns < 1 || columns > 16384) top.fail(format, "columns_per_frame must be 1..16384");
+  s.columns = static_cast<int>(columns);
   if (YAML::Node shifts = childOf(format, "pixel_shift_by_row")) {
     s.pixelShiftByRow = asInts(top, shifts, "pixel_shift_by_row");
     if (s.pixelShiftByRow.size() != s.altitudeDeg.size())

@@ -18,7 +18,9 @@ std::vector<double> uniformAltitudes(int beams, double topDeg, double bottomDeg)
 std::vector<int> pixelShiftsFromAzimuths(const std::vector<double>& azimuthDeg, int columns) {
   std::vector<int> shifts;
   shifts.reserve(azimuthDeg.size());
-  for (double az : azimuthDeg) shifts.push_back(static_cast<int>(std::lround(az * columns / 360.0)));
+  // Clamped so that any azimuth is defined behaviour; validateSensor rejects |az| > 360 anyway.
+  for (double az : azimuthDeg)
+    shifts.push_back(static_cast<int>(std::lround(std::clamp(az, -360.0, 360.0) * columns / 360.0)));
   const int smallest = shifts.empty() ? 0 : *std::min_element(shifts.begin(), shifts.end());
   for (int& s : shifts) s -= smallest;
   return shifts;
@@ -37,6 +39,24 @@ void validateSensor(const SensorSpec& s, const std::string& source) {
   for (double a : s.altitudeDeg)
     if (!(a > -90.0 && a < 90.0)) fail("beam altitudes must lie strictly within -90..90 deg");
   if (s.columns < 1 || s.columns > 16384) fail("columns per frame must be 1..16384");
+  // Bounds on what a spinning lidar can be, so that no value overflows the arithmetic downstream
+  // and a frame fits in memory (an OS1-128 at 2048 columns is 262144 pixels).
+  for (double az : s.azimuthDeg)
+    if (!(std::abs(az) <= 360.0)) fail("beam azimuths must lie within -360..360 deg");
+  for (int shift : s.pixelShiftByRow)
+    if (std::abs(shift) > 16384) fail("pixel_shift_by_row entries must lie within -16384..16384");
+  if (static_cast<long long>(s.altitudeDeg.size()) * s.columns > kMaxPixelsPerFrame)
+    fail("beams x columns per frame must be at most " + std::to_string(kMaxPixelsPerFrame) +
+         " pixels (" + std::to_string(s.altitudeDeg.size()) + " x " + std::to_string(s.columns) + " given)");
+  if (!(s.frameRateHz <= 1000.0)) fail("frame rate must be at most 1000 Hz");
+  if (!(s.rangeNoiseSigma <= s.maxRange) || !(s.rangeResolution <= s.maxRange))
+    fail("range noise sigma and resolution must not exceed max range");
+  if (!(s.beamOriginM <= 1.0)) fail("beam origin offset must be at most 1000 mm");
+  if (!(s.divergenceFwhmDeg <= 90.0)) fail("divergence fwhm_deg must be at most 90");
+  if (!(s.intensity.signalAt1m <= 1e12) || !(s.intensity.signalMax <= 1e12))
+    fail("intensity signal_at_1m and signal_max must be at most 1e12");
+  if (!(s.motion.linearVelocity.norm() <= 1000.0) || !(s.motion.angularVelocity.norm() <= 1000.0))
+    fail("motion velocities must be at most 1000 m/s and 1000 rad/s");
   if (!(s.frameRateHz > 0)) fail("frame rate must be positive");
   if (!(s.minRange >= 0) || !(s.maxRange > s.minRange)) fail("need 0 <= min range < max range");
   if (s.maxRange > 4.0e6) fail("max range must be below 4000 km (range is stored in mm as uint32)");

@@ -62,6 +62,9 @@ struct SensorSpec {
   }
 };
 
+// The most pixels (beams x columns) a frame may have: 16 OS1-128 frames at 2048 columns.
+inline constexpr long long kMaxPixelsPerFrame = 1LL << 22;
+
 // Beam altitudes spread evenly from top to bottom (deg), row 0 = top.
 std::vector<double> uniformAltitudes(int beams, double topDeg, double bottomDeg);
 // The shifts the vendor's firmware reports: round(az * W / 360) minus the smallest of them.

@@ -127,3 +127,20 @@ TEST(SegmenterConfig, ResolvedYamlRoundTrips) {
             std::tie(c.fast.nearestHalfDeg, c.fast.radiusHalfDeg, c.fast.distanceColumns, c.fast.minDistance,
                      c.fast.exactNeighbours, c.fast.projectDense, c.fast.pclGround));
 }
+
+// Sizes the segmenter allocates or computes with are bounded where the config is read (issue 12):
+// a 1e8-row grid ended as "internal error: std::bad_alloc", a 1e-300 m cell overflowed int64.
+TEST(SegmenterConfig, GridAndCellSizesAreBounded) {
+  const std::string rows = writeTemp("huge_rows.yaml", "objects:\n  rows: 100000000\n");
+  EXPECT_NE(errorOf(rows).find(rows + ":2: 'rows' must be 2..65535"), std::string::npos) << errorOf(rows);
+  const std::string grid = writeTemp("huge_grid.yaml", "objects:\n  columns: 16384\n  rows: 65535\n");
+  EXPECT_NE(errorOf(grid).find(grid + ":3: 'rows' x 'columns' must be at most 4194304 pixels"), std::string::npos)
+      << errorOf(grid);
+  const std::string cell = writeTemp("tiny_cell.yaml", "objects:\n  join_distance: 1e-300\n");
+  EXPECT_NE(errorOf(cell).find(cell + ":2: 'join_distance' must be at least 0.001 m"), std::string::npos)
+      << errorOf(cell);
+  const std::string leaf = writeTemp("tiny_leaf.yaml", "coarse:\n  voxel_leaf: 1e-9\n");
+  EXPECT_NE(errorOf(leaf).find(leaf + ":2: 'voxel_leaf' must be at least 0.001 m (or 0 = off)"), std::string::npos)
+      << errorOf(leaf);
+  EXPECT_EQ(errorOf(writeTemp("leaf_off.yaml", "coarse:\n  voxel_leaf: 0\n")), "");
+}

@@ -1,0 +1,13 @@
+// Fuzz target: the PCD reader `segment` and `evaluate` read clouds with (io/CloudReader).
+#include "FuzzInput.hpp"
+#include "trellis/core/Error.hpp"
+#include "trellis/io/CloudReader.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  const std::string path = trellis::fuzz::writeInput(data, size, "cloud.pcd");
+  try {
+    trellis::readLabelledCloud(path);
+  } catch (const trellis::Error&) {
+  }
+  return 0;
+}
