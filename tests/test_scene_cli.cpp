@@ -148,15 +148,15 @@ TEST(ValidateCli, UrdfdomsReasonIsInTheOneLine) {
   EXPECT_EQ(run.err.find("urdfdom could not parse it"), std::string::npos) << run.err;
 }
 
-// NaN vertices were accepted into the scene.
-TEST(ValidateCli, MeshWithANaNVertexIsOneLine) {
-  const fs::path dir = sceneScratch("mesh-nan");
-  std::ofstream(dir / "bad.ply") << "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
-                                    "property float z\nelement face 1\nproperty list uchar int vertex_indices\n"
-                                    "end_header\n0 0 0\n1 0 nan\n0 1 0\n3 0 1 2\n";
-  std::ofstream(dir / "scene.yaml") << "objects:\n  - type: mesh\n    file: bad.ply\n    class: tree\n"
+// Non-finite vertices reached the scene (assimp drops NaN vertices of PLY and STL itself, but a
+// coordinate beyond float's range reads as infinity).
+TEST(ValidateCli, MeshWithANonFiniteVertexIsOneLine) {
+  const fs::path dir = sceneScratch("mesh-inf");
+  std::ofstream(dir / "bad.obj") << "v 0 0 0\nv 1 0 1e39\nv 0 1 0\nf 1 2 3\n";
+  std::ofstream(dir / "scene.yaml") << "objects:\n  - type: mesh\n    file: bad.obj\n    class: tree\n"
                                        "    position: [0, 0, 0]\nsensor:\n  region: {min: [-3, -3, 1], max: [3, 3, 2]}\n";
-  expectOneLine(runTrellis("validate " + (dir / "scene.yaml").string(), dir), "is not finite (NaN or infinite coordinates)");
+  expectOneLine(runTrellis("validate " + (dir / "scene.yaml").string(), dir),
+                "bad.obj: vertex 1 of mesh 0 is not finite (NaN or infinite coordinates)");
 }
 
 // A folder where a file belongs read "internal error: basic_filebuf::underflow".

@@ -9,6 +9,9 @@ packages=(
   libgtest-dev libtbb-dev libcli11-dev libpng-dev libssl-dev
   # Checks and viewers: Open3D reads our PCDs in a test, Chromium renders the HTML report.
   python3 python3-numpy python3-open3d pcl-tools chromium
+  # Sanitizers and fuzzing (tools/sanitize.sh, tools/fuzz.sh): clang with its runtimes (ASan,
+  # UBSan, libFuzzer) and llvm-symbolizer for readable reports.
+  clang-14 libclang-rt-14-dev llvm-14
   # The Slurm self-test runs a one-node cluster.
   slurm-wlm munge
 )

@@ -235,8 +235,10 @@ SceneTemplate loadSceneTemplate(const std::string& path) {
         }
         // Named objects are drawn before the objects placed around them or kept out of them.
         for (const auto& [name, at] : parsed->references) {
+          // (C++17 lambdas cannot capture a structured binding; clang refuses it.)
+          const std::string& named = name;
           const auto earlier = std::find_if(scene.objects.begin(), scene.objects.end(),
-                                            [&](const auto& o) { return o->name == name; });
+                                            [&](const auto& o) { return o->name == named; });
           if (earlier == scene.objects.end())
             throw Error(at + ": no object above this one is named '" + name + "'; name it (name: " + name +
                         ") and list it before the objects that refer to it");

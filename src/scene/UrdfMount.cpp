@@ -205,6 +205,7 @@ std::unique_ptr<SensorMount> readUrdfMount(YamlMap& sensor, const YAML::Node& no
     if (!below(link, m->baseLink) || below(link, m->lidarLink)) continue;
     for (const auto& visual : link->visual_array) {
       if (!visual || !visual->geometry) continue;
+      if (!finite(visual->origin)) map.fail(fileNode, "'" + path + "': a visual of link '" + name + "' has a non-finite origin");
       Visual v;
       v.link = name;
       v.origin = toPose(visual->origin);

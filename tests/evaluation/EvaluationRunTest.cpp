@@ -1,6 +1,7 @@
 // evaluateDataset and the output files, on crafted folders: figures agree with a direct count,
 // every reading error names its file, and undefined figures never come out as NaN.
 #include <cctype>
+#include <fstream>
 
 #include <gtest/gtest.h>
 
@@ -174,6 +175,15 @@ TEST(EvaluationRun, TruthWithoutLabelFieldNamesTheFile) {
   const fs::path bad = d.truth / "clouds" / "000001.pcd";
   pcl::io::savePCDFileBinary(bad.string(), unlabelled);
   expectErrorNaming(configFor(d), bad.string());
+}
+
+// A labelled cloud with no points is said to be empty, not to lack its label field (issue 12).
+TEST(EvaluationRun, TruthWithNoPointsSaysSo) {
+  const td::CraftedDataset d = td::writeDataset("nopoints", 2, 8, 32);
+  const fs::path bad = d.truth / "clouds" / "000001.pcd";
+  std::ofstream(bad) << "VERSION 0.7\nFIELDS x y z label instance\nSIZE 4 4 4 4 4\nTYPE F F F U U\n"
+                        "COUNT 1 1 1 1 1\nWIDTH 0\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS 0\nDATA ascii\n";
+  expectErrorNaming(configFor(d), bad.string() + ": truth cloud has no points, nothing to score");
 }
 
 TEST(EvaluationRun, PointCountMismatchNamesThePrediction) {

@@ -26,6 +26,10 @@ int main(int argc, char** argv) {
   int replayed = 0;
   for (int i = 1; i < argc; ++i) {
     const std::filesystem::path given(argv[i]);
+    if (!std::filesystem::exists(given)) {
+      std::cerr << given.string() << ": no such file or folder\n";
+      return 1;
+    }
     if (std::filesystem::is_directory(given)) {
       for (const auto& entry : std::filesystem::recursive_directory_iterator(given))
         if (entry.is_regular_file()) replay(entry.path()), ++replayed;
