@@ -127,6 +127,16 @@ void checkFields(const std::string& path, const pcl::PCLPointCloud2& cloud) {
   }
 }
 
+// PCL's reader throws std::out_of_range (and more) on some malformed headers.
+template <typename Read>
+int pclRead(const std::string& path, const Read& read) {
+  try {
+    return read();
+  } catch (const std::exception& e) {
+    throw Error(path + ": not a readable PCD file (" + e.what() + ")");
+  }
+}
+
 }  // namespace
 
 pcl::PCLPointCloud2 readRawPcd(const std::string& path) {
@@ -141,7 +151,7 @@ pcl::PCLPointCloud2 readRawPcd(const std::string& path) {
   pcl::PCLPointCloud2 header;
   int dataType = 0;
   unsigned int dataOffset = 0;
-  if (reader.readHeader(path, header, origin, orientation, version, dataType, dataOffset) < 0 ||
+  if (pclRead(path, [&] { return reader.readHeader(path, header, origin, orientation, version, dataType, dataOffset); }) < 0 ||
       header.fields.empty() || header.point_step == 0 ||
       (dataType == 1 && static_cast<std::uintmax_t>(dataOffset) +
                                 static_cast<std::uintmax_t>(header.width) * header.height * header.point_step >
@@ -149,7 +159,8 @@ pcl::PCLPointCloud2 readRawPcd(const std::string& path) {
     throw Error(path + ": not a readable PCD file (bad or truncated header)");
   checkFields(path, header);
   pcl::PCLPointCloud2 raw;
-  if (reader.read(path, raw, origin, orientation, version) < 0) throw Error(path + ": not a readable PCD file");
+  if (pclRead(path, [&] { return reader.read(path, raw, origin, orientation, version); }) < 0)
+    throw Error(path + ": not a readable PCD file");
   if (raw.data.size() < static_cast<std::size_t>(raw.width) * raw.height * raw.point_step)
     throw Error(path + ": PCD data is truncated");
   checkFields(path, raw);
