@@ -28,12 +28,18 @@ for t in "${targets[@]}"; do
   corpus="$build_dir/fuzz-corpus/$t"
   crashes="$build_dir/fuzz-crashes"
   mkdir -p "$corpus" "$crashes"
-  seeds=()
-  while IFS= read -r seed; do [ -n "$seed" ] && seeds+=("$seed"); done < "$build_dir/fuzz-seeds/$t.txt"
+  # libFuzzer reads folders only: the seeds (files and folders, tests/fuzz/CMakeLists.txt) are
+  # gathered into one.
+  seeds="$build_dir/fuzz-seeds/$t"
+  rm -rf "$seeds" && mkdir -p "$seeds"
+  while IFS= read -r seed; do
+    [ -z "$seed" ] && continue
+    if [ -d "$seed" ]; then find "$seed" -maxdepth 1 -type f -exec cp {} "$seeds/" \;; else cp "$seed" "$seeds/"; fi
+  done < "$build_dir/fuzz-seeds/$t.txt"
   log="$build_dir/fuzz-$t.log"
   # New inputs go to the first folder (the corpus); seeds and regressions are read only.
   # -rss_limit_mb: a reader that allocates what the file claims, not what it holds, is a finding.
-  if "$build_dir/tests/fuzz/fuzz_$t" "$corpus" "${seeds[@]}" tests/fuzz/regressions/"$t" \
+  if "$build_dir/tests/fuzz/fuzz_$t" "$corpus" "$seeds" tests/fuzz/regressions/"$t" \
        -max_total_time="$seconds" -timeout=30 -rss_limit_mb=2048 -max_len=65536 \
        -artifact_prefix="$crashes/$t-" -print_final_stats=1 > "$log" 2>&1; then
     runs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo '?')

@@ -86,7 +86,7 @@ void checkClaimedSize(const std::string& path) {
   const std::uintmax_t held = fileSize - claimed.dataOffset;
   const std::uintmax_t step = std::max<std::uintmax_t>(claimed.pointStep, 1);
   const auto tooMany = [&](const std::string& what) {
-    return Error(path + ": the header claims " + std::to_string(claimed.points) + " points, more than its " +
+    return Error(path + ": not a readable PCD file: the header claims " + std::to_string(claimed.points) + " points, more than its " +
                  std::to_string(held) + " data bytes " + what);
   };
   if (claimed.data == "ascii") {
@@ -101,10 +101,10 @@ void checkClaimedSize(const std::string& path) {
     in.seekg(static_cast<std::streamoff>(claimed.dataOffset));
     if (held < sizeof sizes || !in.read(reinterpret_cast<char*>(sizes), sizeof sizes) ||
         sizes[0] > held - sizeof sizes)
-      throw Error(path + ": binary_compressed PCD data is truncated");
+      throw Error(path + ": not a readable PCD file: its binary_compressed data is truncated");
     const std::uintmax_t expandable = 100 * static_cast<std::uintmax_t>(sizes[0]) + 1024;
     if (claimed.points > expandable / step || sizes[1] > expandable)
-      throw Error(path + ": binary_compressed PCD claims " + std::to_string(claimed.points) + " points (" +
+      throw Error(path + ": not a readable PCD file: binary_compressed, it claims " + std::to_string(claimed.points) + " points (" +
                   std::to_string(sizes[1]) + " bytes) from " + std::to_string(sizes[0]) +
                   " compressed bytes, more than LZF can expand them to");
   } else if (claimed.points > held / step) {

@@ -157,8 +157,11 @@ std::unique_ptr<SensorMount> readUrdfMount(YamlMap& sensor, const YAML::Node& no
   m->model = parseUrdf(path, reason);
   if (!m->model)
     map.fail(fileNode, "'" + path + "' is not a valid URDF: " + (reason.empty() ? "urdfdom could not parse it" : reason));
-  if (const std::string link = linkOnACycle(*m->model); !link.empty())
+  if (const std::string link = linkOnACycle(*m->model); !link.empty()) {
+    // The loop's links own each other (shared_ptr children); cut them so that the model is freed.
+    for (const auto& [name, l] : m->model->links_) l->child_links.clear();
     map.fail(fileNode, "'" + path + "': link '" + link + "' is on a loop of joints; a URDF must be a tree");
+  }
   for (const auto& [name, joint] : m->model->joints_) {
     if (!finite(joint->parent_to_joint_origin_transform) || !finite(joint->axis))
       map.fail(fileNode, "'" + path + "': joint '" + name + "' has a non-finite origin or axis");
