@@ -31,6 +31,9 @@ struct ClaimedLayout {
   std::uintmax_t values = 0;     // numbers per point: sum of COUNT
   std::string data;              // ascii, binary, binary_compressed
   std::uintmax_t dataOffset = 0;
+  // What makes the header inconsistent, "" when nothing: PCL's ascii reader writes past its buffer
+  // when FIELDS, SIZE, TYPE and COUNT disagree, so they must agree before PCL reads.
+  std::string problem;
 };
 
 std::uintmax_t headerNumber(const std::string& token) {
@@ -41,8 +44,12 @@ std::uintmax_t headerNumber(const std::string& token) {
 ClaimedLayout readClaimedLayout(std::istream& in) {
   ClaimedLayout layout;
   std::vector<std::uintmax_t> sizes, counts;
+  std::vector<std::string> names, types, seen;
   std::uintmax_t width = 0, height = 0;
   std::string line;
+  const auto inconsistent = [&](const std::string& what) {
+    if (layout.problem.empty()) layout.problem = what;
+  };
   // A header is a few hundred bytes; one without DATA in its first 1 MB is no PCD header.
   for (std::size_t lines = 0; lines < 10000 && in.tellg() < (1 << 20) && std::getline(in, line); ++lines) {
     std::istringstream words(line);
@@ -51,7 +58,14 @@ ClaimedLayout readClaimedLayout(std::istream& in) {
     std::vector<std::string> tokens;
     while (words >> token) tokens.push_back(token);
     const std::uintmax_t first = tokens.empty() ? 0 : headerNumber(tokens[0]);
-    if (key == "SIZE" || key == "COUNT") {
+    if (key.empty() || key[0] == '#') continue;
+    if (std::find(seen.begin(), seen.end(), key) != seen.end()) inconsistent("the header has two " + key + " lines");
+    seen.push_back(key);
+    if (key == "FIELDS" || key == "COLUMNS") {
+      names = tokens;
+    } else if (key == "TYPE") {
+      types = tokens;
+    } else if (key == "SIZE" || key == "COUNT") {
       auto& list = key == "SIZE" ? sizes : counts;
       for (const auto& t : tokens) list.push_back(std::min<std::uintmax_t>(headerNumber(t), 1u << 20));
     } else if (key == "WIDTH") {
@@ -66,6 +80,17 @@ ClaimedLayout readClaimedLayout(std::istream& in) {
       break;
     }
   }
+  if (names.empty()) inconsistent("the header has no FIELDS");
+  if (sizes.size() != names.size() || types.size() != names.size() || (!counts.empty() && counts.size() != names.size()))
+    inconsistent("FIELDS, SIZE, TYPE and COUNT list different numbers of fields");
+  for (std::uintmax_t size : sizes)
+    if (size != 1 && size != 2 && size != 4 && size != 8) inconsistent("a SIZE is not 1, 2, 4 or 8");
+  for (const std::string& type : types)
+    if (type != "I" && type != "U" && type != "F") inconsistent("a TYPE is not I, U or F");
+  for (std::uintmax_t count : counts)
+    if (count < 1) inconsistent("a COUNT is below 1");
+  if (layout.data != "ascii" && layout.data != "binary" && layout.data != "binary_compressed")
+    inconsistent("DATA is not ascii, binary or binary_compressed");
   const std::uintmax_t cap = std::uintmax_t{1} << 32;
   layout.points = std::max(layout.points, std::min(width, cap) * std::min(height, cap));
   for (std::size_t i = 0; i < sizes.size(); ++i) {
@@ -83,6 +108,7 @@ void checkClaimedSize(const std::string& path) {
   const std::uintmax_t fileSize = std::filesystem::file_size(path, ec);
   if (ec || claimed.dataOffset == 0 || claimed.dataOffset > fileSize)
     throw Error(path + ": not a readable PCD file (no DATA line in the header)");
+  if (!claimed.problem.empty()) throw Error(path + ": not a readable PCD file: " + claimed.problem);
   const std::uintmax_t held = fileSize - claimed.dataOffset;
   const std::uintmax_t step = std::max<std::uintmax_t>(claimed.pointStep, 1);
   const auto tooMany = [&](const std::string& what) {

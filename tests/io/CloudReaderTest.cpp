@@ -81,9 +81,12 @@ TEST(CloudReader, CompressedSizesBeyondWhatLzfExpandsToAreRefused) {
               "more than LZF can expand them to");
 }
 
-TEST(CloudReader, SizeZeroAndDuplicateFieldsAreRefused) {
+TEST(CloudReader, InconsistentHeadersAreRefused) {
   expectError(writeTemp("size0.pcd", header("x y z label", "4 4 0 4", "F F F U", "1 1 1 1", 1, "ascii") + "1 2 3 4\n"),
-              "");
+              "not a readable PCD file: a SIZE is not 1, 2, 4 or 8");
+  // FIELDS and SIZE disagreeing made PCL's ascii reader write past its buffer (found by fuzzing).
+  expectError(writeTemp("disagree.pcd", header("x y z label", "4 4 4", "F F F U", "1 1 1 1", 1, "ascii") + "1 2 3 4\n"),
+              "FIELDS, SIZE, TYPE and COUNT list different numbers of fields");
   expectError(writeTemp("twice.pcd", header("x y z x", "4 4 4 4", "F F F F", "1 1 1 1", 1, "ascii") + "1 2 3 4\n"),
               "PCD field 'x' appears twice in FIELDS");
 }
