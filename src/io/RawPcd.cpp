@@ -129,10 +129,16 @@ void checkClaimedSize(const std::string& path) {
         sizes[0] > held - sizeof sizes)
       throw Error(path + ": not a readable PCD file: its binary_compressed data is truncated");
     const std::uintmax_t expandable = 100 * static_cast<std::uintmax_t>(sizes[0]) + 1024;
+    // PCL only warns when the uncompressed size is not the header's points x point step, then
+    // reads the header's layout out of the smaller buffer.
     if (claimed.points > expandable / step || sizes[1] > expandable)
       throw Error(path + ": not a readable PCD file: binary_compressed, it claims " + std::to_string(claimed.points) + " points (" +
                   std::to_string(sizes[1]) + " bytes) from " + std::to_string(sizes[0]) +
                   " compressed bytes, more than LZF can expand them to");
+    if (sizes[1] != claimed.points * claimed.pointStep)
+      throw Error(path + ": not a readable PCD file: binary_compressed, its " + std::to_string(sizes[1]) +
+                  " uncompressed bytes are not the header's " + std::to_string(claimed.points) + " points x " +
+                  std::to_string(claimed.pointStep) + " bytes");
   } else if (claimed.points > held / step) {
     throw tooMany("hold (truncated file?)");
   }
