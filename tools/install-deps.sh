@@ -15,6 +15,9 @@ packages=(
   python3-dev pybind11-dev python3-pybind11 python3-pytest python3-torch
   # tools/bench-segment-instructions.sh counts instructions with callgrind.
   valgrind
+  # Sanitizers and fuzzing (tools/sanitize.sh, tools/fuzz.sh): clang with its runtimes (ASan,
+  # UBSan, libFuzzer) and llvm-symbolizer for readable reports.
+  clang-14 libclang-rt-14-dev llvm-14
   # The Slurm self-test runs a one-node cluster.
   slurm-wlm munge
 )

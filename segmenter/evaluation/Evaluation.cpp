@@ -34,6 +34,8 @@ std::map<std::string, Pose> manifestPoses(const std::string& truthDir) {
 ClassifiedCloud readAndClassify(const CloudPair& pair, const PositiveClasses& positive) {
   ClassifiedCloud result;
   result.truth = readLabelledCloud(pair.truthPath);
+  if (result.truth.points.empty())
+    throw Error(pair.truthPath + ": truth cloud has no points, nothing to score");
   if (result.truth.classes.empty()) {
     throw Error(pair.truthPath + ": truth cloud has no label field (only x y z), nothing to score");
   }
