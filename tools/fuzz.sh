@@ -7,6 +7,8 @@
 # BUILD_DIR/fuzz-corpus/TARGET across runs; a crash leaves BUILD_DIR/fuzz-crashes/TARGET-* and
 # fails the script: fix the reader, then copy the input to tests/fuzz/regressions/TARGET/.
 # Prints each target's executions ("fuzz TARGET: N runs in S s").
+# The mutations follow a fixed seed (TRELLIS_FUZZ_SEED, default 1), so that from the same corpus a
+# CI run repeats the inputs a longer run here already tried; set another seed to explore anew.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds="${1:-60}"
@@ -40,7 +42,7 @@ for t in "${targets[@]}"; do
   # New inputs go to the first folder (the corpus); seeds and regressions are read only.
   # -rss_limit_mb: a reader that allocates what the file claims, not what it holds, is a finding.
   if "$build_dir/tests/fuzz/fuzz_$t" "$corpus" "$seeds" tests/fuzz/regressions/"$t" \
-       -max_total_time="$seconds" -timeout=30 -rss_limit_mb=2048 -max_len=65536 \
+       -max_total_time="$seconds" -seed="${TRELLIS_FUZZ_SEED:-1}" -timeout=30 -rss_limit_mb=2048 -max_len=65536 \
        -artifact_prefix="$crashes/$t-" -print_final_stats=1 > "$log" 2>&1; then
     runs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo '?')
     echo "fuzz $t: $runs runs in $seconds s"
