@@ -17,11 +17,13 @@ if command -v ccache > /dev/null; then
   launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
 fi
 mkdir -p "$build_dir"
+# Without the Python package: an ASan-built extension cannot load into Debian's uninstrumented
+# python3 (its tests run in the normal build).
 cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14 \
   -DCMAKE_C_FLAGS_RELWITHDEBINFO="$flags" -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="$flags" \
   -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" -DCMAKE_SHARED_LINKER_FLAGS="-fsanitize=address,undefined" \
-  -DTRELLIS_FUZZ=ON "${launcher[@]}" > "$build_dir/configure.log" 2>&1 \
+  -DTRELLIS_FUZZ=ON -DTRELLIS_PYTHON=OFF "${launcher[@]}" > "$build_dir/configure.log" 2>&1 \
   || { cat "$build_dir/configure.log"; exit 1; }
 targets=()
 for t in ${SANITIZE_TARGETS:-}; do targets+=(--target "$t"); done
