@@ -5,6 +5,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <vector>
 
@@ -36,9 +37,22 @@ struct ClaimedLayout {
   std::string problem;
 };
 
+// A header number as PCL reads it, or more: PCL's stream extraction takes the digits a token
+// starts with and stops at the first other byte (a NUL too), so "88888888888\0..." is 88888888888
+// points to it. Saturated; a sign counts as the largest number (no header number is negative, and
+// an unsigned extraction of "-1" wraps to the largest), so a bound never under-counts.
 std::uintmax_t headerNumber(const std::string& token) {
-  return token.find_first_not_of("0123456789") == std::string::npos && token.size() <= 19
-             ? std::stoull(token) : 0;
+  constexpr std::uintmax_t kLargest = std::numeric_limits<std::uintmax_t>::max();
+  std::size_t at = 0;
+  if (at < token.size() && token[at] == '+') ++at;
+  if (at < token.size() && token[at] == '-') return kLargest;
+  std::uintmax_t value = 0;
+  for (; at < token.size() && token[at] >= '0' && token[at] <= '9'; ++at) {
+    const auto digit = static_cast<std::uintmax_t>(token[at] - '0');
+    if (value > (kLargest - digit) / 10) return kLargest;
+    value = value * 10 + digit;
+  }
+  return value;
 }
 
 ClaimedLayout readClaimedLayout(std::istream& in) {
