@@ -904,11 +904,11 @@ objects:
     size: [0.1, 0.1, 1]
     position: [5.4, 2.7, 0.5]
     reflectivity: 0.5
-  # cars at the pumps and passing (parallelepiped), drawn per cloud
+  # cars at the pumps and passing (parallelepiped), in the four lanes beside the islands, drawn per cloud
   - type: parallelepipeds
     count: {uniform: [2, 6]}
     size: [{uniform: [3.8, 4.8]}, {uniform: [1.7, 1.9]}, {uniform: [1.4, 1.7]}]
-    position: {uniform: [[-8, -5, 0], [8, 5, 0]]}
+    position: [{choice: [-8.1, -2.7, 2.7, 8.1]}, {uniform: [-4, 4]}, 0]
     on_ground: true
     rotation: rpy
     rotation_deg: [0, 0, {choice: [88, 90, 92, 270]}]

@@ -687,7 +687,7 @@ objects:
       - {from: b1_6bs, to: b1_7bn, profile: {type: l_angle, size: [0.045, 0.045], thickness: 0.004}, part: 3}
       - {from: b1_7bn, to: b1_8bs, profile: {type: l_angle, size: [0.045, 0.045], thickness: 0.004}, part: 3}
     name: gantry
-  # strain insulator strings (other, 0.22 m discs as a bar) from the beams' bottom chords, conductors (other, 32 mm) sagging away to -y
+  # strain insulator strings (other, 0.22 m discs as a bar) from the beams' bottom chords, conductors (other, 32 mm) sagging away to -y, droppers (32 mm) down to the busbars
   - type: box
     class: other
     size: [2.2847, 0.22, 0.22]
@@ -700,7 +700,6 @@ objects:
     position: [-7.1, -8.2, 8.1]
     rotation_deg: [0, 12.6334, -90]
     reflectivity: 0.3
-  # drop from the string to the busbar (other, 32 mm)
   - type: box
     class: other
     size: [3.8471, 0.032, 0.032]
@@ -719,7 +718,6 @@ objects:
     position: [-4.5, -8.2, 8.1]
     rotation_deg: [0, 12.6334, -90]
     reflectivity: 0.3
-  # drop from the string to the busbar (other, 32 mm)
   - type: box
     class: other
     size: [3.8471, 0.032, 0.032]
@@ -738,7 +736,6 @@ objects:
     position: [-1.9, -8.2, 8.1]
     rotation_deg: [0, 12.6334, -90]
     reflectivity: 0.3
-  # drop from the string to the busbar (other, 32 mm)
   - type: box
     class: other
     size: [3.8471, 0.032, 0.032]
@@ -757,7 +754,6 @@ objects:
     position: [1.9, -8.2, 8.1]
     rotation_deg: [0, 12.6334, -90]
     reflectivity: 0.3
-  # drop from the string to the busbar (other, 32 mm)
   - type: box
     class: other
     size: [3.8471, 0.032, 0.032]
@@ -776,7 +772,6 @@ objects:
     position: [4.5, -8.2, 8.1]
     rotation_deg: [0, 12.6334, -90]
     reflectivity: 0.3
-  # drop from the string to the busbar (other, 32 mm)
   - type: box
     class: other
     size: [3.8471, 0.032, 0.032]
@@ -795,7 +790,6 @@ objects:
     position: [7.1, -8.2, 8.1]
     rotation_deg: [0, 12.6334, -90]
     reflectivity: 0.3
-  # drop from the string to the busbar (other, 32 mm)
   - type: box
     class: other
     size: [3.8471, 0.032, 0.032]

@@ -35,11 +35,10 @@ for a, x in enumerate((-1.2, 0.0, 1.2)):
 att.comment("two 250 / 200 mm risers and a J-tube along leg a, 0.6-0.9 m inboard of it, on its batter")
 la, lb = lat.nodes[name(0, 0)], lat.nodes[name(BAYS, 0)]
 for k, (off, d) in enumerate(((0.6, 0.25), (0.9, 0.2), (1.2, 0.16))):
-    sgn = (-1, 1)[k % 2]
-    pa = [la[0] - off, la[1] - off * (0.3 if sgn > 0 else 1.0), la[2] + 0.5]
-    pb = [lb[0] - off, lb[1] - off * (0.3 if sgn > 0 else 1.0), lb[2] + 1.0]
-    att.node(f"r{k}a", pa)
-    att.node(f"r{k}b", pb)
+    # inboard of leg a (+x +y corner): towards -x by `off`, towards -y by `off` or 0.3 `off`
+    oy = off * (0.3 if k % 2 else 1.0)
+    att.node(f"r{k}a", [la[0] - off, la[1] - oy, la[2] + 0.5])
+    att.node(f"r{k}b", [lb[0] - off, lb[1] - oy, lb[2] + 1.0])
     att.member(f"r{k}a", f"r{k}b", profile=profile("round_tube", d, d, 0.01, 16))
 att.comment("boat landing on face c-d (y-): two 300 mm verticals and 200 mm bumper rails, 1.5 m out")
 ya = -W0 / 2 - 1.5

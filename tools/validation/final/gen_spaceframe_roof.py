@@ -73,10 +73,11 @@ for x in (-5.4, 0.0, 5.4):
     for y in (-2.7, 2.7):
         objs.append(box([x, y, 0.5], [0.1, 0.1, 1.0], reflectivity=0.5))
 objs += [
-    Comment("cars at the pumps and passing (parallelepiped), drawn per cloud"),
+    Comment("cars at the pumps and passing (parallelepiped), in the four lanes beside the islands, "
+            "drawn per cloud"),
     {"type": "parallelepipeds", "count": uniform(2, 6),
      "size": Flow([uniform(3.8, 4.8), uniform(1.7, 1.9), uniform(1.4, 1.7)]),
-     "position": Flow({"uniform": [[-8, -5, 0.0], [8, 5, 0.0]]}), "on_ground": True,
+     "position": Flow([choice(-8.1, -2.7, 2.7, 8.1), uniform(-4, 4), 0.0]), "on_ground": True,
      "rotation": "rpy", "rotation_deg": Flow([0, 0, choice(88, 90, 92, 270)]), "no_overlap": True,
      "sensor_clearance": 0.6},
     Comment("shop (other) beside the canopy, price-sign pylon and lamp posts (other, 0.15 m poles)"),

@@ -32,7 +32,8 @@ for j in range(len(COLS_X) - 1):
 
 objs = [dict(lat.obj(), name="gantry")]
 objs.append(Comment("strain insulator strings (other, 0.22 m discs as a bar) from the beams' "
-                    "bottom chords, conductors (other, 32 mm) sagging away to -y"))
+                    "bottom chords, conductors (other, 32 mm) sagging away to -y, droppers (32 mm) "
+                    "down to the busbars"))
 for j in range(2):
     for k in (-1, 0, 1):
         x = (COLS_X[j] + COLS_X[j + 1]) / 2 + 2.6 * k
@@ -40,7 +41,6 @@ for j in range(2):
         low = [x, -2.4, zb - 0.9]
         objs.append(rod_box(top, low, 0.22, reflectivity=0.5))
         objs.append(rod_box(low, [x, -14.0, zb - 3.5], 0.032, reflectivity=0.3))
-        objs.append(Comment("drop from the string to the busbar (other, 32 mm)"))
         objs.append(rod_box(low, [x, -3.0, 5.6], 0.032, reflectivity=0.3))
 objs.append(Comment("busbars (other): 120 mm tubes at 5.6 m on post insulators (0.25 m) on I-section "
                     "steel stands (other, 0.2 m) - slender, level, right beside the columns: ambiguous"))
