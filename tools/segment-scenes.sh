@@ -43,7 +43,7 @@ while [ $# -gt 0 ]; do
         validation) words+=("$root/scenes/validation") ;;
         holdout) words+=("$root/scenes/validation/holdout") ;;
         final) words+=("$root/scenes/validation/final") ;;
-        *) echo "segment-scenes.sh: unknown suite '$2' (validation or holdout)" >&2; exit 2 ;;
+        *) echo "segment-scenes.sh: unknown suite '$2' (validation, holdout or final)" >&2; exit 2 ;;
       esac
       shift 2 ;;
     *) echo "segment-scenes.sh: unknown option $1 (see the header of $0)" >&2; exit 2 ;;
