@@ -3,6 +3,8 @@
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <pcl/io/pcd_io.h>
@@ -77,6 +79,28 @@ TEST(ExportCli, PlyHoldsEveryFieldOfEveryReturnWithItsPixel) {
   EXPECT_NE(bad.exitCode, 0);
   EXPECT_NE(bad.err.find("manifest.jsonl"), std::string::npos) << bad.err;
   EXPECT_FALSE(fs::exists(dir / "x.ply"));
+}
+
+TEST(ExportCli, AFolderWithABadCloudLeavesNoPly) {
+  const fs::path dir = scratch("export_bad");
+  ASSERT_EQ(runTrellis("generate --scene scenes/eval_reticular.yaml --count 3 --seed 3 --out " + (dir / "d").string(), dir)
+                .exitCode,
+            0);
+  std::ofstream(dir / "d/clouds/000002.pcd", std::ios::trunc) << "VERSION 0.7\nFIELDS x\n";
+  // A new folder is not left behind, with the first two clouds in it.
+  const CliRun fresh = runTrellis("export " + (dir / "d").string() + " --out " + (dir / "ply").string(), dir);
+  EXPECT_NE(fresh.exitCode, 0);
+  EXPECT_NE(fresh.err.find("000002.pcd"), std::string::npos) << fresh.err;
+  EXPECT_FALSE(fs::exists(dir / "ply"));
+  // An existing folder keeps exactly what it held.
+  fs::create_directories(dir / "kept");
+  std::ofstream(dir / "kept/000000.ply") << "mine";
+  const CliRun kept = runTrellis("export " + (dir / "d").string() + " --out " + (dir / "kept").string(), dir);
+  EXPECT_NE(kept.exitCode, 0);
+  std::vector<std::string> names;
+  for (const auto& entry : fs::directory_iterator(dir / "kept")) names.push_back(entry.path().filename().string());
+  EXPECT_EQ(names, std::vector<std::string>{"000000.ply"});
+  EXPECT_EQ(slurp(dir / "kept/000000.ply"), "mine");
 }
 
 }  // namespace

@@ -2,6 +2,9 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <string>
+
+#include <unistd.h>
 
 #include "trellis/cli/Commands.hpp"
 #include "trellis/core/Error.hpp"
@@ -29,11 +32,27 @@ void runExport(const ExportArgs& args) {
   }
   const auto files = listClouds(args.in);
   std::error_code error;
+  const bool madeFolder = !fs::exists(args.out);
   fs::create_directories(args.out, error);
   if (error) throw Error(args.out + ": cannot create the output folder: " + error.message());
-  for (const fs::path& file : files)
-    writeCloudPly((fs::path(args.out) / (file.stem().string() + ".ply")).string(), readRawPcd(file.string()),
-                  file.string());
+  // Every PLY is written into a staging folder first and moved into place only when all were
+  // written, so a cloud that fails to read leaves the output folder as it was.
+  const fs::path staging = fs::path(args.out) / (".export.tmp" + std::to_string(::getpid()));
+  try {
+    fs::create_directory(staging);
+    for (const fs::path& file : files)
+      writeCloudPly((staging / (file.stem().string() + ".ply")).string(), readRawPcd(file.string()),
+                    file.string());
+    for (const fs::path& file : files) {
+      const std::string name = file.stem().string() + ".ply";
+      fs::rename(staging / name, fs::path(args.out) / name);
+    }
+    fs::remove(staging);
+  } catch (...) {
+    fs::remove_all(staging, error);
+    if (madeFolder) fs::remove(args.out, error);
+    throw;
+  }
   std::cout << "wrote " << files.size() << " PLY clouds to " << args.out << "\n";
 }
 
