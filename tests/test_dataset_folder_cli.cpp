@@ -320,4 +320,35 @@ TEST(DatasetFolderCli, ARealFullDiskStopsTheRunAndResumeAfterFreeingSpaceComplet
   EXPECT_EQ(treeDigest(out), treeDigest(dir / "whole"));
 }
 
+// `dataset cut` writes only a folder of its own: never the input, never a generated dataset; an
+// earlier cut's clouds are replaced as a whole, and a failed cut leaves the folder as it was.
+TEST(DatasetFolderCli, CutWritesOnlyItsOwnFolder) {
+  const fs::path dir = scratch("cut_owner");
+  const fs::path data = dir / "data", other = dir / "other", cut = dir / "cut";
+  ASSERT_EQ(runTrellis(generate("--count 3 --seed 3", data), dir).exitCode, 0);
+  ASSERT_EQ(runTrellis(generate("--count 2 --seed 4", other), dir).exitCode, 0);
+  const std::string before = treeDigest(other);
+  expectOneLineFailure(runTrellis("dataset cut --in " + data.string() + " --out " + data.string(), dir),
+                       "is the input folder");
+  expectOneLineFailure(runTrellis("dataset cut --in " + data.string() + " --out " + other.string(), dir),
+                       "not made by `dataset cut`");
+  EXPECT_EQ(treeDigest(other), before);
+
+  ASSERT_EQ(runTrellis("dataset cut --in " + data.string() + " --out " + cut.string() + " --points 5000", dir).exitCode, 0);
+  EXPECT_TRUE(fs::is_regular_file(cut / "cut.yaml"));
+  EXPECT_TRUE(fs::is_regular_file(cut / "clouds/000002.pcd"));
+  // A second cut of fewer clouds replaces the first cut's clouds, leaving none of them behind.
+  ASSERT_EQ(runTrellis("dataset cut --in " + other.string() + " --out " + cut.string() + " --points 5000", dir).exitCode, 0);
+  EXPECT_FALSE(fs::exists(cut / "clouds/000002.pcd"));
+  EXPECT_TRUE(fs::is_regular_file(cut / "clouds/000001.pcd"));
+  const std::string cutDigest = treeDigest(cut);
+  // A bad input cloud: nothing changes in the cut folder, and a new folder is not left behind.
+  std::ofstream(data / "clouds/000001.pcd", std::ios::trunc) << "VERSION 0.7\nFIELDS x\n";
+  expectOneLineFailure(runTrellis("dataset cut --in " + data.string() + " --out " + cut.string(), dir), "000001.pcd");
+  EXPECT_EQ(treeDigest(cut), cutDigest);
+  expectOneLineFailure(runTrellis("dataset cut --in " + data.string() + " --out " + (dir / "new").string(), dir),
+                       "000001.pcd");
+  EXPECT_FALSE(fs::exists(dir / "new"));
+}
+
 }  // namespace
