@@ -1,6 +1,8 @@
 # Tube-and-board scaffolding from the `scaffold` family against a building wall (a box, class
 # other): 4 bays of 2.5 m, 1.0 m deep, 4-6 lifts of 2 m, façade braces, boards on every lift;
-# 48.3 mm tubes. It rests on the ground; the sensor stands upright on a board or a ledger.
+# 48.3 mm tubes. It rests on the ground; the sensor stands upright on a board or a ledger. The
+# boards are class other: the deck the tubes carry is not built of members (issue 10; before, they
+# were structure, 67 % of its structure points).
 name: scaffolding
 ground:
   type: plane
@@ -17,6 +19,7 @@ objects:
     position: [0, 0, 0.15]
     on_ground: true
     feet: rest
+    boards_class: other
   - type: box
     name: building
     class: other

@@ -242,6 +242,8 @@ INSTANTIATE_TEST_SUITE_P(
                  ":5: unknown key 'feet' in an object"},
         BadScene{"girder_abutment", "objects:\n  - type: truss_girder\n    abutments: {size: [1, 0, 1]}\n", ":3: 'size' must be positive"},
         BadScene{"scaffold_boards", "objects:\n  - type: scaffold\n    boards: topp\n", ":3: unknown boards value 'topp' (did you mean 'top'?)"},
+        BadScene{"scaffold_boards_class", "objects:\n  - type: scaffold\n    boards_class: othr\n",
+                 ":3: unknown boards_class 'othr' (did you mean 'other'?)"},
         BadScene{"stance_members_empty", "objects:\n  - {type: truss}\nsensor:\n  placement: on_structure\n  members: {}\n",
                  ":5: 'members' needs 'parts', 'roles' or 'objects'"}),
     CaseName);

@@ -534,6 +534,19 @@ TEST(Families, ScaffoldHasStandardsLedgersTransomsBracesBoards) {
   EXPECT_EQ(partCounts(family("{type: scaffold, bays: 3, lifts: 4, boards: top, braces: false}"))[12], across * bays);
 }
 
+TEST(Families, ScaffoldBoardsMayHaveTheirOwnClass) {
+  for (const auto& [keys, boardClass] : {std::pair{std::string(""), SemanticClass::kStructure},
+                                         std::pair{std::string(", boards_class: other"), SemanticClass::kOther}}) {
+    int boards = 0;
+    for (const auto& mesh : family("{type: scaffold, bays: 2, lifts: 2" + keys + "}").meshes) {
+      const bool board = mesh.surface.part == static_cast<std::uint32_t>(Part::kBoard);
+      boards += board ? 1 : 0;
+      EXPECT_EQ(mesh.surface.semantic, board ? boardClass : SemanticClass::kStructure) << keys;
+    }
+    EXPECT_GT(boards, 0);
+  }
+}
+
 TEST(Families, EveryNumberMayBeDrawnPerCloud) {
   const std::string path = writeTemp("family-random.yaml", R"(objects:
   - {type: mast, panels: {uniform: [3, 9]}, height: {uniform: [8, 14]}, bracing: {choice: [x, k]}, section: {choice: [square, triangular]}}

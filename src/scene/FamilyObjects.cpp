@@ -252,6 +252,9 @@ class Scaffold : public Family {
   Param bays, bayLength, width, lifts, liftHeight, boardWidth, boardThickness;
   bool braces = true;
   std::string boards = "all";  // all, top, none
+  // The boards' class; kNone = the scaffold's own. A deck carried by the tubes is not built of
+  // members, so a scene may label it apart (`boards_class: other`), as the footbridge's abutments.
+  SemanticClass boardsClass = SemanticClass::kNone;
   Profile tube;
 
  protected:
@@ -294,7 +297,7 @@ class Scaffold : public Family {
         for (int j = 0; j < across; ++j) {
           const double y = (j - 0.5 * (across - 1)) * bw;
           add(g, Vec3((i - 0.5 * nb) * L, y, z), Vec3((i + 1 - 0.5 * nb) * L, y, z), board,
-              static_cast<std::uint32_t>(Part::kBoard), none);
+              static_cast<std::uint32_t>(Part::kBoard), none, boardsClass);
         }
     }
     return g;
@@ -375,7 +378,7 @@ std::unique_ptr<ObjectTemplate> readGirder(YamlMap& map, const ReadContext& cont
 std::unique_ptr<ObjectTemplate> readScaffold(YamlMap& map, const ReadContext& context) {
   auto s = std::make_unique<Scaffold>();
   map.expectOnly({"type", "name", "bays", "bay_length", "width", "lifts", "lift_height", "braces", "boards",
-                  "board_width", "board_thickness", "tube_profile", "joints", "position", "rotation_deg", "rotation",
+                  "boards_class", "board_width", "board_thickness", "tube_profile", "joints", "position", "rotation_deg", "rotation",
                   "class", "reflectivity", "on_ground", "feet"});
   s->bays = count(map, "bays", 3, 1, 200);
   s->bayLength = length(map, "bay_length", 2.5);
@@ -386,6 +389,11 @@ std::unique_ptr<ObjectTemplate> readScaffold(YamlMap& map, const ReadContext& co
   s->boards = map.text("boards", "all");
   if (s->boards != "all" && s->boards != "top" && s->boards != "none")
     failUnknown(map, map.child("boards"), "boards value", s->boards, {"all", "top", "none"});
+  if (const YAML::Node n = map.child("boards_class")) {
+    const std::string name = n.IsScalar() ? n.Scalar() : "";
+    if (!parseClassName(name.c_str(), s->boardsClass) || s->boardsClass == SemanticClass::kNone)
+      failUnknown(map, n, "boards_class", name, {"ground", "structure", "parallelepiped", "tree", "robot", "other"});
+  }
   s->boardWidth = length(map, "board_width", 0.225);
   s->boardThickness = length(map, "board_thickness", 0.038);
   s->tube = roleProfile(map, "tube_profile", makeProfile(ProfileKind::kRoundTube, 0.0483, 0.0483, 0.004));
