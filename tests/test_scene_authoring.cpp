@@ -550,5 +550,40 @@ sensor: {region: {min: [40, 40, 9], max: [40, 40, 9]}}
   EXPECT_GT(sizes.size(), 4u);
 }
 
+TEST(Ambiguous, MarkedObjectsListTheirOwnInstancesOnly) {
+  // The marked objects are the only ones of class other, so their instances are known from the meshes.
+  const std::string path = writeTemp("ambiguous.yaml", "ground: {type: plane, size: [40, 40]}\nobjects:\n"
+      "  - type: lattice\n    nodes: {a: [0, 0, 0], b: [0, 0, 4], c: [2, 0, 4]}\n"
+      "    members: [{from: a, to: b}, {from: b, to: c}]\n"
+      "  - type: box\n    class: other\n    ambiguous: true\n    size: [0.03, 0.03, 6]\n    position: [3, 0, 3]\n"
+      "  - type: parallelepipeds\n    count: {uniform: [2, 5]}\n    size: [0.5, 0.5, 0.5]\n"
+      "    position: {uniform: [[-9, -9, 0.3], [9, -5, 0.3]]}\n"
+      "  - type: parallelepipeds\n    class: other\n    ambiguous: true\n    count: {uniform: [1, 4]}\n"
+      "    size: [0.3, 0.1, 2]\n    position: {uniform: [[-9, 5, 1], [9, 9, 1]]}\n"
+      "sensor: {region: {min: [10, 10, 1], max: [10, 10, 1]}}\n");
+  const SceneTemplate t = loadSceneTemplate(path);
+  for (std::uint64_t cloud = 0; cloud < 5; ++cloud) {
+    const DrawnScene d = t.draw(3, cloud, false, false);
+    std::set<std::uint32_t> other;
+    for (const auto& m : d.scene.meshes)
+      if (m.surface.semantic == SemanticClass::kOther) other.insert(m.surface.instance);
+    EXPECT_GE(other.size(), 2u);
+    EXPECT_EQ(std::vector<std::uint32_t>(other.begin(), other.end()), d.ambiguousInstances) << "cloud " << cloud;
+  }
+  // Without the key nothing is listed.
+  const std::string plain = writeTemp("plain.yaml", "objects:\n  - type: box\n    class: other\n    size: [1, 1, 1]\n"
+      "sensor: {region: {min: [5, 5, 1], max: [5, 5, 1]}}\n");
+  EXPECT_TRUE(loadSceneTemplate(plain).draw(3, 0, false, false).ambiguousInstances.empty());
+  const std::string bad = writeTemp("bad-ambiguous.yaml", "objects:\n  - type: box\n    ambiguous: maybe\n"
+      "    size: [1, 1, 1]\nsensor: {region: {min: [5, 5, 1], max: [5, 5, 1]}}\n");
+  try {
+    loadSceneTemplate(bad);
+    ADD_FAILURE() << "expected an error for ambiguous: maybe";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find(":3:"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("'ambiguous' must be true or false"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace trellis

@@ -3,7 +3,10 @@
 # segments them (fast path unless --implementation says otherwise), evaluates, and prints per
 # scene micro P R F1, FP, FN, the structure share of all returns, how many clouds have recall
 # < 0.5 among the clouds whose structure is at least 1 % of their returns (from the evaluator's
-# per_cloud.csv), false positives by class and the segmenter's p50 ms per cloud.
+# per_cloud.csv), false positives by class and the segmenter's p50 ms per cloud. Objects a scene
+# marks `ambiguous: true` (scenes/README.md, "Labels"; segmenter/README.md, "Ambiguous cases")
+# are scored as usual and also reported apart: "amb FP" = their points called structure, and
+# "F1 -amb" = the micro F1 with their points left out of the scoring ("-" when the scene marks none).
 # Usage: tools/segment-scenes.sh [--config NAME|FILE] [--implementation fast|reference]
 #                                [--count N] [--seed S] [--threads T] [--out DIR]
 #                                [--sensor FILE]   (sensors/..., from the repository root)
@@ -108,9 +111,9 @@ for i in "${!keys[@]}"; do
   "$trellis" segment --config "$config" --implementation "$implementation" --in "$data" \
     --out "$out/pred-$key" --threads "$threads" > /dev/null
   "$trellis" evaluate --truth "$data" --pred "$out/pred-$key" --out "$out/eval-$key" > /dev/null
-  rows+=$(/usr/bin/python3 - "$out/eval-$key" "$label" <<'PY'
+  rows+=$(PYTHONPATH="$root/tools" /usr/bin/python3 - "$out/eval-$key" "$label" "$data" "$out/pred-$key" <<'PY'
 import csv, json, os, sys
-folder, label = sys.argv[1], sys.argv[2]
+folder, label, data, pred = sys.argv[1:5]
 s = json.load(open(os.path.join(folder, "summary.json")))
 m, t = s["micro"], s["timing"]["stages"]["total"]
 fp = ", ".join(f"{c['class']} {c['false_positives']}" for c in s["false_positives_by_class"] if c["false_positives"])
@@ -126,21 +129,47 @@ with open(os.path.join(folder, "per_cloud.csv")) as f:
             low += tp / (tp + fn) < 0.5
 f = lambda x: f"{x:.4f}" if isinstance(x, (int, float)) else "-"
 share = f"{100 * positives / returns:.2f}%" if returns else "-"
-print("\t".join([label, f(m.get("precision")), f(m.get("recall")), f(m.get("f1")), str(m["fp"]), str(m["fn"]),
-                 share, f"{low}/{eligible}", fp or "-", f"{t['p50_ms']:.1f}"]))
+# The marked objects' points (the manifest's ambiguous_instances per cloud, matched by the truth
+# PCD's instance field), taken out of the confusion the evaluator summed.
+amb_fp, f1_amb = "-", "-"
+marked = {}
+with open(os.path.join(data, "manifest.jsonl")) as lines:
+    for line in lines:
+        record = json.loads(line)
+        if record.get("ambiguous_instances"):
+            marked[next(iter(record["files"]))] = record["ambiguous_instances"]
+if marked:
+    import numpy as np
+    from pcd_fields import read_pcd
+    tp, fp_, fn = m["tp"], m["fp"], m["fn"]
+    out_fp = 0
+    for cloud, ids in marked.items():
+        truth = read_pcd(os.path.join(data, cloud))
+        said = read_pcd(os.path.join(pred, cloud))["label"] != 0
+        amb = np.isfinite(truth["x"]) & np.isin(truth["instance"], ids)
+        positive = truth["label"] == 2  # structure, the only positive class (dataset.yaml)
+        tp -= int((amb & positive & said).sum())
+        out_fp += int((amb & ~positive & said).sum())
+        fn -= int((amb & positive & ~said).sum())
+    fp_ -= out_fp
+    amb_fp = str(out_fp)
+    f1_amb = f(2 * tp / (2 * tp + fp_ + fn)) if tp + fp_ + fn else "-"
+print("\t".join([label, f(m.get("precision")), f(m.get("recall")), f(m.get("f1")), f1_amb, str(m["fp"]), str(m["fn"]),
+                 amb_fp, share, f"{low}/{eligible}", fp or "-", f"{t['p50_ms']:.1f}"]))
 PY
 )$'\n'
 done
 # One aligned table: the scene and FP-by-class columns left-aligned, the others right-aligned.
 printf "%s" "$rows" | /usr/bin/python3 -c '
 import sys
-head = ["scene", "P", "R", "F1", "FP", "FN", "str %", "R<0.5", "false positives by class", "p50 ms"]
+head = ["scene", "P", "R", "F1", "F1 -amb", "FP", "FN", "amb FP", "str %", "R<0.5", "false positives by class", "p50 ms"]
 rows = [head] + [l.rstrip("\n").split("\t") for l in sys.stdin if l.strip()]
 w = [max(len(r[i]) for r in rows) for i in range(len(head))]
-left = {0, 8}
+left = {0, 10}
 for r in rows:
     print(" ".join(c.ljust(w[i]) if i in left else c.rjust(w[i]) for i, c in enumerate(r)).rstrip())
 '
 echo "($count clouds per scene, seed $seed, config $config, $implementation, sensor ${sensor:-the scene default}; str % = structure share of all"
 echo " returns; R<0.5 = clouds with recall < 0.5 / clouds whose structure is >= 1 % of their returns;"
+echo " amb FP, F1 -amb = false positives on objects the scene marks ambiguous, and F1 without their points;"
 echo " reports under $out/eval-*/)"

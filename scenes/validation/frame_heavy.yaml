@@ -288,11 +288,13 @@ objects:
     reflectivity: 0.35
   - type: box
     class: other
+    ambiguous: true
     size: [17.5, {uniform: [0.2, 0.4]}, {uniform: [0.2, 0.4]}]
     position: [0, {uniform: [-1.5, 1.5]}, 9.45]
     reflectivity: 0.5
   - type: box
     class: other
+    ambiguous: true
     size: [17.5, {uniform: [0.1, 0.3]}, {uniform: [0.1, 0.3]}]
     position: [0, {uniform: [1.8, 3]}, 9.35]
     reflectivity: 0.5

@@ -316,36 +316,42 @@ objects:
     position: [0, 8.2988, 7.15]
     rotation_deg: [0, -41.6521, -90]
     reflectivity: 0.6
+    ambiguous: true
   - type: box
     class: other
     size: [30.8241, 0.024, 0.024]
     position: [0, 8.2988, 13.65]
     rotation_deg: [0, -60.0206, -90]
     reflectivity: 0.6
+    ambiguous: true
   - type: box
     class: other
     size: [20.6137, 0.024, 0.024]
     position: [-7.187, -4.1494, 7.15]
     rotation_deg: [0, -41.6521, 30]
     reflectivity: 0.6
+    ambiguous: true
   - type: box
     class: other
     size: [30.8241, 0.024, 0.024]
     position: [-7.187, -4.1494, 13.65]
     rotation_deg: [0, -60.0206, 30]
     reflectivity: 0.6
+    ambiguous: true
   - type: box
     class: other
     size: [20.6137, 0.024, 0.024]
     position: [7.187, -4.1494, 7.15]
     rotation_deg: [0, -41.6521, 150]
     reflectivity: 0.6
+    ambiguous: true
   - type: box
     class: other
     size: [30.8241, 0.024, 0.024]
     position: [7.187, -4.1494, 13.65]
     rotation_deg: [0, -60.0206, 150]
     reflectivity: 0.6
+    ambiguous: true
   # concrete guy anchors and the mast's base block (other)
   - type: box
     class: other

@@ -439,6 +439,7 @@ objects:
   # antennas and dishes clamped near the head (other): panels and drums around the top
   - type: parallelepipeds
     class: other
+    ambiguous: true
     count: {uniform: [3, 8]}
     size: [{uniform: [0.25, 0.5]}, {uniform: [0.08, 0.2]}, {uniform: [1.2, 2.4]}]
     position: {uniform: [[-2.2, -2.2, 36], [2.2, 2.2, 41]]}

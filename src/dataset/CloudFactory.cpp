@@ -30,6 +30,7 @@ CloudProduct CloudFactory::make(std::uint64_t index, std::size_t worker) {
   product.sensorPose = options_.frame == PointFrame::kLidar ? drawn.sensorPose * scanner_.spec().lidarToSensor
                                                              : drawn.sensorPose;
   product.draws = drawRecords(drawn.values);
+  product.ambiguousInstances = drawn.ambiguousInstances;
   return product;
 }
 

@@ -291,6 +291,7 @@ RunSummary runDataset(const DatasetOptions& options, const CloudMaker& maker,
         record.index = index;
         record.sensorPose = product.sensorPose;
         record.draws = product.draws;
+        record.ambiguousInstances = product.ambiguousInstances;
         countPoints(product.cloud, record);
         const std::string cloudFile = std::string(kCloudsFolder) + "/" + stem + ".pcd";
         writeCloud((out / cloudFile).string(), product.cloud, options.encoding);

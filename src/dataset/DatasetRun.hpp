@@ -35,6 +35,7 @@ struct CloudProduct {
   std::optional<Cloud> secondCloud;
   Pose sensorPose = Pose::Identity();  // world from the cloud's frame (sensor or lidar) at sweep start
   std::vector<DrawRecord> draws;  // what the scene drew for this cloud, in draw order
+  std::vector<std::uint32_t> ambiguousInstances;  // DrawnScene's: objects marked `ambiguous: true`
 };
 // Called from several worker threads at once; `worker` is 0..workers-1 for per-worker state.
 using CloudMaker = std::function<CloudProduct(std::uint64_t index, std::size_t worker)>;

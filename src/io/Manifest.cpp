@@ -41,7 +41,14 @@ std::string toJsonLine(const CloudRecord& r) {
   for (std::size_t i = 0; i < r.draws.size(); ++i)
     json += (i ? ", " : "") + jsonString(r.draws[i].name) + ": " +
             (r.draws[i].text.empty() ? jsonNumber(r.draws[i].number) : jsonString(r.draws[i].text));
-  json += "}, \"points\": {\"returns\": " + std::to_string(r.returns);
+  json += "}";
+  if (!r.ambiguousInstances.empty()) {
+    json += ", \"ambiguous_instances\": [";
+    for (std::size_t i = 0; i < r.ambiguousInstances.size(); ++i)
+      json += (i ? ", " : "") + std::to_string(r.ambiguousInstances[i]);
+    json += "]";
+  }
+  json += ", \"points\": {\"returns\": " + std::to_string(r.returns);
   for (int c = 1; c < kClassCount; ++c)
     json += ", " + jsonString(className(static_cast<SemanticClass>(c))) + ": " +
             std::to_string(r.pointsPerClass[static_cast<std::size_t>(c)]);
@@ -68,6 +75,10 @@ CloudRecord parseRecordLine(const std::string& line, const std::string& where) {
       if (draw.second.Tag() == "!") d.text = draw.second.as<std::string>();
       else d.number = draw.second.as<double>();
       record.draws.push_back(std::move(d));
+    }
+    if (const YAML::Node ambiguous = node["ambiguous_instances"]) {
+      if (!ambiguous.IsSequence()) throw Error(where + ": ambiguous_instances must be a list of instance ids");
+      for (const auto& id : ambiguous) record.ambiguousInstances.push_back(id.as<std::uint32_t>());
     }
     const YAML::Node points = node["points"];
     record.returns = points["returns"].as<std::uint64_t>();

@@ -31,6 +31,9 @@ struct CloudRecord {
   // the lidar frame with --frame lidar), at the start of the sweep (README, "Pose").
   Pose sensorPose = Pose::Identity();
   std::vector<DrawRecord> draws;                          // in draw order
+  // "ambiguous_instances" (only when non-empty, so scenes without the key keep their bytes): the
+  // instance ids of the objects marked `ambiguous: true`, ascending (scenes/README.md, "Labels").
+  std::vector<std::uint32_t> ambiguousInstances;
   std::uint64_t returns = 0;
   std::array<std::uint64_t, kClassCount> pointsPerClass{};  // of the returns; [0] is not written
 };

@@ -216,7 +216,16 @@ SceneTemplate loadSceneTemplate(const std::string& path) {
       std::vector<std::string> names;
       for (const auto& t : objectTypes()) names.push_back(t.name);
       std::size_t index = 0;
-      for (const auto& objectNode : objects) {
+      for (const YAML::Node& listed : objects) {
+        // `ambiguous` goes with any object type, so it is taken off the node before the type's
+        // reader checks its keys (a const lookup: operator[] on a non-const node would add it).
+        YAML::Node objectNode = listed;
+        bool ambiguous = false;
+        if (const YAML::Node flag = static_cast<const YAML::Node&>(objectNode)["ambiguous"]) {
+          if (!flag.IsScalar() || !YAML::convert<bool>::decode(flag, ambiguous))
+            YamlMap(objectNode, path, "an object").fail(flag, "'ambiguous' must be true or false");
+          objectNode.remove("ambiguous");
+        }
         YamlMap object(objectNode, path, "an object");
         const std::string type = object.requireText("type");
         ObjectReader reader = nullptr;
@@ -226,6 +235,7 @@ SceneTemplate loadSceneTemplate(const std::string& path) {
         const YAML::Node nameNode = object.child("name");
         auto parsed = reader(object, context);
         parsed->label = "objects[" + std::to_string(index++) + "]";
+        parsed->ambiguous = ambiguous;
         if (nameNode) {
           if (!nameNode.IsScalar() || nameNode.Scalar().empty()) object.fail(nameNode, "'name' must be a word");
           parsed->name = nameNode.Scalar();

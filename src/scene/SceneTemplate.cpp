@@ -1,5 +1,6 @@
 #include "trellis/scene/SceneTemplate.hpp"
 
+#include <algorithm>
 #include <sstream>
 
 #include "trellis/core/Error.hpp"
@@ -20,8 +21,12 @@ DrawnScene SceneTemplate::draw(std::uint64_t seed, std::uint64_t cloud, bool rec
     Drawer drawer(seed, cloud, i + 1, 0, objects[i]->label, record);
     const std::size_t meshes = out.scene.meshes.size(), placed = out.scene.placed.size();
     const std::size_t members = out.scene.members.size();
+    const std::uint32_t firstId = out.scene.nextInstance;
     state.named = &named;
     objects[i]->draw(out.scene, drawer, state);
+    // Every builder hands out ids from nextInstance, so the object's own are those drawn now.
+    if (objects[i]->ambiguous)
+      for (std::uint32_t id = firstId; id < out.scene.nextInstance; ++id) out.ambiguousInstances.push_back(id);
     for (std::size_t k = members; k < out.scene.members.size(); ++k)
       out.scene.members[k].owner = static_cast<std::uint32_t>(i + 1);
     if (!objects[i]->name.empty()) named[objects[i]->name] = out.scene.bounds(meshes, placed);
@@ -55,6 +60,7 @@ DrawnScene SceneTemplate::draw(std::uint64_t seed, std::uint64_t cloud, bool rec
   if (placeSensor) after.sensorPose = &out.sensorPose;
   for (std::size_t i = 0; i < objects.size(); ++i)
     if (objects[i]->afterSensor()) drawObject(i, after);
+  std::sort(out.ambiguousInstances.begin(), out.ambiguousInstances.end());
   return out;
 }
 

@@ -16,6 +16,9 @@ struct DrawnScene {
   Scene scene;
   Pose sensorPose = Pose::Identity();
   std::vector<DrawnValue> values;  // every random value drawn, in draw order
+  // Instance ids of the objects marked `ambiguous: true`, ascending: scored apart (scenes/README.md,
+  // "Labels"), so a segmenter's figures can be given with and without them.
+  std::vector<std::uint32_t> ambiguousInstances;
 };
 
 // World bounding boxes, in this cloud, of the objects drawn so far that have a `name`.
@@ -38,6 +41,7 @@ class ObjectTemplate {
   // The key under which drawn values are recorded, e.g. "objects[2]".
   std::string label;
   std::string name;  // `name:` in the file; others place themselves around it or keep out of it
+  bool ambiguous = false;  // `ambiguous: true` in the file: its instances are listed per cloud
   // Names this object refers to (around, keep_out), each with "FILE:LINE" of the reference.
   std::vector<std::pair<std::string, std::string>> references;
 };

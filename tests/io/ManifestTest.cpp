@@ -76,3 +76,15 @@ TEST(Manifest, CountsPointsPerClassOfTheReturns) {
   EXPECT_EQ(r.returns, 4u);
   EXPECT_EQ(r.pointsPerClass, (std::array<std::uint64_t, kClassCount>{0, 1, 2, 0, 0, 0, 1}));
 }
+
+TEST(Manifest, AmbiguousInstancesAreWrittenOnlyWhenThereAreSome) {
+  CloudRecord r = expectedRecord();
+  const std::string without = toJsonLine(r);
+  EXPECT_EQ(without.find("ambiguous"), std::string::npos) << without;
+  EXPECT_TRUE(parseRecordLine(without, "test").ambiguousInstances.empty());
+  r.ambiguousInstances = {7, 12, 13};
+  const std::string with = toJsonLine(r);
+  EXPECT_NE(with.find("\"sensor.z\": -0.375}, \"ambiguous_instances\": [7, 12, 13], \"points\": {"), std::string::npos)
+      << with;
+  EXPECT_EQ(parseRecordLine(with, "test").ambiguousInstances, r.ambiguousInstances);
+}

@@ -48,9 +48,11 @@ for y in (YS[0], YS[-1]):
 objects += [
     Comment("mezzanine floor slab in one bay and a pipe run on the upper beams (other)"),
     box([-6.0, -2.5, LEVELS[0] + 0.35], [5.6, 4.6, 0.25], reflectivity=0.35),
-    {"type": "box", "class": "other", "size": Flow([17.5, uniform(0.2, 0.4), uniform(0.2, 0.4)]),
+    # pipes bearing on the beams are slender members on the frame: ambiguous
+    # (segmenter/README.md, "Ambiguous cases"), scored apart
+    {"type": "box", "class": "other", "ambiguous": True, "size": Flow([17.5, uniform(0.2, 0.4), uniform(0.2, 0.4)]),
      "position": Flow([0, uniform(-1.5, 1.5), LEVELS[1] + 0.45]), "reflectivity": 0.5},
-    {"type": "box", "class": "other", "size": Flow([17.5, uniform(0.1, 0.3), uniform(0.1, 0.3)]),
+    {"type": "box", "class": "other", "ambiguous": True, "size": Flow([17.5, uniform(0.1, 0.3), uniform(0.1, 0.3)]),
      "position": Flow([0, uniform(1.8, 3.0), LEVELS[1] + 0.35]), "reflectivity": 0.5},
     Comment("column base plinths (other)"),
 ]

@@ -42,7 +42,11 @@ for c in LEGS:
     a = [ANCHOR_R * math.cos(ANG[c]), ANCHOR_R * math.sin(ANG[c]), 0.3]
     for h in (14.0, 27.0):
         top = [R * math.cos(ANG[c]) * 1.15, R * math.sin(ANG[c]) * 1.15, h]
-        objects.append(rod_box(a, top, 0.024, reflectivity=0.6))
+        # A guy wire fixed to the mast is a slender member joined to the lattice: ambiguous
+        # (segmenter/README.md, "Ambiguous cases"), scored apart.
+        wire = rod_box(a, top, 0.024, reflectivity=0.6)
+        wire["ambiguous"] = True
+        objects.append(wire)
 objects.append(Comment("concrete guy anchors and the mast's base block (other)"))
 for c in LEGS:
     objects.append(box([(ANCHOR_R + 0.3) * math.cos(ANG[c]), (ANCHOR_R + 0.3) * math.sin(ANG[c]), 0.2],

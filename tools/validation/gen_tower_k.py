@@ -53,7 +53,9 @@ for i in range(3, PANELS + 1, 3):
 objects = [
     lat.obj(),
     Comment("antennas and dishes clamped near the head (other): panels and drums around the top"),
-    {"type": "parallelepipeds", "class": "other", "count": uniform(3, 8),
+    # A panel 0.25-0.5 m wide, 1.2-2.4 m long is a bar beside (or bolted to) the members:
+    # ambiguous (segmenter/README.md, "Ambiguous cases"), scored apart. The dishes are blocks.
+    {"type": "parallelepipeds", "class": "other", "ambiguous": True, "count": uniform(3, 8),
      "size": Flow([uniform(0.25, 0.5), uniform(0.08, 0.2), uniform(1.2, 2.4)]),
      "position": Flow({"uniform": [[-2.2, -2.2, 36.0], [2.2, 2.2, 41.0]]}),
      "rotation": "rpy", "rotation_deg": Flow([0, 0, uniform(0, 360)]), "sensor_clearance": 0.5,
