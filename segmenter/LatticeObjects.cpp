@@ -66,6 +66,9 @@ constexpr float kGrazingFootprints = 20.0f;
 // 8 mm) of a chord reaching half a metre to one side.
 constexpr float kFlatTolerance = 0.015f;  // m
 constexpr float kFlatReach = 0.5f;       // m
+// A face must hold this many points of a run to show it is flat (showsCorner): two bound a line,
+// the third tests it.
+constexpr std::size_t kFacePoints = 3;
 // A lattice's widest flat patch is a joint or gusset, about a member width squared (0.4 m
 // members: 0.16-0.3 m^2); a deck, wall, abutment or panel is bigger than this.
 constexpr double kSurfaceArea = 1.0;  // m^2
@@ -222,7 +225,7 @@ class LatticeVote {
       const float r = 0.5f * (range(first) + range(last));
       const float width = (at(first) - at(last)).norm() + footprint_ * r;
       const float widest = std::max(static_cast<float>(config_.maxMemberWidth), 2.0f * footprint_ * r);
-      if (width > widest) {  // wide whatever lies beyond its ends
+      if (width > widest && !showsCorner(width, r)) {  // wide whatever lies beyond its ends
         for (int i : run_) ++wideDirections_[static_cast<std::size_t>(i)];
         if (columns_ && joining_) markFlat();  // flatness only tells surfaces (run), not slenderShare
       } else if (run_.size() >= 2 && bounded(first, before) && bounded(last, beyond)) {
@@ -255,6 +258,44 @@ class LatticeVote {
       if (!dropout) close(e);
     }
     close(line[n]);
+  }
+
+  // A box member seen across its corner is up to sqrt(2) x its section wide (a 0.4 m section:
+  // 0.57 m), wider than max_member_width, which holds a round section of any view. Such a run is
+  // still a member's when it shows that corner: two flat faces meeting at the point farthest from
+  // its chord, each at most max_member_width (plus a pixel) and each straight to the range noise
+  // (RMS within kFlatTolerance). A round trunk bends all across (a 0.5 m trunk's quarter arc: 7 cm
+  // off its chord), a crown is lumpy, and with fewer than three points a face shows neither.
+  bool showsCorner(float width, float r) const {
+    const std::size_t n = run_.size();
+    const float pixel = footprint_ * r, face = static_cast<float>(config_.maxMemberWidth) + pixel;
+    if (n < 2 * kFacePoints - 1 || width > std::sqrt(2.0f) * static_cast<float>(config_.maxMemberWidth) + pixel)
+      return false;
+    const Eigen::Vector3f a = at(run_.front()), b = at(run_.back());
+    const Eigen::Vector3f axis = (b - a).normalized();
+    std::size_t corner = 0;
+    float farthest = -1;
+    for (std::size_t k = 1; k + 1 < n; ++k) {
+      const Eigen::Vector3f d = at(run_[k]) - a;
+      const float off = (d - d.dot(axis) * axis).squaredNorm();
+      if (off > farthest) {
+        farthest = off;
+        corner = k;
+      }
+    }
+    if (corner + 1 < kFacePoints || corner + kFacePoints > n) return false;
+    const auto flatFace = [&](std::size_t from, std::size_t to) {
+      const Eigen::Vector3f p = at(run_[from]), q = at(run_[to]);
+      if ((q - p).norm() > face) return false;
+      const Eigen::Vector3f u = (q - p).normalized();
+      float sum = 0;
+      for (std::size_t k = from + 1; k < to; ++k) {
+        const Eigen::Vector3f d = at(run_[k]) - p;
+        sum += (d - d.dot(u) * u).squaredNorm();
+      }
+      return sum <= kFlatTolerance * kFlatTolerance * static_cast<float>(to - from - 1);
+    };
+    return flatFace(0, corner) && flatFace(corner, n - 1);
   }
 
   // Walks every line of the image along d; with `join`, linked neighbours join one object.

@@ -54,9 +54,9 @@ struct FineConfig {
 struct ObjectConfig {
   bool enabled = false;
   // A point is slender when its surface, followed across the range image in one of four
-  // directions, is at most this wide (or two pixels, if wider at its range). 0.4 m holds a
-  // 0.2 m box member seen across its diagonal (0.28 m) plus a pixel; a lattice of 0.3-0.4 m
-  // members needs 0.6 (0.4 m across its diagonal: 0.57 m).
+  // directions, is at most this wide (or two pixels, if wider at its range), or up to sqrt(2) x
+  // this when the run shows a box's corner (two flat faces, each at most this wide): the widest
+  // member section, 0.4 m (a 0.4 m box across its diagonal: 0.57 m).
   double maxMemberWidth = 0.4;        // m
   double minSlenderFraction = 0.5;    // objects with fewer slender points are not structure
   // An object within max_member_width of one line is a lone member (a post, a wire, a person),

@@ -37,8 +37,8 @@ flood:
   normals_k: 30
 objects:
   enabled: true
-  max_member_width: 0.4       # m: a 0.2 m box member seen across its diagonal (0.28 m) plus a pixel;
-                              #   0.6 for lattices of 0.3-0.4 m members (segmenter/README.md)
+  max_member_width: 0.4       # m: widest member section (0.03-0.4 m members); runs up to sqrt(2) x
+                              #   this count when they show a box's corner (segmenter/README.md, 5)
   min_slender_fraction: 0.5   # an object is structure when at least half of its points are slender
   reject_lone_members: true   # ...and it is more than one straight member (not a post, wire, person)
   link_pixels: 3              # neighbouring pixels are one surface within 3 pixel footprints...

@@ -1,8 +1,9 @@
-# Trellis "improved" for lattices of heavy members (0.3-0.4 m sections: industrial frames, pipe
-# racks, heavy towers): the same stages as improved.yaml with the one physical constant that
-# depends on the structure, the widest member seen across its diagonal, raised from 0.4 m to
-# 0.6 m (a 0.4 m section: 0.57 m). On light lattices beside trees it keeps more tree parts than
-# improved.yaml (segmenter/README.md, "Heavy members").
+# Trellis "improved" for lattices of members heavier than 0.4 m (0.4-0.6 m sections): the same
+# stages as improved.yaml with the one physical constant that depends on the structure, the
+# widest member section, raised from 0.4 m to 0.6 m. 0.3-0.4 m sections (industrial frames, pipe
+# racks, heavy towers) no longer need it: improved.yaml takes a box seen across its corner by the
+# two faces it shows. On light lattices beside trees this keeps more tree parts (0.4-0.6 m trunks
+# are member-wide here) (segmenter/README.md, "Heavy members").
 name: improved_heavy
 implementation: fast          # reference (PCL classes) | fast (shared range-image neighbourhood)
 coarse:
@@ -30,7 +31,7 @@ flood:
   normals_k: 30
 objects:
   enabled: true
-  max_member_width: 0.6       # m: a 0.4 m member seen across its diagonal (0.57 m)
+  max_member_width: 0.6       # m: widest member section (corner runs up to 0.85 m)
   min_slender_fraction: 0.5   # an object is structure when at least half of its points are slender
   reject_lone_members: true   # ...and it is more than one straight member (not a post, wire, person)
   link_pixels: 3              # neighbouring pixels are one surface within 3 pixel footprints...

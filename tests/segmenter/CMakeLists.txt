@@ -2,6 +2,6 @@
 trellis_add_test(segmenter_tests
   SOURCES GroundPlaneTest.cpp ClusterShapeTest.cpp DensityTest.cpp RegionGrowingTest.cpp LatticeObjectsTest.cpp
           FloodTest.cpp AgreementTest.cpp ConfigTest.cpp ExactKnnTest.cpp
-          NeighbourSearchTest.cpp
+          NeighbourSearchTest.cpp HeavyMembersTest.cpp
   LIBS trellis_segmenter ${PCL_FEATURES_LIBRARIES} ${PCL_SEGMENTATION_LIBRARIES}
        ${PCL_SEARCH_LIBRARIES} ${PCL_KDTREE_LIBRARIES})

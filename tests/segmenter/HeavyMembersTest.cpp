@@ -1,0 +1,92 @@
+// Heavy members (0.3-0.4 m sections) under the default object test: a 0.4 m box post seen across
+// its corner is 0.57 m wide, wider than max_member_width, but it shows that corner (two flat faces,
+// each at most a section wide) and is slender; a round trunk as wide shows an arc and is not; a
+// 0.6 m box is too wide across its corner. (segmenter/README.md, rule 5 and "Heavy members".)
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "SyntheticClouds.hpp"
+#include "trellis/segmenter/LatticeObjects.hpp"
+
+using namespace trellis::segmenter;
+
+namespace {
+constexpr std::uint32_t kBox = 2, kBigBox = 3, kTrunk = 4;
+constexpr float kDepth = 1.8f;  // the sensor above the ground
+
+struct Trunk {
+  Eigen::Vector2f centre;
+  float radius, height;
+};
+
+// The ray from the origin along d against a vertical cylinder standing on the ground; +inf when
+// missed.
+float hitTrunk(const Eigen::Vector3f& d, const Trunk& t) {
+  const Eigen::Vector2f dxy(d.x(), d.y());
+  const float a = dxy.squaredNorm(), b = dxy.dot(t.centre), c = t.centre.squaredNorm() - t.radius * t.radius;
+  const float disc = b * b - a * c;
+  if (a < 1e-12f || disc < 0) return std::numeric_limits<float>::infinity();
+  const float s = (b - std::sqrt(disc)) / a;
+  const float z = s * d.z();
+  return s > 0 && z >= -kDepth && z <= -kDepth + t.height ? s : std::numeric_limits<float>::infinity();
+}
+
+// scanScene's scan of the boxes, with the trunks (class kTrunk) drawn over it where nearer.
+trellis::LabelledCloud scanWithTrunks(const std::vector<trellis::test::Box>& boxes, const std::vector<Trunk>& trunks) {
+  trellis::LabelledCloud cloud = trellis::test::scanScene(boxes, {}, kDepth, 3);
+  std::mt19937 rng(5);
+  std::normal_distribution<float> noise(0.0f, 0.008f);
+  const std::uint32_t rows = cloud.height, cols = cloud.width;
+  for (std::uint32_t r = 0; r < rows; ++r) {
+    const float elevation = static_cast<float>((22.5 - 45.0 * r / (rows - 1)) * M_PI / 180.0);
+    for (std::uint32_t c = 0; c < cols; ++c) {
+      const float azimuth = static_cast<float>(2.0 * M_PI * (1.0 - static_cast<double>(c) / cols));
+      const Eigen::Vector3f d(std::cos(azimuth) * std::cos(elevation), std::sin(azimuth) * std::cos(elevation),
+                              std::sin(elevation));
+      const std::size_t i = r * cols + c;
+      const float seen = cloud.classes[i] != 0 ? cloud.points[i].norm() : std::numeric_limits<float>::infinity();
+      for (const Trunk& t : trunks) {
+        const float s = hitTrunk(d, t);
+        if (s < seen) {
+          cloud.points[i] = d * (s + noise(rng));
+          cloud.classes[i] = kTrunk;
+        }
+      }
+    }
+  }
+  return cloud;
+}
+
+std::vector<std::uint8_t> ofClass(const trellis::LabelledCloud& cloud, std::uint32_t label) {
+  std::vector<std::uint8_t> mask(cloud.points.size(), 0);
+  for (std::size_t i = 0; i < cloud.points.size(); ++i) mask[i] = cloud.classes[i] == label;
+  return mask;
+}
+}  // namespace
+
+TEST(HeavyMembers, BoxSeenAcrossItsCornerIsSlenderRoundTrunkIsNot) {
+  const float ground = -kDepth;
+  std::vector<trellis::test::Box> boxes;
+  // 0.4 m posts on the diagonals, 3.5 m away: the rows cross them corner first (0.57 m).
+  for (const auto& xy : std::vector<Eigen::Vector2f>{{2.5f, 2.5f}, {-2.5f, -2.5f}})
+    boxes.push_back({{xy.x() - 0.2f, xy.y() - 0.2f, ground}, {xy.x() + 0.2f, xy.y() + 0.2f, ground + 4.0f}, kBox});
+  // A 0.6 m post the same way: 0.85 m across its corner, wider than any member.
+  boxes.push_back({{-2.8f, 2.2f, ground}, {-2.2f, 2.8f, ground + 4.0f}, kBigBox});
+  // 0.55 m round trunks as far: about as wide as the 0.4 m box across its corner.
+  const std::vector<Trunk> trunks = {{{3.5f, 0.0f}, 0.275f, 4.0f}, {{0.0f, -3.5f}, 0.275f, 4.0f}};
+  const trellis::LabelledCloud cloud = scanWithTrunks(boxes, trunks);
+  const ObjectConfig config;  // the default: max_member_width 0.4 m
+  const ScanGrid grid = scanGridOf(cloud, config);
+  const std::vector<std::uint8_t> box = ofClass(cloud, kBox), big = ofClass(cloud, kBigBox), trunk = ofClass(cloud, kTrunk);
+  ASSERT_GT(std::count(box.begin(), box.end(), 1), 500);
+  ASSERT_GT(std::count(trunk.begin(), trunk.end(), 1), 500);
+  // Rows cross the posts; columns run along them (wide): about half of each post's points are seen
+  // slender in rows and columns.
+  EXPECT_GT(slenderShare(cloud, grid, box, config), 0.8);
+  EXPECT_LT(slenderShare(cloud, grid, trunk, config), 0.1);
+  EXPECT_LT(slenderShare(cloud, grid, big, config), 0.1);
+}
