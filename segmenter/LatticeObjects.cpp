@@ -69,6 +69,9 @@ constexpr float kFlatReach = 0.5f;       // m
 // A face must hold this many points of a run to show it is flat (showsCorner): two bound a line,
 // the third tests it.
 constexpr std::size_t kFacePoints = 3;
+// ...and the two faces turn at least this much at the corner (a box's or an I-beam's: 90 deg;
+// half of it, so a cut across the member at a slant still shows it; one flat face: 0).
+constexpr float kCornerTurn = static_cast<float>(M_PI / 4);
 // A lattice's widest flat patch is a joint or gusset, about a member width squared (0.4 m
 // members: 0.16-0.3 m^2); a deck, wall, abutment or panel is bigger than this.
 constexpr double kSurfaceArea = 1.0;  // m^2
@@ -225,7 +228,15 @@ class LatticeVote {
       const float r = 0.5f * (range(first) + range(last));
       const float width = (at(first) - at(last)).norm() + footprint_ * r;
       const float widest = std::max(static_cast<float>(config_.maxMemberWidth), 2.0f * footprint_ * r);
-      if (width > widest && !showsCorner(width, r)) {  // wide whatever lies beyond its ends
+      const bool corner = width > widest && showsCorner(width, r);
+      for (int i : run_) narrow_[static_cast<std::size_t>(i)] = width <= widest || corner;
+      if (corner) {  // decided once the lines beside it are known (settleCorners)
+        cornerRuns_.push_back({cornerPoints_.size(), run_.size(), bounded(first, before) && bounded(last, beyond)});
+        cornerPoints_.insert(cornerPoints_.end(), run_.begin(), run_.end());
+        run_.clear();
+        return;
+      }
+      if (width > widest) {  // wide whatever lies beyond its ends
         for (int i : run_) ++wideDirections_[static_cast<std::size_t>(i)];
         if (columns_ && joining_) markFlat();  // flatness only tells surfaces (run), not slenderShare
       } else if (run_.size() >= 2 && bounded(first, before) && bounded(last, beyond)) {
@@ -295,7 +306,53 @@ class LatticeVote {
       }
       return sum <= kFlatTolerance * kFlatTolerance * static_cast<float>(to - from - 1);
     };
+    // ...and the faces turn at the corner, by at least kCornerTurn: a box's corner is 90 deg
+    // (seen along any line across the member, well off straight), a strip of one flat face 0.
+    const Eigen::Vector3f c = at(run_[corner]);
+    if ((a - c).normalized().dot((b - c).normalized()) < -std::cos(kCornerTurn)) return false;
     return flatFace(0, corner) && flatFace(corner, n - 1);
+  }
+
+  // A member is a prism: the lines on both sides of a run across it cross it as narrow. A run that
+  // shows a corner only where a line cuts a big box's vertex (the line beside it, further in,
+  // crosses whole faces) is not a member's: it is wide. A corner run stays member-wide when some
+  // point of it has, on each side, a neighbouring line's point on the same surface (within the
+  // link distance) whose run is member-wide too.
+  void settleCorners() {
+    const int w = image_.width, h = image_.height;
+    const float across = static_cast<float>(std::max(image_.rowStep, image_.colStep));
+    const auto beside = [&](int i, int side) {
+      const int p = image_.pixelOf.empty() ? i : image_.pixelOf[static_cast<std::size_t>(i)];
+      int r = p / w, c = p % w;
+      if (rowsWalk_) r += side;
+      else c = (c + side + w) % w;
+      if (r < 0 || r >= h) return false;
+      const int j = image_.point[static_cast<std::size_t>(r * w + c)];
+      if (!isCandidate(j) || !narrow_[static_cast<std::size_t>(j)]) return false;
+      const float l = std::max(static_cast<float>(config_.minLink), static_cast<float>(config_.linkPixels) * across * range(i));
+      return (at(i) - at(j)).squaredNorm() <= l * l;
+    };
+    for (const CornerRun& run : cornerRuns_) {
+      const int* points = cornerPoints_.data() + run.from;
+      bool before = false, after = false;
+      for (std::size_t k = 0; k < run.size && !(before && after); ++k) {
+        before = before || beside(points[k], -1);
+        after = after || beside(points[k], 1);
+      }
+      if (before && after) {
+        if (run.bounded)
+          for (std::size_t k = 0; k < run.size; ++k) slender_[static_cast<std::size_t>(points[k])] = 1;
+        continue;
+      }
+      for (std::size_t k = 0; k < run.size; ++k) ++wideDirections_[static_cast<std::size_t>(points[k])];
+      if (columns_ && joining_) {
+        run_.assign(points, points + run.size);
+        markFlat();
+        run_.clear();
+      }
+    }
+    cornerRuns_.clear();
+    cornerPoints_.clear();
   }
 
   // Walks every line of the image along d; with `join`, linked neighbours join one object.
@@ -303,6 +360,8 @@ class LatticeVote {
     footprint_ = static_cast<float>(std::hypot(d.dr * image_.rowStep, d.dc * image_.colStep));
     joining_ = join;
     columns_ = d.dr == 1 && d.dc == 0;
+    rowsWalk_ = d.dr == 0;
+    narrow_.assign(cloud_.points.size(), 0);
     const int w = image_.width, h = image_.height;
     if (d.dr == 0) {  // rows wrap around 360 deg: each starts at a pixel that is no candidate
       for (int r = 0; r < h; ++r) {
@@ -318,6 +377,7 @@ class LatticeVote {
         line_.push_back(pixel(r, start));
         if (any) walk();
       }
+      settleCorners();
       return;
     }
     for (int c = 0; c < w; ++c) {  // columns and diagonals, from the top row down
@@ -332,6 +392,7 @@ class LatticeVote {
       line_.push_back(kBorder);
       if (any) walk();
     }
+    settleCorners();
   }
 
   // A scan column is a vertical plane through the sensor; where it crosses a planar surface its
@@ -538,7 +599,8 @@ class LatticeVote {
       if (!lattice[r] || cut[r]) continue;
       const ClusterShape shape = clusterShape(cloud_.points, members.data() + start[r], static_cast<std::size_t>(size[r]));
       // extent[1]: across the object's main axis, in its widest other direction.
-      if (shape.extent[1] <= config_.maxMemberWidth) lattice[r] = 0;
+      // A member's points lie within its section's diagonal of its axis (a box's: sqrt(2) x its side).
+      if (shape.extent[1] <= std::sqrt(2.0) * config_.maxMemberWidth) lattice[r] = 0;
     }
   }
 
@@ -559,6 +621,15 @@ class LatticeVote {
   std::vector<float> arc_;  // length along the open run up to each of its points
   bool joining_ = false;
   bool columns_ = false;  // walking the scan's columns
+  bool rowsWalk_ = false;  // walking the scan's rows (the lines beside one are the rows above and below)
+  // Runs that show a box's corner, decided after their direction's walk (settleCorners).
+  struct CornerRun {
+    std::size_t from, size;  // their points in cornerPoints_
+    bool bounded;            // both ends the member's own edges
+  };
+  std::vector<CornerRun> cornerRuns_;
+  std::vector<int> cornerPoints_;
+  std::vector<std::uint8_t> narrow_;  // per point: its run along the current direction is member-wide
   float footprint_ = 0;  // pixel footprint per metre of range along the current direction
 };
 

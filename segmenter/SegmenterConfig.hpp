@@ -59,8 +59,8 @@ struct ObjectConfig {
   // member section, 0.4 m (a 0.4 m box across its diagonal: 0.57 m).
   double maxMemberWidth = 0.4;        // m
   double minSlenderFraction = 0.5;    // objects with fewer slender points are not structure
-  // An object within max_member_width of one line is a lone member (a post, a wire, a person),
-  // not a lattice.
+  // An object within sqrt(2) x max_member_width (a member's section) of one line is a lone
+  // member (a post, a wire, a person), not a lattice.
   bool rejectLoneMembers = true;
   // Neighbouring pixels are one surface within max(min_link, link_pixels x pixel footprint).
   double linkPixels = 3.0;

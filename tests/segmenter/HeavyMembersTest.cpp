@@ -1,7 +1,8 @@
 // Heavy members (0.3-0.4 m sections) under the default object test: a 0.4 m box post seen across
 // its corner is 0.57 m wide, wider than max_member_width, but it shows that corner (two flat faces,
-// each at most a section wide) and is slender; a round trunk as wide shows an arc and is not; a
-// 0.6 m box is too wide across its corner. (segmenter/README.md, rule 5 and "Heavy members".)
+// each at most a section wide, turning at the corner) and is slender; a round trunk as wide shows
+// an arc and is not; a 0.6 m box is too wide across its corner, a 1.5 m block's faces too wide.
+// (segmenter/README.md, rule 5 and "Heavy members".)
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -74,8 +75,10 @@ TEST(HeavyMembers, BoxSeenAcrossItsCornerIsSlenderRoundTrunkIsNot) {
   // 0.4 m posts on the diagonals, 3.5 m away: the rows cross them corner first (0.57 m).
   for (const auto& xy : std::vector<Eigen::Vector2f>{{2.5f, 2.5f}, {-2.5f, -2.5f}})
     boxes.push_back({{xy.x() - 0.2f, xy.y() - 0.2f, ground}, {xy.x() + 0.2f, xy.y() + 0.2f, ground + 4.0f}, kBox});
-  // A 0.6 m post the same way: 0.85 m across its corner, wider than any member.
+  // A 0.6 m post the same way: 0.85 m across its corner, wider than any member; and a 1.5 m block
+  // seen across its vertical edge: two flat faces at a corner, each wider than a member.
   boxes.push_back({{-2.8f, 2.2f, ground}, {-2.2f, 2.8f, ground + 4.0f}, kBigBox});
+  boxes.push_back({{2.2f, -4.2f, ground}, {3.7f, -2.7f, ground + 1.5f}, kBigBox});
   // 0.55 m round trunks as far: about as wide as the 0.4 m box across its corner.
   const std::vector<Trunk> trunks = {{{3.5f, 0.0f}, 0.275f, 4.0f}, {{0.0f, -3.5f}, 0.275f, 4.0f}};
   const trellis::LabelledCloud cloud = scanWithTrunks(boxes, trunks);
