@@ -73,6 +73,10 @@ constexpr double kSurfaceArea = 1.0;  // m^2
 constexpr double kSurfaceFlatShare = 0.8;
 // A surface's fringe (markFringe): about a member width from it.
 constexpr float kFringe = 0.1f;  // m
+// A neighbourhood (splitFailedObjects) decides only on this many seen points: a 0.9 m cube holds
+// that many points of a 0.1 m member only within about 4 m of the sensor, where the scan resolves
+// a member from a crown's edge; further out a few pixels of a crown's rim would look slender.
+constexpr int kNeighbourhoodEvidence = 40;  // points
 
 // 3D cells of side `leaf`, keyed for an open-addressing table (21 bits per axis).
 using Cell = std::array<std::int64_t, 3>;
@@ -149,6 +153,7 @@ class LatticeVote {
       if (!isSurface(a) && !isSurface(b)) unite(a, b);
     joinInSpace([this](int i) { return candidateHere_[static_cast<std::size_t>(i)] && !isSurface(i); },
                 [this](int a, int b) { unite(a, b); });
+    splitFailedObjects();
     return keepLatticeObjects();
   }
 
@@ -401,6 +406,91 @@ class LatticeVote {
   }
 
 
+  // Whether a point is seen wide (its runs, or a surface's fringe) or seen slender, as voted.
+  bool votesWide(std::size_t i) const { return wideDirections_[i] == 4 || (fringe_[i] && !slender_[i]); }
+  bool votesSlender(std::size_t i) const { return slender_[i] && !votesWide(i); }
+
+  // A lattice touching a tree is one object with the crown (a member through the foliage, a
+  // crown within join_distance of a leg), and a crown close to the sensor has more points than
+  // the whole lattice: the crown outvoted it and the lattice was lost (transmission_trees: 36 of
+  // 50 clouds). An object that fails its vote is therefore split where its points' own
+  // neighbourhoods disagree: each point takes the verdict of the seen points in its join_distance
+  // cell and the 26 around it (slender or wide by the same share as the vote), and the object's
+  // links and joins are kept only between points of one verdict; each part then votes on its
+  // own. A neighbourhood with fewer than kNeighbourhoodEvidence seen points keeps the object's
+  // verdict. An object that passes is not split: its joints are wide neighbourhoods, and stay.
+  void splitFailedObjects() {
+    const std::size_t n = cloud_.points.size();
+    std::vector<int> seen(n, 0), slender(n, 0);
+    objectOf_.assign(n, -1);
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!isCandidate(static_cast<int>(i)) || isSurface(static_cast<int>(i))) continue;
+      const auto r = static_cast<std::size_t>(root(static_cast<int>(i)));
+      objectOf_[i] = static_cast<int>(r);
+      seen[r] += votesSlender(i) || votesWide(i);
+      slender[r] += votesSlender(i);
+    }
+    objectPasses_.assign(n, 0);
+    bool anyFailed = false;
+    for (std::size_t r = 0; r < n; ++r) {
+      objectPasses_[r] = slender[r] >= config_.minSlenderFraction * seen[r];
+      anyFailed = anyFailed || (seen[r] > 0 && !objectPasses_[r]);
+    }
+    if (!anyFailed) return;
+    // Seen slender and wide points per cell, then each cell's verdict over its 27.
+    const float leaf = static_cast<float>(config_.joinDistance);
+    std::size_t count = 0;
+    for (std::size_t i = 0; i < n; ++i) count += objectOf_[i] >= 0;
+    CellTable table(count);
+    std::vector<int> cellOfPoint(n, -1);
+    std::vector<Cell> cells;
+    std::vector<int> slenderIn, wideIn;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (objectOf_[i] < 0) continue;
+      const Cell c = cellOf(cloud_.points[i], leaf);
+      const std::uint64_t k = cellKey(c);
+      const std::size_t s = table.slotOf(k);
+      if (!table.holds(s)) {
+        table.put(s, k, static_cast<int>(cells.size()));
+        cells.push_back(c);
+        slenderIn.push_back(0);
+        wideIn.push_back(0);
+      }
+      const auto id = static_cast<std::size_t>(table.holder(s));
+      cellOfPoint[i] = static_cast<int>(id);
+      slenderIn[id] += votesSlender(i);
+      wideIn[id] += votesWide(i);
+    }
+    constexpr std::uint8_t kUndecided = 2;
+    std::vector<std::uint8_t> cellVerdict(cells.size(), kUndecided);
+    for (std::size_t id = 0; id < cells.size(); ++id) {
+      int sl = 0, wi = 0;
+      for (std::int64_t dx = -1; dx <= 1; ++dx)
+        for (std::int64_t dy = -1; dy <= 1; ++dy)
+          for (std::int64_t dz = -1; dz <= 1; ++dz) {
+            const std::size_t s = table.slotOf(cellKey(cells[id][0] + dx, cells[id][1] + dy, cells[id][2] + dz));
+            if (!table.holds(s)) continue;
+            sl += slenderIn[static_cast<std::size_t>(table.holder(s))];
+            wi += wideIn[static_cast<std::size_t>(table.holder(s))];
+          }
+      if (sl + wi >= kNeighbourhoodEvidence) cellVerdict[id] = sl >= config_.minSlenderFraction * (sl + wi);
+    }
+    // side: 2 for every point of a passing object (it stays whole), else the point's verdict.
+    std::vector<std::uint8_t> side(n, 2);
+    for (std::size_t i = 0; i < n; ++i) {
+      if (objectOf_[i] < 0 || objectPasses_[static_cast<std::size_t>(objectOf_[i])]) continue;
+      const std::uint8_t v = cellVerdict[static_cast<std::size_t>(cellOfPoint[i])];
+      side[i] = v == kUndecided ? 0 : v;  // the object's own verdict: it failed
+    }
+    for (std::size_t i = 0; i < n; ++i) parent_[i] = static_cast<int>(i);
+    for (const auto& [a, b] : links_)
+      if (!isSurface(a) && !isSurface(b) && side[static_cast<std::size_t>(a)] == side[static_cast<std::size_t>(b)])
+        unite(a, b);
+    for (const std::uint8_t which : {std::uint8_t{0}, std::uint8_t{1}, std::uint8_t{2}})
+      joinInSpace([&](int i) { return objectOf_[static_cast<std::size_t>(i)] >= 0 && side[static_cast<std::size_t>(i)] == which; },
+                  [this](int a, int b) { unite(a, b); });
+  }
+
   int root(int a) {
     while (parent_[static_cast<std::size_t>(a)] != a)
       a = parent_[static_cast<std::size_t>(a)] = parent_[static_cast<std::size_t>(parent_[static_cast<std::size_t>(a)])];
@@ -467,6 +557,11 @@ class LatticeVote {
     for (std::size_t r = 0; r < n; ++r)
       // An object whose shape was nowhere seen cannot be told from a lattice: kept.
       lattice[r] = size[r] > 0 && slender[r] >= config_.minSlenderFraction * seen[r];
+    // A part split off a failed object (a tree's trunk) is not excused from the lone-member test
+    // by the view cutting it: what it is joined to is in view, and failed.
+    for (std::size_t i = 0; i < n; ++i)
+      if (objectOf_[i] >= 0 && !objectPasses_[static_cast<std::size_t>(objectOf_[i])])
+        cut[static_cast<std::size_t>(root(static_cast<int>(i)))] = 0;
     if (config_.rejectLoneMembers) rejectLoneMembers(size, cut, lattice);
     std::vector<std::uint8_t> keep(n, 0);
     for (std::size_t i = 0; i < n; ++i) {
@@ -514,6 +609,8 @@ class LatticeVote {
   std::vector<std::uint8_t> surface_;         // per point: on a surface (findSurfaces)
   std::vector<std::uint8_t> fringe_;          // per point: near a surface (markFringe)
   std::vector<int> parent_;
+  std::vector<int> objectOf_;                // per point: its object before splitFailedObjects (-1: none)
+  std::vector<std::uint8_t> objectPasses_;   // per object root: its vote passed
   std::vector<int> line_, run_;
   std::vector<float> arc_;  // length along the open run up to each of its points
   bool joining_ = false;

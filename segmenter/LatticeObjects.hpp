@@ -4,7 +4,8 @@
 // scan (a post is narrow across, a beam narrow along the post, a joint narrow along a diagonal);
 // a tree crown, a trunk's thick base, a wall or a hillside is wide in every direction. Judged per
 // connected object rather than per point, so a crown's rim or a lattice joint does not decide
-// alone. Works on the scan as a range image: organized clouds as they are, dense ones (e.g. the
+// alone; an object that fails (a lattice joined to a crown that outnumbers it) is split where its
+// points' neighbourhoods disagree, and each part decides on its own. Works on the scan as a range image: organized clouds as they are, dense ones (e.g. the
 // authors' 25k-point files) projected onto the sensor's rows and columns first.
 #include <cstdint>
 #include <vector>

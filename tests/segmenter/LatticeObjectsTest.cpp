@@ -75,6 +75,30 @@ TEST(LatticeObjects, SurfacesTouchingALatticeAreNotStructure) {
   EXPECT_LT(static_cast<double>(otherKept), 0.05 * static_cast<double>(other));
 }
 
+// A crown grown into a lattice next to the sensor: one object with it, and more points than the
+// whole lattice. The object fails its vote and is split where its points' neighbourhoods
+// disagree, so the lattice stays and the crown goes (segmenter/README.md, rule 5).
+TEST(LatticeObjects, ACrownGrownIntoALatticeDoesNotOutvoteIt) {
+  const float ground = -1.8f;
+  std::vector<trellis::test::Box> boxes;
+  for (const float y : {-1.5f, 0.0f, 1.5f})  // three posts 4 m out, two rails along them
+    boxes.push_back({{3.9f, y - 0.1f, ground}, {4.1f, y + 0.1f, ground + 4.0f}});
+  for (const float z : {1.0f, 2.8f}) boxes.push_back({{3.9f, -1.5f, ground + z}, {4.1f, 1.5f, ground + z + 0.2f}});
+  // The first post runs through the crown's edge.
+  const std::vector<trellis::test::Ball> crowns = {{{3.0f, -2.4f, ground + 2.0f}, 1.4f}};
+  const trellis::LabelledCloud cloud = trellis::test::scanScene(boxes, crowns, -ground, 1);
+  const std::vector<std::uint8_t> candidate = offTheGround(cloud);
+  std::size_t structure = 0, tree = 0;
+  for (std::size_t i = 0; i < cloud.points.size(); ++i) {
+    structure += candidate[i] && cloud.classes[i] == kStructure;
+    tree += candidate[i] && cloud.classes[i] == kTree;
+  }
+  ASSERT_GT(tree, structure);  // the crown would outvote the lattice
+  const Kept kept = keptFractions(cloud, candidate, latticeObjects(cloud, scanGridOf(cloud, ObjectConfig{}), candidate, ObjectConfig{}));
+  EXPECT_GT(kept.structure, 0.9);
+  EXPECT_LT(kept.tree, 0.05);
+}
+
 // A post standing alone (a lamp post) is one straight member, not a lattice; the same post with an
 // arm is kept; and a lone post the view cuts off at its top may be joined to the rest out of view.
 TEST(LatticeObjects, LoneMembersAreNotLattices) {
