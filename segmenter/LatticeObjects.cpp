@@ -322,6 +322,34 @@ class LatticeVote {
   }
 
   bool isWide(int i) const { return wideDirections_[static_cast<std::size_t>(i)] == 4; }
+  // The surface a wide point's pixel covers. Facing the sensor that is range^2 x the pixel's solid
+  // angle; at a grazing angle it is up to 1 / cos(incidence) times more: a wall beside the sensor
+  // or the deck it stands on, seen nearly edge-on, covers square metres in a few thousand pixels.
+  // Measured as the parallelogram spanned by the steps to the next pixel along the row and along
+  // the column (where those are wide candidates too, within the grazing steps `linked` accepts),
+  // never less than the facing area and at most kGrazingFootprints times it.
+  double pixelArea(int i) const {
+    const double facing = image_.rowStep * image_.colStep * static_cast<double>(range(i)) * range(i);
+    const int here = image_.pixelOf.empty() ? i : image_.pixelOf[static_cast<std::size_t>(i)];
+    const int r = here / image_.width, c = here % image_.width;
+    const auto step = [&](int dr, int dc, double spacing, Eigen::Vector3f& out) {
+      for (const int sign : {1, -1}) {
+        const int rr = r + sign * dr;
+        if (rr < 0 || rr >= image_.height) continue;
+        const int j = pixel(rr, c + sign * dc);
+        if (!isCandidate(j) || !isWide(j)) continue;
+        const Eigen::Vector3f d = at(j) - at(i);
+        if (d.norm() > kGrazingFootprints * spacing * range(i)) continue;
+        out = d;
+        return true;
+      }
+      return false;
+    };
+    Eigen::Vector3f along, down;
+    if (!step(0, 1, image_.colStep, along) || !step(1, 0, image_.rowStep, down)) return facing;
+    const double spanned = along.cross(down).norm();
+    return std::clamp(spanned, facing, static_cast<double>(kGrazingFootprints) * facing);
+  }
   // A surface: a connected patch of points wider than a member in every direction, mostly flat
   // and more than kSurfaceArea of it - a deck, a wall, an abutment, a panel. A lattice's joints
   // and gussets are wide and flat too, but small; a crown or a boulder is wide but not flat. No
@@ -344,22 +372,25 @@ class LatticeVote {
     // A deck or a wall seen through the members in front of it is cut into pieces: pieces within
     // join_distance in 3D are one surface (a lattice's joints lie a panel apart).
     joinInSpace([this](int i) { return isCandidate(i) && isWide(i); }, join);
-    // Each pixel covers range^2 x its solid angle (facing the sensor; less than the true area at
-    // a grazing angle, so a surface is never overstated).
+    // Size: the flat points' own area (pixelArea), so a wall or deck seen edge-on from beside it
+    // counts its square metres. Flat share: on the facing areas (range^2 x solid angle), as the
+    // sensor sees the patch, so a rough patch's grazing pixels do not weigh more in it.
     const double pixel = image_.rowStep * image_.colStep;
-    std::vector<double> flatArea(n, 0.0), area(n, 0.0);
+    std::vector<double> flatArea(n, 0.0), area(n, 0.0), flatFacing(n, 0.0);
     for (std::size_t i = 0; i < n; ++i) {
       if (!isCandidate(static_cast<int>(i)) || !isWide(static_cast<int>(i))) continue;
       const auto r = static_cast<std::size_t>(rootOf(static_cast<int>(i)));
-      const double a = pixel * range_[i] * range_[i];
-      area[r] += a;
-      if (flat_[i]) flatArea[r] += a;
+      const double facing = pixel * range_[i] * range_[i];
+      area[r] += facing;
+      if (!flat_[i]) continue;
+      flatFacing[r] += facing;
+      flatArea[r] += pixelArea(static_cast<int>(i));
     }
     surface_.assign(n, 0);
     for (std::size_t i = 0; i < n; ++i) {
       if (!isCandidate(static_cast<int>(i)) || !isWide(static_cast<int>(i))) continue;
       const auto r = static_cast<std::size_t>(rootOf(static_cast<int>(i)));
-      surface_[i] = flatArea[r] > kSurfaceArea && flatArea[r] >= kSurfaceFlatShare * area[r];
+      surface_[i] = flatArea[r] > kSurfaceArea && flatFacing[r] >= kSurfaceFlatShare * area[r];
     }
   }
   bool isSurface(int i) const { return surface_[static_cast<std::size_t>(i)] != 0; }

@@ -75,6 +75,35 @@ TEST(LatticeObjects, SurfacesTouchingALatticeAreNotStructure) {
   EXPECT_LT(static_cast<double>(otherKept), 0.05 * static_cast<double>(other));
 }
 
+// A wall right beside the sensor (0.2 m off, as a scaffold's building is to a sensor on its
+// boards), 4 m long, between the two posts of a frame whose beams run away from it: seen nearly
+// edge-on, the wall's square metres in view cover pixels whose facing area (range^2 x solid
+// angle) sums to under 1 m^2. Measured on the surface (the pixel steps' parallelogram) it is a surface, and the
+// frame keeps its own vote instead of being outvoted by the wall it touches.
+TEST(LatticeObjects, SurfacesSeenAtAGrazingAngleAreSurfaces) {
+  const float ground = -1.8f;
+  std::vector<trellis::test::Box> boxes;
+  boxes.push_back({{-2.0f, 0.2f, ground}, {2.0f, 0.5f, ground + 4.0f}, 6});  // the wall
+  for (const float x : {-2.15f, 2.15f}) {
+    boxes.push_back({{x - 0.05f, 0.25f, ground}, {x + 0.05f, 0.35f, ground + 3.5f}});    // posts at its ends
+    boxes.push_back({{x - 0.05f, -3.05f, ground}, {x + 0.05f, -2.95f, ground + 3.5f}});  // and 3.3 m off
+    boxes.push_back({{x - 0.05f, -2.95f, ground + 2.5f}, {x + 0.05f, 0.25f, ground + 2.6f}});  // beams
+  }
+  const trellis::LabelledCloud cloud = trellis::test::scanScene(boxes, {}, -ground, 1);
+  const std::vector<std::uint8_t> candidate = offTheGround(cloud);
+  const std::vector<std::uint8_t> kept = latticeObjects(cloud, scanGridOf(cloud, ObjectConfig{}), candidate, ObjectConfig{});
+  std::size_t structure = 0, structureKept = 0, wall = 0, wallKept = 0;
+  for (std::size_t i = 0; i < cloud.points.size(); ++i) {
+    if (!candidate[i]) continue;
+    (cloud.classes[i] == kStructure ? structure : wall) += 1;
+    (cloud.classes[i] == kStructure ? structureKept : wallKept) += kept[i];
+  }
+  ASSERT_GT(wall, 2000u);
+  ASSERT_GT(structure, 200u);
+  EXPECT_GT(static_cast<double>(structureKept), 0.9 * static_cast<double>(structure));
+  EXPECT_LT(static_cast<double>(wallKept), 0.05 * static_cast<double>(wall));
+}
+
 // A post standing alone (a lamp post) is one straight member, not a lattice; the same post with an
 // arm is kept; and a lone post the view cuts off at its top may be joined to the rest out of view.
 TEST(LatticeObjects, LoneMembersAreNotLattices) {
