@@ -5,8 +5,10 @@
 namespace trellis::segmenter {
 
 namespace {
-// Covariance about the mean, accumulated relative to the first point for float accuracy.
-Eigen::Matrix3f covariance(const std::vector<Eigen::Vector3f>& points, const int* ids, int count) {
+// Covariance about the mean, accumulated relative to the first point for float accuracy; the
+// mean goes to `mean`.
+Eigen::Matrix3f covariance(const std::vector<Eigen::Vector3f>& points, const int* ids, int count,
+                           Eigen::Vector3f& mean) {
   const Eigen::Vector3f k = points[static_cast<std::size_t>(ids[0])];
   float sx = 0, sy = 0, sz = 0, xx = 0, xy = 0, xz = 0, yy = 0, yz = 0, zz = 0;
   for (int i = 0; i < count; ++i) {
@@ -17,6 +19,7 @@ Eigen::Matrix3f covariance(const std::vector<Eigen::Vector3f>& points, const int
   }
   const float inv = 1.0f / static_cast<float>(count);
   sx *= inv; sy *= inv; sz *= inv;
+  mean = k + Eigen::Vector3f(sx, sy, sz);
   Eigen::Matrix3f c;
   c(0, 0) = xx * inv - sx * sx;
   c(0, 1) = c(1, 0) = xy * inv - sx * sy;
@@ -30,7 +33,13 @@ Eigen::Matrix3f covariance(const std::vector<Eigen::Vector3f>& points, const int
 
 void localNormal(const std::vector<Eigen::Vector3f>& points, const int* ids, int count,
                  Eigen::Vector3f& normal, float& curvature) {
-  const Eigen::Matrix3f c = covariance(points, ids, count);
+  Eigen::Vector3f centroid;
+  localPlane(points, ids, count, normal, curvature, centroid);
+}
+
+void localPlane(const std::vector<Eigen::Vector3f>& points, const int* ids, int count,
+                Eigen::Vector3f& normal, float& curvature, Eigen::Vector3f& centroid) {
+  const Eigen::Matrix3f c = covariance(points, ids, count, centroid);
   float eigenvalue = 0;
   pcl::eigen33(c, eigenvalue, normal);
   const float sum = c(0, 0) + c(1, 1) + c(2, 2);

@@ -98,9 +98,32 @@ void floodStage(const LabelledCloud& cloud, const FloodConfig& config, const Eig
         floodSeed(ground.head<3>().dot(cloud.points[static_cast<std::size_t>(i)]) + ground[3], band))
       seeds.push_back(i);
   auto normals = lazyNormals(cloud, backend, config.normalsK, config.normalsK);
-  floodGround(seeds, ground.head<3>(), config, sets.structure,
-              [&](int i, int* out) { return backend.nearestReturns(i, config.neighbours, config.neighbours, out); },
-              normals);
+  const auto neighbours = [&](int i, int* out) {
+    return backend.nearestReturns(i, config.neighbours, config.neighbours, out);
+  };
+  floodGround(seeds, ground.head<3>(), config, band, sets.structure, neighbours, normals);
+  if (config.groundCell > 0) {  // the ground seen through the lattice, and the flood from it
+    seeds = groundSurface(cloud.points, sets.validIds, ground, band, config.groundCell, config.surfaceSigmas,
+                          config.surfaceMaxSlopeDeg, sets.structure, normals);
+    for (int i : seeds) sets.structure[static_cast<std::size_t>(i)] = 0;
+    floodGround(seeds, ground.head<3>(), config, band, sets.structure, neighbours, normals);
+  }
+}
+
+// The split's band from the ground's local roughness (CoarseConfig::localBand), measured on an
+// even sample of the returns within the adaptive band (a few thousand already fix a median).
+template <typename Backend>
+float localBandStage(const LabelledCloud& cloud, const SegmenterConfig& config, const Eigen::Vector4f& ground,
+                     float band, Backend& backend, const PointSets& sets) {
+  constexpr std::size_t kSample = 2048;
+  std::vector<int> near;
+  for (int i : sets.validIds)
+    if (std::fabs(ground.head<3>().dot(cloud.points[static_cast<std::size_t>(i)]) + ground[3]) <= band) near.push_back(i);
+  std::vector<int> sample;
+  const std::size_t step = std::max<std::size_t>(1, near.size() / kSample);
+  for (std::size_t m = 0; m < near.size(); m += step) sample.push_back(near[m]);
+  auto normals = lazyNormals(cloud, backend, config.flood.normalsK, config.flood.normalsK);
+  return localGroundBand(sample, config.coarse, band, normals);
 }
 
 template <typename Backend>
@@ -142,6 +165,8 @@ SegmentResult runPipeline(const SegmenterConfig& config, const LabelledCloud& cl
     result.ground = ground.fit.plane;
     band = ground.band;
     const Eigen::Vector4f& plane = ground.fit.plane;
+    if (config.coarse.localBand && ground.fit.found && enoughFor(sets.validIds.size(), config.flood.normalsK))
+      band = localBandStage(cloud, config, plane, band, backend, sets);
     for (int i : sets.validIds) {
       const float s = plane.head<3>().dot(cloud.points[static_cast<std::size_t>(i)]) + plane[3];
       if (ground.fit.found && std::fabs(s) <= band) {

@@ -96,6 +96,7 @@ void readCoarse(YamlMap& m, CoarseConfig& c) {
   c.adaptiveBand = m.boolean("adaptive_band", c.adaptiveBand);
   c.bandSigmas = positive(m, "band_sigmas", c.bandSigmas);
   c.minBand = positive(m, "min_band", c.minBand);
+  c.localBand = m.boolean("local_band", c.localBand);
 }
 
 void readFine(YamlMap& m, FineConfig& c) {
@@ -161,6 +162,10 @@ void readFlood(YamlMap& m, FloodConfig& c) {
   c.neighbours = positiveInt(m, "neighbours", c.neighbours);
   c.normalsK = positiveInt(m, "normals_k", c.normalsK);
   if (c.normalsK < 3) m.fail(m.child("normals_k"), "'normals_k' must be >= 3");
+  c.onSurface = m.boolean("on_surface", c.onSurface);
+  c.groundCell = nonNegative(m, "ground_cell", c.groundCell);
+  c.surfaceSigmas = positive(m, "surface_sigmas", c.surfaceSigmas);
+  c.surfaceMaxSlopeDeg = positive(m, "surface_max_slope_deg", c.surfaceMaxSlopeDeg);
 }
 
 void readDensity(YamlMap& m, DensityConfig& c) {
@@ -233,6 +238,7 @@ std::string toYaml(const SegmenterConfig& c) {
       << "  adaptive_band: " << b(c.coarse.adaptiveBand) << "\n"
       << "  band_sigmas: " << c.coarse.bandSigmas << "\n"
       << "  min_band: " << c.coarse.minBand << "\n"
+      << "  local_band: " << b(c.coarse.localBand) << "\n"
       << "  reject_lattice_planes: " << b(c.coarse.rejectLatticePlanes) << "\n"
       << "  plane_attempts: " << c.coarse.planeAttempts << "\n"
       << "fine:\n"
@@ -252,6 +258,10 @@ std::string toYaml(const SegmenterConfig& c) {
       << "  smoothness_deg: " << c.flood.smoothnessDeg << "\n"
       << "  neighbours: " << c.flood.neighbours << "\n"
       << "  normals_k: " << c.flood.normalsK << "\n"
+      << "  on_surface: " << b(c.flood.onSurface) << "\n"
+      << "  ground_cell: " << c.flood.groundCell << "\n"
+      << "  surface_sigmas: " << c.flood.surfaceSigmas << "\n"
+      << "  surface_max_slope_deg: " << c.flood.surfaceMaxSlopeDeg << "\n"
       << "objects:\n"
       << "  enabled: " << b(c.objects.enabled) << "\n"
       << "  max_member_width: " << c.objects.maxMemberWidth << "\n"

@@ -31,6 +31,12 @@ struct CoarseConfig {
   // Improved: a plane whose band looks like a lattice face is no ground (GroundChoice.hpp).
   bool rejectLatticePlanes = false;
   int planeAttempts = 3;
+  // Improved: the split's band from the ground's LOCAL roughness instead: band_sigmas x robust
+  // sigma of near-ground points' distances to the plane through their own flood.normals_k
+  // nearest returns, within [min_band, the adaptive band]. Rolling terrain is smooth locally, so
+  // its band stays thin and members lying on it leave the band; the flood takes the terrain that
+  // leaves it. The plane check (reject_lattice_planes) keeps the adaptive band.
+  bool localBand = false;
 };
 
 enum class ClusterTest { kRatio, kModule, kHybrid };
@@ -97,6 +103,20 @@ struct FloodConfig {
   double smoothnessDeg = 10.0;
   int neighbours = 10;  // flood neighbourhood (k nearest returns)
   int normalsK = 30;    // normals of the flooded points
+  // A flooded candidate lies on the surface of the point it is reached from: within the
+  // near-ground band of the plane through that point's normal neighbourhood (the ground is no
+  // rougher between neighbours than its band), so a member lying on the ground, whose normal may
+  // be the ground's, is not flooded. Off = normals only.
+  bool onSurface = false;
+  // The ground as a surface over cells of this size (m; 0 = off): candidates on the surface the
+  // ground around them spans (within surface_sigmas of its fit error) are ground, and flood
+  // further - terrain seen through a lattice, cut off in the scan by the members in front of it.
+  double groundCell = 0.0;
+  double surfaceSigmas = 4.0;
+  // ...and whose normal is within this of the plane's: closer to horizontal than to vertical
+  // (feet.min_steep_deg's divide between ground and wall). The surface test, not the normal,
+  // tells a member from the ground here, so it may take steeper terrain than the flood does.
+  double surfaceMaxSlopeDeg = 45.0;
 };
 
 // Density filter last: radius outlier removal on the structure points.

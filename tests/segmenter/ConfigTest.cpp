@@ -82,9 +82,9 @@ TEST(SegmenterConfig, ResolvedYamlRoundTrips) {
   SegmenterConfig c;
   c.name = "every_field";
   c.implementation = Implementation::kReference;
-  c.coarse = {false, 0.07, 0.45, 900, false, true, true, 0.15, 1000, true, 3.5, 0.06, true, 2};
+  c.coarse = {false, 0.07, 0.45, 900, false, true, true, 0.15, 1000, true, 3.5, 0.06, true, 2, true};
   c.fine = {false, 25, 12.0, 0.9, 8, 40, 20000, ClusterTest::kModule, 0.3, 0.6};
-  c.flood = {true, 25.0, 12.0, 9, 20};
+  c.flood = {true, 25.0, 12.0, 9, 20, true, 0.8, 3.0, 40.0};
   c.objects = {true, 0.35, 0.6, false, 2.5, 0.12, 0.25, 1024, 64, 33.0, 0.04, 0.02};
   c.feet = {true, 50.0, 25.0, 0.25, 9, 12};
   c.density = {false, 0.15, 4, true, 2.0, 2048};
@@ -96,18 +96,20 @@ TEST(SegmenterConfig, ResolvedYamlRoundTrips) {
   const auto& y = b.coarse;
   EXPECT_EQ(std::tie(y.enabled, y.voxelLeaf, y.distance, y.iterations, y.optimizeCoefficients, y.areaWeighted,
                      y.oneSidedScore, y.scoreDistance, y.scoreSamples, y.adaptiveBand, y.bandSigmas, y.minBand,
-                     y.rejectLatticePlanes, y.planeAttempts),
+                     y.rejectLatticePlanes, y.planeAttempts, y.localBand),
             std::tie(x.enabled, x.voxelLeaf, x.distance, x.iterations, x.optimizeCoefficients, x.areaWeighted,
                      x.oneSidedScore, x.scoreDistance, x.scoreSamples, x.adaptiveBand, x.bandSigmas, x.minBand,
-                     x.rejectLatticePlanes, x.planeAttempts));
+                     x.rejectLatticePlanes, x.planeAttempts, x.localBand));
   const auto& f = c.fine;
   const auto& g = b.fine;
   EXPECT_EQ(std::tie(g.enabled, g.normalsK, g.smoothnessDeg, g.curvatureThreshold, g.neighbours, g.minClusterSize,
                      g.maxClusterSize, g.test, g.maxRatio, g.maxModule),
             std::tie(f.enabled, f.normalsK, f.smoothnessDeg, f.curvatureThreshold, f.neighbours, f.minClusterSize,
                      f.maxClusterSize, f.test, f.maxRatio, f.maxModule));
-  EXPECT_EQ(std::tie(b.flood.enabled, b.flood.maxSlopeDeg, b.flood.smoothnessDeg, b.flood.neighbours, b.flood.normalsK),
-            std::tie(c.flood.enabled, c.flood.maxSlopeDeg, c.flood.smoothnessDeg, c.flood.neighbours, c.flood.normalsK));
+  EXPECT_EQ(std::tie(b.flood.enabled, b.flood.maxSlopeDeg, b.flood.smoothnessDeg, b.flood.neighbours, b.flood.normalsK,
+                     b.flood.onSurface, b.flood.groundCell, b.flood.surfaceSigmas, b.flood.surfaceMaxSlopeDeg),
+            std::tie(c.flood.enabled, c.flood.maxSlopeDeg, c.flood.smoothnessDeg, c.flood.neighbours, c.flood.normalsK,
+                     c.flood.onSurface, c.flood.groundCell, c.flood.surfaceSigmas, c.flood.surfaceMaxSlopeDeg));
   const auto& o = c.objects;
   const auto& q = b.objects;
   EXPECT_EQ(std::tie(q.enabled, q.maxMemberWidth, q.minSlenderFraction, q.rejectLoneMembers, q.linkPixels, q.minLink, q.joinDistance,
