@@ -139,7 +139,7 @@ std::vector<int> groundSurface(const std::vector<Eigen::Vector3f>& points, const
     // Relative to the cell's corner, so the sums stay well conditioned far from the origin.
     const auto a = static_cast<std::int64_t>(std::floor(pu * inv)), b = static_cast<std::int64_t>(std::floor(pv * inv));
     Sums& c = cells[keyOf(a, b)];
-    const double x = pu - a * cell, y = pv - b * cell;
+    const double x = pu - static_cast<double>(a) * cell, y = pv - static_cast<double>(b) * cell;
     c.n += 1; c.u += x; c.v += y; c.h += ph; c.uu += x * x; c.uv += x * y; c.vv += y * y; c.uh += x * ph; c.vh += y * ph;
   }
   // The surface at (pu, pv): the fit over the 3 x 3 cells around it, coordinates relative to its
@@ -165,7 +165,7 @@ std::vector<int> groundSurface(const std::vector<Eigen::Vector3f>& points, const
     const Eigen::FullPivLU<Eigen::Matrix3d> lu(m);
     if (lu.rank() < 3) return false;
     const Eigen::Vector3d k = lu.solve(r);
-    h = static_cast<float>(k[0] + k[1] * (pu - a * cell) + k[2] * (pv - b * cell));
+    h = static_cast<float>(k[0] + k[1] * (pu - static_cast<double>(a) * cell) + k[2] * (pv - static_cast<double>(b) * cell));
     return true;
   };
   // The fit error of the ground itself, on an even sample of it.
