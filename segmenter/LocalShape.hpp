@@ -125,8 +125,11 @@ std::vector<int> groundSurface(const std::vector<Eigen::Vector3f>& points, const
     double n = 0, u = 0, v = 0, h = 0, uu = 0, uv = 0, vv = 0, uh = 0, vh = 0;
   };
   // Cells in a hash map keyed by their two indices (the scene spans a few hundred cells a side).
-  std::unordered_map<std::int64_t, Sums> cells;
-  const auto keyOf = [](std::int64_t a, std::int64_t b) { return (a << 32) ^ (b & 0xFFFFFFFF); };
+  // (Unsigned: shifting a negative index is undefined.)
+  std::unordered_map<std::uint64_t, Sums> cells;
+  const auto keyOf = [](std::int64_t a, std::int64_t b) {
+    return (static_cast<std::uint64_t>(a) << 32) ^ (static_cast<std::uint64_t>(b) & 0xFFFFFFFFu);
+  };
   const auto coords = [&](const Eigen::Vector3f& p, float& pu, float& pv, float& ph) {
     pu = u.dot(p);
     pv = v.dot(p);
