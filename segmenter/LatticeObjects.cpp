@@ -679,9 +679,8 @@ class LatticeVote {
     for (std::size_t i = 0; i < n; ++i) {
       if (!isCandidate(static_cast<int>(i)) || isSurface(static_cast<int>(i))) continue;
       const auto r = static_cast<std::size_t>(root(static_cast<int>(i)));
-      const bool isWide = wideDirections_[i] == 4 || (fringe_[i] && !slender_[i]), isSlender = slender_[i] && !isWide;
-      seen[r] += isSlender || isWide;
-      slender[r] += isSlender;
+      seen[r] += votesSlender(i) || votesWide(i);
+      slender[r] += votesSlender(i);
       ++size[r];
       const int row = image_.rowOf(static_cast<int>(i));
       cut[r] |= row == 0 || row == image_.height - 1 || fringe_[i];
