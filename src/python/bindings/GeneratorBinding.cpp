@@ -34,6 +34,7 @@ class Generator {
     Pose pose;
     py::dict draws;
     std::vector<DrawRecord> drawn;
+    std::vector<std::uint32_t> ambiguous;
     {
       py::gil_scoped_release released;
       CloudProduct product = make(index);
@@ -43,10 +44,12 @@ class Generator {
       parts.labelled.scan = scan_;
       pose = product.sensorPose;
       drawn = std::move(product.draws);
+      ambiguous = std::move(product.ambiguousInstances);
     }
     py::dict cloud = cloudDict(parts);
     cloud["pose"] = poseArray(pose);
     cloud["draws"] = drawsDict(drawn);
+    cloud["ambiguous_instances"] = ambiguous;
     cloud["index"] = index;
     return cloud;
   }

@@ -67,6 +67,7 @@ py::dict recordDict(const CloudRecord& record) {
   d["files"] = files;
   d["pose"] = poseArray(record.sensorPose);
   d["draws"] = drawsDict(record.draws);
+  d["ambiguous_instances"] = record.ambiguousInstances;
   d["returns"] = record.returns;
   d["points_per_class"] = perClass;
   return d;

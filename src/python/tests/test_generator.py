@@ -1,11 +1,12 @@
 """Clouds made in-process equal what `trellis generate` writes for the same scene, sensor, seed."""
 import hashlib
+import os
 
 import numpy as np
 import pytest
 
 import trellis
-from conftest import COUNT, SCENE, SEED, SENSOR, run_cli
+from conftest import COUNT, SCENE, SEED, SENSOR, SOURCE_DIR, run_cli
 
 
 def assert_same_cloud(made, written):
@@ -73,3 +74,17 @@ def test_bad_input_raises_the_library_message(tmp_path):
         generator.write(0, tmp_path / "x.pcd", "zip")
     with pytest.raises(trellis.Error, match="cannot write"):
         generator.write(0, tmp_path / "no" / "folder" / "x.pcd")
+
+
+def test_ambiguous_instances_come_with_the_cloud(tmp_path):
+    # The guy wires of this family are marked `ambiguous: true`: the generator and the written
+    # dataset's manifest name the same instances, and (in this cloud) some of them are seen.
+    scene = os.path.join(SOURCE_DIR, "scenes", "validation", "mast_triangular_warren.yaml")
+    out = tmp_path / "mast"
+    run_cli("generate", "--scene", scene, "--sensor", SENSOR, "--count", "1", "--seed", "3", "--out", str(out))
+    made, written = trellis.Generator(scene, SENSOR, 3)[0], trellis.Dataset(out)[0]
+    assert made.ambiguous_instances and made.ambiguous_instances == written.ambiguous_instances
+    assert list(made.ambiguous_instances) == sorted(made.ambiguous_instances)
+    assert 0 not in made.ambiguous_instances
+    assert set(made.ambiguous_instances) & set(np.unique(made["instance"]).tolist())
+    assert trellis.Generator(SCENE, SENSOR, SEED)[0].ambiguous_instances == ()

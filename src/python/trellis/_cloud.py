@@ -20,13 +20,17 @@ class Cloud:
     pose              4x4 float64 world from the cloud's frame (the manifest pose, README "Pose"),
                       when known (dataset, generator)
     draws             what the scene drew for this cloud ({"objects[0].count": 20.0, ...})
+    ambiguous_instances
+                      instance ids of the objects the scene marks `ambiguous: true`, ascending
+                      (scenes/README.md, "Labels"; the evaluator scores them apart); () when none
+                      or unknown
     scan              ScanGeometry of the sensor, when known; the segmenter uses it
     positive_classes  the dataset's classes that count as structure, when known
     name, path, index the file's stem ("000042"), its path (None if made in-process), cloud index
     """
 
     def __init__(self, name, fields, labels=None, label_convention="unlabelled", scan=None, pose=None,
-                 draws=None, index=None, positive_classes=None, path=None):
+                 draws=None, index=None, positive_classes=None, path=None, ambiguous_instances=()):
         self.name = name
         self.path = path
         self.fields = fields
@@ -35,6 +39,7 @@ class Cloud:
         self.scan = scan
         self.pose = pose
         self.draws = draws if draws is not None else {}
+        self.ambiguous_instances = tuple(ambiguous_instances)
         self.index = index
         self.positive_classes = positive_classes
 

@@ -39,7 +39,8 @@ class Dataset(collections.abc.Sequence):
             parts["scan"] = self.scan
         record = self._record_of.get(os.path.relpath(path, self.folder).replace(os.sep, "/"))
         if record is not None:
-            parts.update(pose=record["pose"], draws=record["draws"], index=record["index"])
+            parts.update(pose=record["pose"], draws=record["draws"], index=record["index"],
+                         ambiguous_instances=record["ambiguous_instances"])
         return Cloud(**parts, positive_classes=self.positive_classes)
 
     def __repr__(self):
