@@ -175,6 +175,14 @@ def box(centre, size, cls="other", reflectivity=None, rotation_deg=None):
     return o
 
 
+def ambiguous(o):
+    """Marks object o `ambiguous: true` (scenes/README.md, "Labels"): a thing built like a member
+    and fixed to or lying against the lattice (segmenter/README.md, "Ambiguous cases"), scored
+    apart. Returns o."""
+    o["ambiguous"] = True
+    return o
+
+
 class Lattice:
     """A `lattice` object built node by node; members are deduplicated by their node pair."""
 

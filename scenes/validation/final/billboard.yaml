@@ -5,9 +5,10 @@
 # (other, 0.12 m) fixed to the front chords, a grating walkway with handrail, lamp arms and
 # floodlights, an access ladder, column bases; a road with traffic, lamp posts, a verge fence,
 # a service van, panel stacks; small trees within 0.5-1.5 m of each column. Flat ground.
-# Class other (ambiguous): the board (a 63 m2 plane touching the frame), the walkway grating,
-# the handrail and its posts (42 mm), the lamp arms (50 mm bars), the ladder (60 mm stiles,
-# 25 mm rungs), the lamp posts (0.16 m) and the fence (0.1 m posts, 60 mm rail).
+# Class other: the board (a 63 m2 plane touching the frame), the walkway grating, the lamp
+# heads, the lamp posts (0.16 m) and the fence (0.1 m posts, 60 mm rail); marked ambiguous (bars
+# fixed to the lattice, scored apart): the handrail and its posts (42 mm), the lamp arms (50 mm
+# bars), the ladder (60 mm stiles, 25 mm rungs).
 # Sensor: on_structure on the columns and the back frame (face_normal, 25 cm off; the front-plane
 # chords and posts the board is fixed to carry part 15 and are left out): on a column (on its
 # side), or in the frame behind the board 9-13.5 m up.
@@ -612,54 +613,63 @@ objects:
     position: [0, 1.1, 10]
     rotation_deg: [0, 0, 0]
     reflectivity: 0.5
+    ambiguous: true
   - type: box
     class: other
     size: [1.07, 0.042, 0.042]
     position: [-7, 1.1, 9.465]
     rotation_deg: [0, -90, 0]
     reflectivity: 0.5
+    ambiguous: true
   - type: box
     class: other
     size: [1.07, 0.042, 0.042]
     position: [-5, 1.1, 9.465]
     rotation_deg: [0, -90, 0]
     reflectivity: 0.5
+    ambiguous: true
   - type: box
     class: other
     size: [1.07, 0.042, 0.042]
     position: [-3, 1.1, 9.465]
     rotation_deg: [0, -90, 0]
     reflectivity: 0.5
+    ambiguous: true
   - type: box
     class: other
     size: [1.07, 0.042, 0.042]
     position: [-1, 1.1, 9.465]
     rotation_deg: [0, -90, 0]
     reflectivity: 0.5
+    ambiguous: true
   - type: box
     class: other
     size: [1.07, 0.042, 0.042]
     position: [1, 1.1, 9.465]
     rotation_deg: [0, -90, 0]
     reflectivity: 0.5
+    ambiguous: true
   - type: box
     class: other
     size: [1.07, 0.042, 0.042]
     position: [3, 1.1, 9.465]
     rotation_deg: [0, -90, 0]
     reflectivity: 0.5
+    ambiguous: true
   - type: box
     class: other
     size: [1.07, 0.042, 0.042]
     position: [5, 1.1, 9.465]
     rotation_deg: [0, -90, 0]
     reflectivity: 0.5
+    ambiguous: true
   - type: box
     class: other
     size: [1.07, 0.042, 0.042]
     position: [7, 1.1, 9.465]
     rotation_deg: [0, -90, 0]
     reflectivity: 0.5
+    ambiguous: true
   # four lamp arms (other, 50 mm bars, 1.6 m) from the walkway edge up at the board, floodlight heads (other)
   - type: box
     class: other
@@ -667,6 +677,7 @@ objects:
     position: [-5.2, 1.7, 9.4]
     rotation_deg: [0, -39.8056, 90]
     reflectivity: 0.5
+    ambiguous: true
   - type: box
     class: other
     size: [0.5, 0.35, 0.25]
@@ -678,6 +689,7 @@ objects:
     position: [-1.7, 1.7, 9.4]
     rotation_deg: [0, -39.8056, 90]
     reflectivity: 0.5
+    ambiguous: true
   - type: box
     class: other
     size: [0.5, 0.35, 0.25]
@@ -689,6 +701,7 @@ objects:
     position: [1.7, 1.7, 9.4]
     rotation_deg: [0, -39.8056, 90]
     reflectivity: 0.5
+    ambiguous: true
   - type: box
     class: other
     size: [0.5, 0.35, 0.25]
@@ -700,6 +713,7 @@ objects:
     position: [5.2, 1.7, 9.4]
     rotation_deg: [0, -39.8056, 90]
     reflectivity: 0.5
+    ambiguous: true
   - type: box
     class: other
     size: [0.5, 0.35, 0.25]
@@ -711,156 +725,187 @@ objects:
     size: [9, 0.06, 0.06]
     position: [-4.85, -0.67, 4.5]
     rotation_deg: [0, -90, 0]
+    ambiguous: true
   - type: box
     class: other
     size: [9, 0.06, 0.06]
     position: [-4.85, -0.23, 4.5]
     rotation_deg: [0, -90, 0]
+    ambiguous: true
   - type: box
     class: other
     size: [0.44, 0.025, 0.025]
     position: [-4.85, -0.45, 0.3]
     rotation_deg: [0, 0, 90]
+    ambiguous: true
   - type: box
     class: other
     size: [0.44, 0.025, 0.025]
     position: [-4.85, -0.45, 0.6]
     rotation_deg: [0, 0, 90]
+    ambiguous: true
   - type: box
     class: other
     size: [0.44, 0.025, 0.025]
     position: [-4.85, -0.45, 0.9]
     rotation_deg: [0, 0, 90]
+    ambiguous: true
   - type: box
     class: other
     size: [0.44, 0.025, 0.025]
     position: [-4.85, -0.45, 1.2]
     rotation_deg: [0, 0, 90]
+    ambiguous: true
   - type: box
     class: other
     size: [0.44, 0.025, 0.025]
     position: [-4.85, -0.45, 1.5]
     rotation_deg: [0, 0, 90]
+    ambiguous: true
   - type: box
     class: other
     size: [0.44, 0.025, 0.025]
     position: [-4.85, -0.45, 1.8]
     rotation_deg: [0, 0, 90]
+    ambiguous: true
   - type: box
     class: other
     size: [0.44, 0.025, 0.025]
     position: [-4.85, -0.45, 2.1]
     rotation_deg: [0, 0, 90]
+    ambiguous: true
   - type: box
     class: other
     size: [0.44, 0.025, 0.025]
     position: [-4.85, -0.45, 2.4]
     rotation_deg: [0, 0, 90]
+    ambiguous: true
   - type: box
     class: other
     size: [0.44, 0.025, 0.025]
     position: [-4.85, -0.45, 2.7]
     rotation_deg: [0, 0, 90]
+    ambiguous: true
   - type: box
     class: other
     size: [0.44, 0.025, 0.025]
     position: [-4.85, -0.45, 3]
     rotation_deg: [0, 0, 90]
+    ambiguous: true
   - type: box
     class: other
     size: [0.44, 0.025, 0.025]
     position: [-4.85, -0.45, 3.3]
     rotation_deg: [0, 0, 90]
+    ambiguous: true
   - type: box
     class: other
     size: [0.44, 0.025, 0.025]
     position: [-4.85, -0.45, 3.6]
     rotation_deg: [0, 0, 90]
+    ambiguous: true
   - type: box
     class: other
     size: [0.44, 0.025, 0.025]
     position: [-4.85, -0.45, 3.9]
     rotation_deg: [0, 0, 90]
+    ambiguous: true
   - type: box
     class: other
     size: [0.44, 0.025, 0.025]
     position: [-4.85, -0.45, 4.2]
     rotation_deg: [0, 0, 90]
+    ambiguous: true
   - type: box
     class: other
     size: [0.44, 0.025, 0.025]
     position: [-4.85, -0.45, 4.5]
     rotation_deg: [0, 0, 90]
+    ambiguous: true
   - type: box
     class: other
     size: [0.44, 0.025, 0.025]
     position: [-4.85, -0.45, 4.8]
     rotation_deg: [0, 0, 90]
+    ambiguous: true
   - type: box
     class: other
     size: [0.44, 0.025, 0.025]
     position: [-4.85, -0.45, 5.1]
     rotation_deg: [0, 0, 90]
+    ambiguous: true
   - type: box
     class: other
     size: [0.44, 0.025, 0.025]
     position: [-4.85, -0.45, 5.4]
     rotation_deg: [0, 0, 90]
+    ambiguous: true
   - type: box
     class: other
     size: [0.44, 0.025, 0.025]
     position: [-4.85, -0.45, 5.7]
     rotation_deg: [0, 0, 90]
+    ambiguous: true
   - type: box
     class: other
     size: [0.44, 0.025, 0.025]
     position: [-4.85, -0.45, 6]
     rotation_deg: [0, 0, 90]
+    ambiguous: true
   - type: box
     class: other
     size: [0.44, 0.025, 0.025]
     position: [-4.85, -0.45, 6.3]
     rotation_deg: [0, 0, 90]
+    ambiguous: true
   - type: box
     class: other
     size: [0.44, 0.025, 0.025]
     position: [-4.85, -0.45, 6.6]
     rotation_deg: [0, 0, 90]
+    ambiguous: true
   - type: box
     class: other
     size: [0.44, 0.025, 0.025]
     position: [-4.85, -0.45, 6.9]
     rotation_deg: [0, 0, 90]
+    ambiguous: true
   - type: box
     class: other
     size: [0.44, 0.025, 0.025]
     position: [-4.85, -0.45, 7.2]
     rotation_deg: [0, 0, 90]
+    ambiguous: true
   - type: box
     class: other
     size: [0.44, 0.025, 0.025]
     position: [-4.85, -0.45, 7.5]
     rotation_deg: [0, 0, 90]
+    ambiguous: true
   - type: box
     class: other
     size: [0.44, 0.025, 0.025]
     position: [-4.85, -0.45, 7.8]
     rotation_deg: [0, 0, 90]
+    ambiguous: true
   - type: box
     class: other
     size: [0.44, 0.025, 0.025]
     position: [-4.85, -0.45, 8.1]
     rotation_deg: [0, 0, 90]
+    ambiguous: true
   - type: box
     class: other
     size: [0.44, 0.025, 0.025]
     position: [-4.85, -0.45, 8.4]
     rotation_deg: [0, 0, 90]
+    ambiguous: true
   - type: box
     class: other
     size: [0.44, 0.025, 0.025]
     position: [-4.85, -0.45, 8.7]
     rotation_deg: [0, 0, 90]
+    ambiguous: true
   # concrete bases (other) under each column
   - type: box
     class: other

@@ -5,8 +5,9 @@
 # timber cribbing on a 5 % slope (5.5 deg), or lifted up to 2 m off it (pitch drawn per
 # cloud). A spare 9 m insert lies on dunnage beside it. The crane's tracks, body, counterweight,
 # cab and A-frame, a low-loader, a pickup, rigging boxes, riggers and trees around.
-# Class other (ambiguous): the A-frame bars (0.16 m) and boom-hoist ropes (40 mm), the cribbing
-# baulks and the dunnage (0.15-0.2 m timbers, as slender as the chords, touching the lattice).
+# Class other; marked ambiguous (scored apart): the A-frame bars (0.16 m) and boom-hoist ropes
+# (40 mm), the cribbing baulks and the dunnage (0.15-0.2 m timbers, as slender as the chords,
+# touching the lattice).
 # Sensor: on_structure on the boom (any member, face_normal, 25 cm off the face): mostly on its
 # side on a chord or a lacing tube, 0.4-3 m above the ground.
 # Exercises: a long lattice whose height above the ground goes from 0 (resting) to 3 m along
@@ -529,36 +530,42 @@ objects:
     position: [-4.25, -1.3, 5.9]
     rotation_deg: [0, -59.1569, 4.5739]
     reflectivity: 0.4
+    ambiguous: true
   - type: box
     class: other
     size: [4.8918, 0.16, 0.16]
     position: [-4.25, 1.3, 5.9]
     rotation_deg: [0, -59.1569, -4.5739]
     reflectivity: 0.4
+    ambiguous: true
   - type: box
     class: other
     size: [4.4643, 0.16, 0.16]
     position: [-2.25, -1.3, 5.9]
     rotation_deg: [0, -70.1857, 172.4054]
     reflectivity: 0.4
+    ambiguous: true
   - type: box
     class: other
     size: [4.4643, 0.16, 0.16]
     position: [-2.25, 1.3, 5.9]
     rotation_deg: [0, -70.1857, -172.4054]
     reflectivity: 0.4
+    ambiguous: true
   - type: box
     class: other
     size: [6.1221, 0.04, 0.04]
     position: [-5.4, -0.4, 6.1]
     rotation_deg: [0, 38.3675, 180]
     reflectivity: 0.3
+    ambiguous: true
   - type: box
     class: other
     size: [6.1221, 0.04, 0.04]
     position: [-5.4, 0.4, 6.1]
     rotation_deg: [0, 38.3675, 180]
     reflectivity: 0.3
+    ambiguous: true
   # timber cribbing under the tip (other): three crossed layers of 0.2 m baulks
   - type: box
     class: other
@@ -566,54 +573,63 @@ objects:
     position: [28.3, 0, 0]
     reflectivity: 0.35
     on_ground: true
+    ambiguous: true
   - type: box
     class: other
     size: [0.2, 2.6, 0.2]
     position: [28.8, 0, 0]
     reflectivity: 0.35
     on_ground: true
+    ambiguous: true
   - type: box
     class: other
     size: [0.2, 2.6, 0.2]
     position: [29.3, 0, 0]
     reflectivity: 0.35
     on_ground: true
+    ambiguous: true
   - type: box
     class: other
     size: [2, 0.2, 0.2]
     position: [28.8, -0.9, 0.2]
     reflectivity: 0.35
     on_ground: true
+    ambiguous: true
   - type: box
     class: other
     size: [2, 0.2, 0.2]
     position: [28.8, 0, 0.2]
     reflectivity: 0.35
     on_ground: true
+    ambiguous: true
   - type: box
     class: other
     size: [2, 0.2, 0.2]
     position: [28.8, 0.9, 0.2]
     reflectivity: 0.35
     on_ground: true
+    ambiguous: true
   - type: box
     class: other
     size: [0.2, 2.6, 0.2]
     position: [28.3, 0, 0.4]
     reflectivity: 0.35
     on_ground: true
+    ambiguous: true
   - type: box
     class: other
     size: [0.2, 2.6, 0.2]
     position: [28.8, 0, 0.4]
     reflectivity: 0.35
     on_ground: true
+    ambiguous: true
   - type: box
     class: other
     size: [0.2, 2.6, 0.2]
     position: [29.3, 0, 0.4]
     reflectivity: 0.35
     on_ground: true
+    ambiguous: true
   # dunnage under the insert (other, 0.15 m timbers as slender as the lacing)
   - type: box
     class: other
@@ -621,18 +637,21 @@ objects:
     position: [10.5, 5.5, 0]
     reflectivity: 0.35
     on_ground: true
+    ambiguous: true
   - type: box
     class: other
     size: [0.15, 2.6, 0.15]
     position: [14, 5.5, 0]
     reflectivity: 0.35
     on_ground: true
+    ambiguous: true
   - type: box
     class: other
     size: [0.15, 2.6, 0.15]
     position: [17.5, 5.5, 0]
     reflectivity: 0.35
     on_ground: true
+    ambiguous: true
   # hook block on the pad by the tip, wire-rope drums, rigging boxes (other)
   - type: box
     class: other

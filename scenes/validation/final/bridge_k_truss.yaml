@@ -6,8 +6,9 @@
 # I 150x300 stringers under a concrete slab (other). Abutments, bearings, approach embankments,
 # guard rails on posts (other); 0-4 cars and 0-2 lorries on the deck; oaks on the banks within
 # 1 m of the trusses and in the valley (9 m deep, rolling), pines further out.
-# Class other (ambiguous): the guard rails (0.35 x 0.1 m level beams) and their 0.1 m posts,
-# the bearings (small blocks between chord and abutment), the deck slab touching the stringers.
+# Class other: the bearings (small blocks between chord and abutment), the deck slab touching
+# the stringers; marked ambiguous (scored apart): the guard rails (0.35 x 0.1 m level beams)
+# and their 0.1 m posts.
 # Sensor: on_structure on the top chords, the verticals and the overhead struts (roles
 # top_chord, vertical, strut), face_normal, 25 cm off the face: 6 m over the deck, 15 m over
 # the valley floor.
@@ -354,181 +355,217 @@ objects:
     size: [40, 0.1, 0.35]
     position: [0, -3.25, 2.3]
     reflectivity: 0.6
+    ambiguous: true
   - type: box
     class: other
     size: [0.1, 0.1, 0.7]
     position: [-20, -3.33, 2.1]
     reflectivity: 0.5
+    ambiguous: true
   - type: box
     class: other
     size: [0.1, 0.1, 0.7]
     position: [-17.5, -3.33, 2.1]
     reflectivity: 0.5
+    ambiguous: true
   - type: box
     class: other
     size: [0.1, 0.1, 0.7]
     position: [-15, -3.33, 2.1]
     reflectivity: 0.5
+    ambiguous: true
   - type: box
     class: other
     size: [0.1, 0.1, 0.7]
     position: [-12.5, -3.33, 2.1]
     reflectivity: 0.5
+    ambiguous: true
   - type: box
     class: other
     size: [0.1, 0.1, 0.7]
     position: [-10, -3.33, 2.1]
     reflectivity: 0.5
+    ambiguous: true
   - type: box
     class: other
     size: [0.1, 0.1, 0.7]
     position: [-7.5, -3.33, 2.1]
     reflectivity: 0.5
+    ambiguous: true
   - type: box
     class: other
     size: [0.1, 0.1, 0.7]
     position: [-5, -3.33, 2.1]
     reflectivity: 0.5
+    ambiguous: true
   - type: box
     class: other
     size: [0.1, 0.1, 0.7]
     position: [-2.5, -3.33, 2.1]
     reflectivity: 0.5
+    ambiguous: true
   - type: box
     class: other
     size: [0.1, 0.1, 0.7]
     position: [0, -3.33, 2.1]
     reflectivity: 0.5
+    ambiguous: true
   - type: box
     class: other
     size: [0.1, 0.1, 0.7]
     position: [2.5, -3.33, 2.1]
     reflectivity: 0.5
+    ambiguous: true
   - type: box
     class: other
     size: [0.1, 0.1, 0.7]
     position: [5, -3.33, 2.1]
     reflectivity: 0.5
+    ambiguous: true
   - type: box
     class: other
     size: [0.1, 0.1, 0.7]
     position: [7.5, -3.33, 2.1]
     reflectivity: 0.5
+    ambiguous: true
   - type: box
     class: other
     size: [0.1, 0.1, 0.7]
     position: [10, -3.33, 2.1]
     reflectivity: 0.5
+    ambiguous: true
   - type: box
     class: other
     size: [0.1, 0.1, 0.7]
     position: [12.5, -3.33, 2.1]
     reflectivity: 0.5
+    ambiguous: true
   - type: box
     class: other
     size: [0.1, 0.1, 0.7]
     position: [15, -3.33, 2.1]
     reflectivity: 0.5
+    ambiguous: true
   - type: box
     class: other
     size: [0.1, 0.1, 0.7]
     position: [17.5, -3.33, 2.1]
     reflectivity: 0.5
+    ambiguous: true
   - type: box
     class: other
     size: [0.1, 0.1, 0.7]
     position: [20, -3.33, 2.1]
     reflectivity: 0.5
+    ambiguous: true
   - type: box
     class: other
     size: [40, 0.1, 0.35]
     position: [0, 3.25, 2.3]
     reflectivity: 0.6
+    ambiguous: true
   - type: box
     class: other
     size: [0.1, 0.1, 0.7]
     position: [-20, 3.33, 2.1]
     reflectivity: 0.5
+    ambiguous: true
   - type: box
     class: other
     size: [0.1, 0.1, 0.7]
     position: [-17.5, 3.33, 2.1]
     reflectivity: 0.5
+    ambiguous: true
   - type: box
     class: other
     size: [0.1, 0.1, 0.7]
     position: [-15, 3.33, 2.1]
     reflectivity: 0.5
+    ambiguous: true
   - type: box
     class: other
     size: [0.1, 0.1, 0.7]
     position: [-12.5, 3.33, 2.1]
     reflectivity: 0.5
+    ambiguous: true
   - type: box
     class: other
     size: [0.1, 0.1, 0.7]
     position: [-10, 3.33, 2.1]
     reflectivity: 0.5
+    ambiguous: true
   - type: box
     class: other
     size: [0.1, 0.1, 0.7]
     position: [-7.5, 3.33, 2.1]
     reflectivity: 0.5
+    ambiguous: true
   - type: box
     class: other
     size: [0.1, 0.1, 0.7]
     position: [-5, 3.33, 2.1]
     reflectivity: 0.5
+    ambiguous: true
   - type: box
     class: other
     size: [0.1, 0.1, 0.7]
     position: [-2.5, 3.33, 2.1]
     reflectivity: 0.5
+    ambiguous: true
   - type: box
     class: other
     size: [0.1, 0.1, 0.7]
     position: [0, 3.33, 2.1]
     reflectivity: 0.5
+    ambiguous: true
   - type: box
     class: other
     size: [0.1, 0.1, 0.7]
     position: [2.5, 3.33, 2.1]
     reflectivity: 0.5
+    ambiguous: true
   - type: box
     class: other
     size: [0.1, 0.1, 0.7]
     position: [5, 3.33, 2.1]
     reflectivity: 0.5
+    ambiguous: true
   - type: box
     class: other
     size: [0.1, 0.1, 0.7]
     position: [7.5, 3.33, 2.1]
     reflectivity: 0.5
+    ambiguous: true
   - type: box
     class: other
     size: [0.1, 0.1, 0.7]
     position: [10, 3.33, 2.1]
     reflectivity: 0.5
+    ambiguous: true
   - type: box
     class: other
     size: [0.1, 0.1, 0.7]
     position: [12.5, 3.33, 2.1]
     reflectivity: 0.5
+    ambiguous: true
   - type: box
     class: other
     size: [0.1, 0.1, 0.7]
     position: [15, 3.33, 2.1]
     reflectivity: 0.5
+    ambiguous: true
   - type: box
     class: other
     size: [0.1, 0.1, 0.7]
     position: [17.5, 3.33, 2.1]
     reflectivity: 0.5
+    ambiguous: true
   - type: box
     class: other
     size: [0.1, 0.1, 0.7]
     position: [20, 3.33, 2.1]
     reflectivity: 0.5
+    ambiguous: true
   # traffic (parallelepiped): cars in one lane, lorries and vans in the other, per cloud
   - type: parallelepipeds
     count: {uniform: [0, 4]}

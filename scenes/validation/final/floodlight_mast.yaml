@@ -4,8 +4,9 @@
 # leaning 15 deg over the pitch on raking struts, five 80x120 mm lamp rails carrying 30
 # floodlights; a grated head platform with handrails, a rest platform at 20 m, a lightning
 # finial, warning lamps and junction boxes; a stand whose roof is 20 m up, 13 m away.
-# Class other (ambiguous): the floodlights (bulky, clamped to the rails), the platforms' gratings
-# (planes through the legs), the handrails (42 mm tubes around the members), the finial (50 mm).
+# Class other: the floodlights (bulky, clamped to the rails), the platforms' gratings (planes
+# through the legs); marked ambiguous (scored apart): the handrails (42 mm tubes around the
+# members), the finial (50 mm).
 # Sensor: on_structure on the headframe (face_normal, 25 cm off): 40-46 m above the pitch, so
 # the ground is beyond the OS1's 30 m range; the stand roof is the only big surface in view.
 # Exercises: no ground in the cloud (a ground fit must not grab the headframe, the platform
@@ -753,36 +754,43 @@ objects:
     size: [5, 0.042, 0.042]
     position: [0, -1.8, 41]
     rotation_deg: [0, 0, 0]
+    ambiguous: true
   - type: box
     class: other
     size: [3.6, 0.042, 0.042]
     position: [-2.5, 0, 41]
     rotation_deg: [0, 0, 90]
+    ambiguous: true
   - type: box
     class: other
     size: [3.6, 0.042, 0.042]
     position: [2.5, 0, 41]
     rotation_deg: [0, 0, 90]
+    ambiguous: true
   - type: box
     class: other
     size: [1.1, 0.042, 0.042]
     position: [-2.5, -1.8, 40.45]
     rotation_deg: [0, -90, 0]
+    ambiguous: true
   - type: box
     class: other
     size: [1.1, 0.042, 0.042]
     position: [2.5, -1.8, 40.45]
     rotation_deg: [0, -90, 0]
+    ambiguous: true
   - type: box
     class: other
     size: [1.1, 0.042, 0.042]
     position: [-2.5, 1.8, 40.45]
     rotation_deg: [0, -90, 0]
+    ambiguous: true
   - type: box
     class: other
     size: [1.1, 0.042, 0.042]
     position: [2.5, 1.8, 40.45]
     rotation_deg: [0, -90, 0]
+    ambiguous: true
   # rest platform (other) at 20 m, a lightning finial (other) above the headframe
   - type: box
     class: other
@@ -794,6 +802,7 @@ objects:
     size: [8, 0.05, 0.05]
     position: [0, 0, 44]
     rotation_deg: [0, -90, 0]
+    ambiguous: true
   # aircraft-warning lamps and junction boxes (other) on the head, per cloud
   - type: parallelepipeds
     class: other

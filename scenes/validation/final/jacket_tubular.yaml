@@ -5,10 +5,11 @@
 # six 300 mm well conductors through it, two risers and a J-tube along one leg, a boat
 # landing on one face, mudmats; a crawler crane's body, containers, pipe spools, a man-lift
 # with its boom up beside the frame, trees far off. Flat concrete ground.
-# Class other (ambiguous): the conductors (vertical 300 mm tubes inside the frame, crossing the
-# plan bracing), the risers and J-tube (160-250 mm tubes parallel to a leg, 0.6-1.2 m off it),
-# the boat landing (tubes as big as the braces, 1.5 m off a face), the man-lift boom (0.35 m),
-# the pipe spools on the ground, the skid beams the legs stand on.
+# Class other: the pipe spools on the ground (5+ m off), the skid beams the legs stand on (1.2 m
+# girders); marked ambiguous (scored apart): the conductors (vertical 300 mm tubes inside the
+# frame, crossing the plan bracing), the risers and J-tube (160-250 mm tubes parallel to a leg,
+# 0.6-1.2 m off it), the boat landing (tubes as big as the braces, 1.5 m off a face), the
+# man-lift boom (0.35 m, 3-5 m off a face).
 # Sensor: on_structure on an X brace (roles [brace], face_normal, 30 cm off): inside or on a
 # face of the frame, 1-25 m up, tilted with the brace.
 # Exercises: big round members (0.18-0.4 m, several times the thin families'), with tubular
@@ -181,6 +182,7 @@ objects:
       - {from: bz3a, to: bz3b, profile: {type: round_tube, size: [0.2, 0.2], thickness: 0.01, segments: 16}}
       - {from: bz6a, to: bz6b, profile: {type: round_tube, size: [0.2, 0.2], thickness: 0.01, segments: 16}}
       - {from: bz9a, to: bz9b, profile: {type: round_tube, size: [0.2, 0.2], thickness: 0.01, segments: 16}}
+    ambiguous: true
   # load-out skid beams (other, 1.2 m box girders) under each leg row, mudmats at the feet
   - type: box
     class: other
@@ -249,6 +251,7 @@ objects:
     position: [0, -11, 8]
     rotation_deg: [0, -80.5377, 90]
     reflectivity: 0.6
+    ambiguous: true
   - type: trees
     species: {choice: [oak, pine]}
     count: {uniform: [2, 6]}

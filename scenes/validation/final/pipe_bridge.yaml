@@ -6,9 +6,10 @@
 # bottom cross struts and two 250 mm pipes on the top ones, running 3-6 m beyond the ends and
 # dropping to grade at one end; two cable trays; shoes; footings; a lorry under the span, cars,
 # tanks, a pump house, valve skids, lighting columns, a bund wall, trees. Flat ground.
-# Class other (ambiguous): the pipes (round, long, level, resting on and running parallel to
-# the chords inside the lattice), their vertical drops (as slender as the trestle legs), the
-# cable trays and the pipe shoes, the lighting columns (0.15 m).
+# Class other: the pipe shoes (small blocks), the lighting columns (0.15 m, standing apart);
+# marked ambiguous (scored apart): the pipes (round, long, level, resting on and running
+# parallel to the chords inside the lattice), their vertical drops (as slender as the trestle
+# legs), the cable trays.
 # Sensor: on_structure on the truss or the trestles (face_normal, 25 cm off).
 # Exercises: long slender non-structure inside a lattice, parallel to its members and touching
 # them - the hardest case for a slenderness or connectivity rule; a lattice 7 m up over a road.
@@ -402,17 +403,20 @@ objects:
       # two 250 mm pipes on the top cross struts
       - {from: q0a, to: q0b, profile: {type: round_tube, size: [0.25, 0.25], thickness: 0.01, segments: 20}}
       - {from: q1a, to: q1b, profile: {type: round_tube, size: [0.25, 0.25], thickness: 0.01, segments: 20}}
+    ambiguous: true
   # cable trays (other): 0.6 x 0.1 m ladders hung 0.5 m under the top chords on each side
   - type: box
     class: other
     size: [36, 0.6, 0.1]
     position: [0, -1.05, 9]
     reflectivity: 0.5
+    ambiguous: true
   - type: box
     class: other
     size: [36, 0.6, 0.1]
     position: [0, 1.05, 9]
     reflectivity: 0.5
+    ambiguous: true
   # pipe shoes / guides (other): small blocks under the big pipes at every strut
   - type: box
     class: other

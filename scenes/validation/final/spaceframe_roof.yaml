@@ -5,8 +5,9 @@
 # branches each; its roof deck (a slab resting on the top chords) and 0.9 m fascia plates
 # around it. Pump islands with dispensers and bollards, 2-6 cars, the shop, a price-sign
 # pylon, lamp posts, bins and trees. Flat concrete ground.
-# Class other (ambiguous): the roof deck and fascia (large planes touching the top chords),
-# the lamp posts and their arms (0.12-0.15 m), the bollards (0.1 m posts).
+# Class other (none marked ambiguous: planes and free-standing posts): the roof deck and fascia
+# (large planes touching the top chords), the lamp posts and their arms (0.12-0.15 m), the
+# bollards (0.1 m posts).
 # Sensor: free under the roof (0.5-2.5 m above the ground, clear of the columns), turned fixed
 # roll 70 deg, yaw 25 deg: a robot at the foot of a column tipped back to look up; the scan fan
 # sweeps over the roof soffit overhead and down to the ground on the other side.

@@ -5,9 +5,10 @@
 # lacing) between them at 10.3-11 m. Strain insulator strings, sagging conductors and droppers,
 # three 120 mm busbars on post insulators and I-section steel stands, breakers, a transformer,
 # cable-trench covers, a kiosk, a van, the yard fence and trees beyond it. Flat gravel ground.
-# Class other (ambiguous, slender or attached): the insulator strings (touch the beams), the
-# conductors and droppers (32 mm lines), the busbars (level 120 mm tubes) and their steel
-# stands (0.2 m vertical posts), the fence posts and rails.
+# Class other: the breakers, transformer, kiosk, the fence posts and rails (standing apart, at
+# +-15 m); marked ambiguous (slender and attached or right beside the columns, scored apart): the
+# insulator strings (touch the beams), the conductors and droppers (32 mm lines), the busbars
+# (level 120 mm tubes), their post insulators and steel stands (0.2 m vertical posts).
 # Sensor: on_structure on a column leg (roles [leg]), face_normal - the robot clamped on a
 # vertical member, so the sensor lies on its side and the scan fan is vertical.
 # Exercises: many slender level and vertical non-structure members of the same size as the
@@ -694,108 +695,126 @@ objects:
     position: [-7.1, -1.35, 9.85]
     rotation_deg: [0, 23.1986, -90]
     reflectivity: 0.5
+    ambiguous: true
   - type: box
     class: other
     size: [11.8878, 0.032, 0.032]
     position: [-7.1, -8.2, 8.1]
     rotation_deg: [0, 12.6334, -90]
     reflectivity: 0.3
+    ambiguous: true
   - type: box
     class: other
     size: [3.8471, 0.032, 0.032]
     position: [-7.1, -2.7, 7.5]
     rotation_deg: [0, 81.0274, -90]
     reflectivity: 0.3
+    ambiguous: true
   - type: box
     class: other
     size: [2.2847, 0.22, 0.22]
     position: [-4.5, -1.35, 9.85]
     rotation_deg: [0, 23.1986, -90]
     reflectivity: 0.5
+    ambiguous: true
   - type: box
     class: other
     size: [11.8878, 0.032, 0.032]
     position: [-4.5, -8.2, 8.1]
     rotation_deg: [0, 12.6334, -90]
     reflectivity: 0.3
+    ambiguous: true
   - type: box
     class: other
     size: [3.8471, 0.032, 0.032]
     position: [-4.5, -2.7, 7.5]
     rotation_deg: [0, 81.0274, -90]
     reflectivity: 0.3
+    ambiguous: true
   - type: box
     class: other
     size: [2.2847, 0.22, 0.22]
     position: [-1.9, -1.35, 9.85]
     rotation_deg: [0, 23.1986, -90]
     reflectivity: 0.5
+    ambiguous: true
   - type: box
     class: other
     size: [11.8878, 0.032, 0.032]
     position: [-1.9, -8.2, 8.1]
     rotation_deg: [0, 12.6334, -90]
     reflectivity: 0.3
+    ambiguous: true
   - type: box
     class: other
     size: [3.8471, 0.032, 0.032]
     position: [-1.9, -2.7, 7.5]
     rotation_deg: [0, 81.0274, -90]
     reflectivity: 0.3
+    ambiguous: true
   - type: box
     class: other
     size: [2.2847, 0.22, 0.22]
     position: [1.9, -1.35, 9.85]
     rotation_deg: [0, 23.1986, -90]
     reflectivity: 0.5
+    ambiguous: true
   - type: box
     class: other
     size: [11.8878, 0.032, 0.032]
     position: [1.9, -8.2, 8.1]
     rotation_deg: [0, 12.6334, -90]
     reflectivity: 0.3
+    ambiguous: true
   - type: box
     class: other
     size: [3.8471, 0.032, 0.032]
     position: [1.9, -2.7, 7.5]
     rotation_deg: [0, 81.0274, -90]
     reflectivity: 0.3
+    ambiguous: true
   - type: box
     class: other
     size: [2.2847, 0.22, 0.22]
     position: [4.5, -1.35, 9.85]
     rotation_deg: [0, 23.1986, -90]
     reflectivity: 0.5
+    ambiguous: true
   - type: box
     class: other
     size: [11.8878, 0.032, 0.032]
     position: [4.5, -8.2, 8.1]
     rotation_deg: [0, 12.6334, -90]
     reflectivity: 0.3
+    ambiguous: true
   - type: box
     class: other
     size: [3.8471, 0.032, 0.032]
     position: [4.5, -2.7, 7.5]
     rotation_deg: [0, 81.0274, -90]
     reflectivity: 0.3
+    ambiguous: true
   - type: box
     class: other
     size: [2.2847, 0.22, 0.22]
     position: [7.1, -1.35, 9.85]
     rotation_deg: [0, 23.1986, -90]
     reflectivity: 0.5
+    ambiguous: true
   - type: box
     class: other
     size: [11.8878, 0.032, 0.032]
     position: [7.1, -8.2, 8.1]
     rotation_deg: [0, 12.6334, -90]
     reflectivity: 0.3
+    ambiguous: true
   - type: box
     class: other
     size: [3.8471, 0.032, 0.032]
     position: [7.1, -2.7, 7.5]
     rotation_deg: [0, 81.0274, -90]
     reflectivity: 0.3
+    ambiguous: true
   # busbars (other): 120 mm tubes at 5.6 m on post insulators (0.25 m) on I-section steel stands (other, 0.2 m) - slender, level, right beside the columns: ambiguous
   - type: box
     class: other
@@ -803,168 +822,201 @@ objects:
     position: [0, -3.9, 5.6]
     rotation_deg: [0, 0, 0]
     reflectivity: 0.55
+    ambiguous: true
   - type: box
     class: other
     size: [26, 0.12, 0.12]
     position: [0, -3, 5.6]
     rotation_deg: [0, 0, 0]
     reflectivity: 0.55
+    ambiguous: true
   - type: box
     class: other
     size: [26, 0.12, 0.12]
     position: [0, -2.1, 5.6]
     rotation_deg: [0, 0, 0]
     reflectivity: 0.55
+    ambiguous: true
   - type: box
     class: other
     size: [0.2, 0.2, 3]
     position: [-10.5, -3.9, 1.5]
     reflectivity: 0.4
+    ambiguous: true
   - type: box
     class: other
     size: [0.25, 0.25, 2.4]
     position: [-10.5, -3.9, 4.3]
     reflectivity: 0.6
+    ambiguous: true
   - type: box
     class: other
     size: [0.2, 0.2, 3]
     position: [-10.5, -3, 1.5]
     reflectivity: 0.4
+    ambiguous: true
   - type: box
     class: other
     size: [0.25, 0.25, 2.4]
     position: [-10.5, -3, 4.3]
     reflectivity: 0.6
+    ambiguous: true
   - type: box
     class: other
     size: [0.2, 0.2, 3]
     position: [-10.5, -2.1, 1.5]
     reflectivity: 0.4
+    ambiguous: true
   - type: box
     class: other
     size: [0.25, 0.25, 2.4]
     position: [-10.5, -2.1, 4.3]
     reflectivity: 0.6
+    ambiguous: true
   - type: box
     class: other
     size: [0.2, 0.2, 3]
     position: [-4.5, -3.9, 1.5]
     reflectivity: 0.4
+    ambiguous: true
   - type: box
     class: other
     size: [0.25, 0.25, 2.4]
     position: [-4.5, -3.9, 4.3]
     reflectivity: 0.6
+    ambiguous: true
   - type: box
     class: other
     size: [0.2, 0.2, 3]
     position: [-4.5, -3, 1.5]
     reflectivity: 0.4
+    ambiguous: true
   - type: box
     class: other
     size: [0.25, 0.25, 2.4]
     position: [-4.5, -3, 4.3]
     reflectivity: 0.6
+    ambiguous: true
   - type: box
     class: other
     size: [0.2, 0.2, 3]
     position: [-4.5, -2.1, 1.5]
     reflectivity: 0.4
+    ambiguous: true
   - type: box
     class: other
     size: [0.25, 0.25, 2.4]
     position: [-4.5, -2.1, 4.3]
     reflectivity: 0.6
+    ambiguous: true
   - type: box
     class: other
     size: [0.2, 0.2, 3]
     position: [1.5, -3.9, 1.5]
     reflectivity: 0.4
+    ambiguous: true
   - type: box
     class: other
     size: [0.25, 0.25, 2.4]
     position: [1.5, -3.9, 4.3]
     reflectivity: 0.6
+    ambiguous: true
   - type: box
     class: other
     size: [0.2, 0.2, 3]
     position: [1.5, -3, 1.5]
     reflectivity: 0.4
+    ambiguous: true
   - type: box
     class: other
     size: [0.25, 0.25, 2.4]
     position: [1.5, -3, 4.3]
     reflectivity: 0.6
+    ambiguous: true
   - type: box
     class: other
     size: [0.2, 0.2, 3]
     position: [1.5, -2.1, 1.5]
     reflectivity: 0.4
+    ambiguous: true
   - type: box
     class: other
     size: [0.25, 0.25, 2.4]
     position: [1.5, -2.1, 4.3]
     reflectivity: 0.6
+    ambiguous: true
   - type: box
     class: other
     size: [0.2, 0.2, 3]
     position: [7.5, -3.9, 1.5]
     reflectivity: 0.4
+    ambiguous: true
   - type: box
     class: other
     size: [0.25, 0.25, 2.4]
     position: [7.5, -3.9, 4.3]
     reflectivity: 0.6
+    ambiguous: true
   - type: box
     class: other
     size: [0.2, 0.2, 3]
     position: [7.5, -3, 1.5]
     reflectivity: 0.4
+    ambiguous: true
   - type: box
     class: other
     size: [0.25, 0.25, 2.4]
     position: [7.5, -3, 4.3]
     reflectivity: 0.6
+    ambiguous: true
   - type: box
     class: other
     size: [0.2, 0.2, 3]
     position: [7.5, -2.1, 1.5]
     reflectivity: 0.4
+    ambiguous: true
   - type: box
     class: other
     size: [0.25, 0.25, 2.4]
     position: [7.5, -2.1, 4.3]
     reflectivity: 0.6
+    ambiguous: true
   - type: box
     class: other
     size: [0.2, 0.2, 3]
     position: [12.5, -3.9, 1.5]
     reflectivity: 0.4
+    ambiguous: true
   - type: box
     class: other
     size: [0.25, 0.25, 2.4]
     position: [12.5, -3.9, 4.3]
     reflectivity: 0.6
+    ambiguous: true
   - type: box
     class: other
     size: [0.2, 0.2, 3]
     position: [12.5, -3, 1.5]
     reflectivity: 0.4
+    ambiguous: true
   - type: box
     class: other
     size: [0.25, 0.25, 2.4]
     position: [12.5, -3, 4.3]
     reflectivity: 0.6
+    ambiguous: true
   - type: box
     class: other
     size: [0.2, 0.2, 3]
     position: [12.5, -2.1, 1.5]
     reflectivity: 0.4
+    ambiguous: true
   - type: box
     class: other
     size: [0.25, 0.25, 2.4]
     position: [12.5, -2.1, 4.3]
     reflectivity: 0.6
+    ambiguous: true
   # circuit breakers and disconnectors (other): tanks on stands, drawn per cloud
   - type: parallelepipeds
     class: other

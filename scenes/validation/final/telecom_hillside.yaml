@@ -7,9 +7,11 @@
 # 10-16 oaks / pines 2.4-5 m from the axis (trunks within about 1 m of the legs, crowns grown
 # through the lattice) and 15-25 more around, rocks. Fixed terrain (its heights are computed
 # in the generator, so the feet meet it); trees, rocks and the sensor vary per cloud.
-# Class other (ambiguous): the ladder (65x12 mm stiles and 22 mm rungs every 0.3 m, parallel to a
-# face 0.4 m out - a lattice itself), the cable tray (400x80 mm flat strip along a face), the ice
-# bridge tray and its 89 mm posts, the 76 mm antenna pipes, the footings.
+# Class other: the dish, the shelter, the footings; marked ambiguous (scored apart): the ladder
+# (65x12 mm stiles and 22 mm rungs every 0.3 m, parallel to a face 0.4 m out - a lattice
+# itself), the cable tray (400x80 mm flat strip along a face), the ice bridge tray and its 89 mm
+# posts, the 76 mm antenna pipes and the panel antennas on them (0.3 x 0.12 x 2 m bars, as in
+# tower_k_high).
 # Sensor: on_structure on a leg (roles [leg], face_normal, 25 cm off): on its side on a
 # vertical-ish member, 0.5-26 m above the ground, among the crowns.
 # Exercises: steep ground (a plane fit tilts 24 deg; a height rule sees feet 1.6 m apart); foliage
@@ -480,6 +482,7 @@ objects:
       - {from: mp0a, to: mp0b, profile: {type: round_tube, size: [0.076, 0.076], thickness: 0.005}}
       - {from: mp1a, to: mp1b, profile: {type: round_tube, size: [0.076, 0.076], thickness: 0.005}}
       - {from: mp2a, to: mp2b, profile: {type: round_tube, size: [0.076, 0.076], thickness: 0.005}}
+    ambiguous: true
   # panel antennas (other, 0.3 x 0.12 x 2 m) on the pipes, a 1.2 m dish (other)
   - type: box
     class: other
@@ -487,18 +490,21 @@ objects:
     position: [0, -1.133, 24.0272]
     rotation_deg: [0, 0, -90]
     reflectivity: 0.6
+    ambiguous: true
   - type: box
     class: other
     size: [0.12, 0.3, 2]
     position: [0.9812, 0.5665, 24.0272]
     rotation_deg: [0, 0, 30]
     reflectivity: 0.6
+    ambiguous: true
   - type: box
     class: other
     size: [0.12, 0.3, 2]
     position: [-0.9812, 0.5665, 24.0272]
     rotation_deg: [0, 0, 150]
     reflectivity: 0.6
+    ambiguous: true
   - type: box
     class: other
     size: [0.5, 1.2, 1.2]

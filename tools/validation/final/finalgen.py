@@ -7,8 +7,8 @@ import os
 import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
-from scenegen import (Comment, Flow, Lattice, angle_roll, box, choice, profile,  # noqa: E402,F401
-                      repo_path, rod_box, sub, uniform, unit, write_scene)
+from scenegen import (Comment, Flow, Lattice, ambiguous, angle_roll, box, choice,  # noqa: E402,F401
+                      profile, repo_path, rod_box, sub, uniform, unit, write_scene)
 
 CORNERS = ((1, 1), (-1, 1), (-1, -1), (1, -1))  # counter-clockwise seen from above
 

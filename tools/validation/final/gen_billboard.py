@@ -3,7 +3,7 @@
 # class other) on a back frame of horizontal trusses and posts carried by two slender square
 # lattice columns, with walkway, handrail, lamp arms, trees within 1 m of the columns, traffic.
 # Rerun: /usr/bin/python3 tools/validation/final/gen_billboard.py   (or tools/validation/make-all.sh)
-from finalgen import (Comment, Flow, Lattice, box, choice, profile, repo_path, rod_box,
+from finalgen import (Comment, Flow, Lattice, ambiguous, box, choice, profile, repo_path, rod_box,
                       square_column, uniform, write_scene)
 
 COL_X, COL_H, COL_W, COL_PANELS = (-4.0, 4.0), 9.0, 1.0, 9
@@ -54,24 +54,24 @@ objs += [
     Comment("service walkway (other): 0.9 m grating in front of the board's bottom edge, "
             "42 mm handrail on 42 mm posts (other: slender, touching the frame - ambiguous)"),
     box([0.0, FY + 0.65, BZ - 0.1], [BW, 0.9, 0.05], reflectivity=0.4),
-    rod_box([-BW / 2, FY + 1.1, BZ + 1.0], [BW / 2, FY + 1.1, BZ + 1.0], 0.042, reflectivity=0.5),
+    ambiguous(rod_box([-BW / 2, FY + 1.1, BZ + 1.0], [BW / 2, FY + 1.1, BZ + 1.0], 0.042, reflectivity=0.5)),
 ]
 for i in range(8):
     x = -BW / 2 + i * BW / 7
-    objs.append(rod_box([x, FY + 1.1, BZ - 0.07], [x, FY + 1.1, BZ + 1.0], 0.042, reflectivity=0.5))
+    objs.append(ambiguous(rod_box([x, FY + 1.1, BZ - 0.07], [x, FY + 1.1, BZ + 1.0], 0.042, reflectivity=0.5)))
 objs.append(Comment("four lamp arms (other, 50 mm bars, 1.6 m) from the walkway edge up at the board, "
                     "floodlight heads (other)"))
 for x in (-5.2, -1.7, 1.7, 5.2):
-    objs.append(rod_box([x, FY + 1.1, BZ - 0.1], [x, FY + 2.3, BZ + 0.9], 0.05, reflectivity=0.5))
+    objs.append(ambiguous(rod_box([x, FY + 1.1, BZ - 0.1], [x, FY + 2.3, BZ + 0.9], 0.05, reflectivity=0.5)))
     objs.append(box([x, FY + 2.3, BZ + 1.0], [0.5, 0.35, 0.25], reflectivity=0.6))
 objs += [
     Comment("access ladder (other) up column 0's -x face: two 60 mm stiles and 25 mm rungs"),
-    rod_box([COL_X[0] - 0.85, BY / 2 - 0.22, 0.0], [COL_X[0] - 0.85, BY / 2 - 0.22, BZ], 0.06),
-    rod_box([COL_X[0] - 0.85, BY / 2 + 0.22, 0.0], [COL_X[0] - 0.85, BY / 2 + 0.22, BZ], 0.06),
+    ambiguous(rod_box([COL_X[0] - 0.85, BY / 2 - 0.22, 0.0], [COL_X[0] - 0.85, BY / 2 - 0.22, BZ], 0.06)),
+    ambiguous(rod_box([COL_X[0] - 0.85, BY / 2 + 0.22, 0.0], [COL_X[0] - 0.85, BY / 2 + 0.22, BZ], 0.06)),
 ]
 for k in range(1, 30):
     z = 0.3 * k
-    objs.append(rod_box([COL_X[0] - 0.85, BY / 2 - 0.22, z], [COL_X[0] - 0.85, BY / 2 + 0.22, z], 0.025))
+    objs.append(ambiguous(rod_box([COL_X[0] - 0.85, BY / 2 - 0.22, z], [COL_X[0] - 0.85, BY / 2 + 0.22, z], 0.025)))
 objs.append(Comment("concrete bases (other) under each column"))
 for x in COL_X:
     objs.append(box([x, BY / 2, -0.2], [1.8, 1.8, 0.6], reflectivity=0.35))
@@ -120,9 +120,10 @@ header = [
     "(other, 0.12 m) fixed to the front chords, a grating walkway with handrail, lamp arms and",
     "floodlights, an access ladder, column bases; a road with traffic, lamp posts, a verge fence,",
     "a service van, panel stacks; small trees within 0.5-1.5 m of each column. Flat ground.",
-    "Class other (ambiguous): the board (a 63 m2 plane touching the frame), the walkway grating,",
-    "the handrail and its posts (42 mm), the lamp arms (50 mm bars), the ladder (60 mm stiles,",
-    "25 mm rungs), the lamp posts (0.16 m) and the fence (0.1 m posts, 60 mm rail).",
+    "Class other: the board (a 63 m2 plane touching the frame), the walkway grating, the lamp",
+    "heads, the lamp posts (0.16 m) and the fence (0.1 m posts, 60 mm rail); marked ambiguous (bars",
+    "fixed to the lattice, scored apart): the handrail and its posts (42 mm), the lamp arms (50 mm",
+    "bars), the ladder (60 mm stiles, 25 mm rungs).",
     "Sensor: on_structure on the columns and the back frame (face_normal, 25 cm off; the front-plane",
     "chords and posts the board is fixed to carry part 15 and are left out): on a column (on its",
     "side), or in the frame behind the board 9-13.5 m up.",

@@ -5,7 +5,7 @@
 # Rerun: /usr/bin/python3 tools/validation/final/gen_boom_inclined.py   (or tools/validation/make-all.sh)
 import math
 
-from finalgen import (Comment, Flow, Lattice, box, box_truss, choice, profile, repo_path, rod_box,
+from finalgen import (Comment, Flow, Lattice, ambiguous, box, box_truss, choice, profile, repo_path, rod_box,
                       uniform, write_scene)
 
 SLOPE = -0.05                    # the pad falls 5 % along +x (towards the boom tip)
@@ -67,12 +67,12 @@ objs += [
     box([-0.3, -0.85, 2.4], [0.6, 0.12, 0.7], reflectivity=0.4),
     box([-0.3, 0.85, 2.4], [0.6, 0.12, 0.7], reflectivity=0.4),
     Comment("the gantry (A-frame) on the upperworks and its boom-hoist ropes (other, 40 mm, slender)"),
-    rod_box([-5.5, -1.4, 3.8], [-3.0, -1.2, 8.0], 0.16, reflectivity=0.4),
-    rod_box([-5.5, 1.4, 3.8], [-3.0, 1.2, 8.0], 0.16, reflectivity=0.4),
-    rod_box([-1.5, -1.4, 3.8], [-3.0, -1.2, 8.0], 0.16, reflectivity=0.4),
-    rod_box([-1.5, 1.4, 3.8], [-3.0, 1.2, 8.0], 0.16, reflectivity=0.4),
-    rod_box([-3.0, -0.4, 8.0], [-7.8, -0.4, 4.2], 0.04, reflectivity=0.3),
-    rod_box([-3.0, 0.4, 8.0], [-7.8, 0.4, 4.2], 0.04, reflectivity=0.3),
+    ambiguous(rod_box([-5.5, -1.4, 3.8], [-3.0, -1.2, 8.0], 0.16, reflectivity=0.4)),
+    ambiguous(rod_box([-5.5, 1.4, 3.8], [-3.0, 1.2, 8.0], 0.16, reflectivity=0.4)),
+    ambiguous(rod_box([-1.5, -1.4, 3.8], [-3.0, -1.2, 8.0], 0.16, reflectivity=0.4)),
+    ambiguous(rod_box([-1.5, 1.4, 3.8], [-3.0, 1.2, 8.0], 0.16, reflectivity=0.4)),
+    ambiguous(rod_box([-3.0, -0.4, 8.0], [-7.8, -0.4, 4.2], 0.04, reflectivity=0.3)),
+    ambiguous(rod_box([-3.0, 0.4, 8.0], [-7.8, 0.4, 4.2], 0.04, reflectivity=0.3)),
 ]
 objs.append(Comment("timber cribbing under the tip (other): three crossed layers of 0.2 m baulks"))
 for layer in range(3):
@@ -81,10 +81,10 @@ for layer in range(3):
             o = box([L - 1.2 + 0.5 * k, 0.0, 0.2 * layer], [0.2, 2.6, 0.2], reflectivity=0.35)
         else:
             o = box([L - 1.2, 0.9 * k, 0.2 * layer], [2.0, 0.2, 0.2], reflectivity=0.35)
-        objs.append(dict(o, on_ground=True))
+        objs.append(ambiguous(dict(o, on_ground=True)))
 objs.append(Comment("dunnage under the insert (other, 0.15 m timbers as slender as the lacing)"))
 for x in (10.5, 14.0, 17.5):
-    objs.append(dict(box([x, 5.5, 0.0], [0.15, 2.6, 0.15], reflectivity=0.35), on_ground=True))
+    objs.append(ambiguous(dict(box([x, 5.5, 0.0], [0.15, 2.6, 0.15], reflectivity=0.35), on_ground=True)))
 objs += [
     Comment("hook block on the pad by the tip, wire-rope drums, rigging boxes (other)"),
     dict(box(Flow([uniform(L - 1, L + 2), uniform(-3.5, -2.2), 0.0]), [0.9, 0.6, 1.5],
@@ -119,8 +119,9 @@ header = [
     f"timber cribbing on a 5 % slope ({rest:.1f} deg), or lifted up to 2 m off it (pitch drawn per",
     "cloud). A spare 9 m insert lies on dunnage beside it. The crane's tracks, body, counterweight,",
     "cab and A-frame, a low-loader, a pickup, rigging boxes, riggers and trees around.",
-    "Class other (ambiguous): the A-frame bars (0.16 m) and boom-hoist ropes (40 mm), the cribbing",
-    "baulks and the dunnage (0.15-0.2 m timbers, as slender as the chords, touching the lattice).",
+    "Class other; marked ambiguous (scored apart): the A-frame bars (0.16 m) and boom-hoist ropes",
+    "(40 mm), the cribbing baulks and the dunnage (0.15-0.2 m timbers, as slender as the chords,",
+    "touching the lattice).",
     "Sensor: on_structure on the boom (any member, face_normal, 25 cm off the face): mostly on its",
     "side on a chord or a lacing tube, 0.4-3 m above the ground.",
     "Exercises: a long lattice whose height above the ground goes from 0 (resting) to 3 m along",

@@ -3,7 +3,7 @@
 # wooded valley, on concrete abutments, with cars and lorries on its deck; sensor on the top
 # chords, the verticals and the overhead bracing.
 # Rerun: /usr/bin/python3 tools/validation/final/gen_bridge_k_truss.py   (or tools/validation/make-all.sh)
-from finalgen import (Comment, Flow, Lattice, box, profile, repo_path, rod_box, uniform,
+from finalgen import (Comment, Flow, Lattice, ambiguous, box, profile, repo_path, rod_box, uniform,
                       write_scene)
 
 PANELS, PANEL = 8, 5.0
@@ -84,10 +84,10 @@ for x in (X0, -X0):
 objs.append(Comment("guard rails (other): level 0.35 x 0.1 m W-beams on posts inside each truss - "
                     "slender, parallel to the bottom chords: ambiguous"))
 for y in (-3.25, 3.25):
-    objs.append(box([0.0, y, deck_top + 0.55], [PANELS * PANEL, 0.1, 0.35], reflectivity=0.6))
+    objs.append(ambiguous(box([0.0, y, deck_top + 0.55], [PANELS * PANEL, 0.1, 0.35], reflectivity=0.6)))
     for i in range(PANELS * 2 + 1):
-        objs.append(box([X0 + i * PANEL / 2, y + (0.08 if y > 0 else -0.08), deck_top + 0.35],
-                        [0.1, 0.1, 0.7], reflectivity=0.5))
+        objs.append(ambiguous(box([X0 + i * PANEL / 2, y + (0.08 if y > 0 else -0.08), deck_top + 0.35],
+                                  [0.1, 0.1, 0.7], reflectivity=0.5)))
 objs += [
     Comment("traffic (parallelepiped): cars in one lane, lorries and vans in the other, per cloud"),
     {"type": "parallelepipeds", "count": uniform(0, 4),
@@ -124,8 +124,9 @@ header = [
     "I 150x300 stringers under a concrete slab (other). Abutments, bearings, approach embankments,",
     "guard rails on posts (other); 0-4 cars and 0-2 lorries on the deck; oaks on the banks within",
     "1 m of the trusses and in the valley (9 m deep, rolling), pines further out.",
-    "Class other (ambiguous): the guard rails (0.35 x 0.1 m level beams) and their 0.1 m posts,",
-    "the bearings (small blocks between chord and abutment), the deck slab touching the stringers.",
+    "Class other: the bearings (small blocks between chord and abutment), the deck slab touching",
+    "the stringers; marked ambiguous (scored apart): the guard rails (0.35 x 0.1 m level beams)",
+    "and their 0.1 m posts.",
     "Sensor: on_structure on the top chords, the verticals and the overhead struts (roles",
     "top_chord, vertical, strut), face_normal, 25 cm off the face: 6 m over the deck, 15 m over",
     "the valley floor.",

@@ -5,7 +5,7 @@
 # Rerun: /usr/bin/python3 tools/validation/final/gen_floodlight_mast.py   (or tools/validation/make-all.sh)
 import math
 
-from finalgen import (CORNERS, Comment, Flow, Lattice, box, choice, profile, repo_path, rod_box,
+from finalgen import (CORNERS, Comment, Flow, Lattice, ambiguous, box, choice, profile, repo_path, rod_box,
                       uniform, write_scene)
 
 H, PANELS, W0, W1 = 40.0, 10, 3.2, 1.6
@@ -98,16 +98,16 @@ objs += [
     Comment("head platform (other): 0.05 m grating 5 x 3.6 m round the mast at 40 m, and its "
             "handrails (42 mm, 1.1 m up - slender, around the members: ambiguous)"),
     box([0.0, 0.0, H - 0.1], [5.0, 3.6, 0.05], reflectivity=0.4),
-    rod_box([-2.5, -1.8, H + 1.0], [2.5, -1.8, H + 1.0], 0.042),
-    rod_box([-2.5, -1.8, H + 1.0], [-2.5, 1.8, H + 1.0], 0.042),
-    rod_box([2.5, -1.8, H + 1.0], [2.5, 1.8, H + 1.0], 0.042),
-    rod_box([-2.5, -1.8, H - 0.1], [-2.5, -1.8, H + 1.0], 0.042),
-    rod_box([2.5, -1.8, H - 0.1], [2.5, -1.8, H + 1.0], 0.042),
-    rod_box([-2.5, 1.8, H - 0.1], [-2.5, 1.8, H + 1.0], 0.042),
-    rod_box([2.5, 1.8, H - 0.1], [2.5, 1.8, H + 1.0], 0.042),
+    ambiguous(rod_box([-2.5, -1.8, H + 1.0], [2.5, -1.8, H + 1.0], 0.042)),
+    ambiguous(rod_box([-2.5, -1.8, H + 1.0], [-2.5, 1.8, H + 1.0], 0.042)),
+    ambiguous(rod_box([2.5, -1.8, H + 1.0], [2.5, 1.8, H + 1.0], 0.042)),
+    ambiguous(rod_box([-2.5, -1.8, H - 0.1], [-2.5, -1.8, H + 1.0], 0.042)),
+    ambiguous(rod_box([2.5, -1.8, H - 0.1], [2.5, -1.8, H + 1.0], 0.042)),
+    ambiguous(rod_box([-2.5, 1.8, H - 0.1], [-2.5, 1.8, H + 1.0], 0.042)),
+    ambiguous(rod_box([2.5, 1.8, H - 0.1], [2.5, 1.8, H + 1.0], 0.042)),
     Comment("rest platform (other) at 20 m, a lightning finial (other) above the headframe"),
     box([0.0, 0.0, 19.9], [3.2, 3.2, 0.05], reflectivity=0.4),
-    rod_box([0.0, 0.0, H], [0.0, 0.0, H + 8.0], 0.05),
+    ambiguous(rod_box([0.0, 0.0, H], [0.0, 0.0, H + 8.0], 0.05)),
     Comment("aircraft-warning lamps and junction boxes (other) on the head, per cloud"),
     {"type": "parallelepipeds", "class": "other", "count": uniform(2, 5),
      "size": Flow([uniform(0.25, 0.6), uniform(0.2, 0.4), uniform(0.3, 0.8)]),
@@ -127,8 +127,9 @@ header = [
     "leaning 15 deg over the pitch on raking struts, five 80x120 mm lamp rails carrying 30",
     "floodlights; a grated head platform with handrails, a rest platform at 20 m, a lightning",
     "finial, warning lamps and junction boxes; a stand whose roof is 20 m up, 13 m away.",
-    "Class other (ambiguous): the floodlights (bulky, clamped to the rails), the platforms' gratings",
-    "(planes through the legs), the handrails (42 mm tubes around the members), the finial (50 mm).",
+    "Class other: the floodlights (bulky, clamped to the rails), the platforms' gratings (planes",
+    "through the legs); marked ambiguous (scored apart): the handrails (42 mm tubes around the",
+    "members), the finial (50 mm).",
     "Sensor: on_structure on the headframe (face_normal, 25 cm off): 40-46 m above the pitch, so",
     "the ground is beyond the OS1's 30 m range; the stand roof is the only big surface in view.",
     "Exercises: no ground in the cloud (a ground fit must not grab the headframe, the platform",

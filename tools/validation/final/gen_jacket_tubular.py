@@ -3,7 +3,7 @@
 # frame (battered 400 mm legs, X-braced faces, plan-braced levels) standing on load-out skids in
 # a fabrication yard, with conductors, risers and a boat landing (other); sensor on a brace.
 # Rerun: /usr/bin/python3 tools/validation/final/gen_jacket_tubular.py   (or tools/validation/make-all.sh)
-from finalgen import (Comment, Flow, Lattice, box, choice, profile, repo_path, rod_box,
+from finalgen import (Comment, Flow, Lattice, ambiguous, box, choice, profile, repo_path, rod_box,
                       square_column, uniform, write_scene)
 
 W0, W1, HEIGHT, BAYS, ZS = 14.0, 9.0, 24.0, 4, 1.2   # base / top width, height, bays, skid top
@@ -50,7 +50,7 @@ for z in (ZS + 2.0, ZS + 5.0, ZS + 8.0):
     att.node(f"bz{z:.0f}a", [-1.8, ya, z])
     att.node(f"bz{z:.0f}b", [1.8, ya, z])
     att.member(f"bz{z:.0f}a", f"bz{z:.0f}b", profile=profile("round_tube", 0.2, 0.2, 0.01, 16))
-objs.append(att.obj())
+objs.append(ambiguous(att.obj()))
 
 objs += [
     Comment("load-out skid beams (other, 1.2 m box girders) under each leg row, mudmats at the feet"),
@@ -75,7 +75,7 @@ objs += [
      "sensor_clearance": 0.5},
     Comment("man-lift (other): a base and a 0.35 m boom mast up beside the jacket"),
     box(Flow([uniform(-4, 4), -W0 / 2 - 5.0, 1.0]), [2.5, 1.5, 2.0], reflectivity=0.6),
-    rod_box([0.0, -W0 / 2 - 5.0, 2.0], [0.0, -W0 / 2 - 3.0, 14.0], 0.35, reflectivity=0.6),
+    ambiguous(rod_box([0.0, -W0 / 2 - 5.0, 2.0], [0.0, -W0 / 2 - 3.0, 14.0], 0.35, reflectivity=0.6)),
     {"type": "trees", "species": choice("oak", "pine"), "count": uniform(2, 6),
      "distance": uniform(22, 35),
      "scale": Flow([uniform(0.7, 1.2), uniform(0.7, 1.2), uniform(0.7, 1.3)])},
@@ -89,10 +89,11 @@ header = [
     "six 300 mm well conductors through it, two risers and a J-tube along one leg, a boat",
     "landing on one face, mudmats; a crawler crane's body, containers, pipe spools, a man-lift",
     "with its boom up beside the frame, trees far off. Flat concrete ground.",
-    "Class other (ambiguous): the conductors (vertical 300 mm tubes inside the frame, crossing the",
-    "plan bracing), the risers and J-tube (160-250 mm tubes parallel to a leg, 0.6-1.2 m off it),",
-    "the boat landing (tubes as big as the braces, 1.5 m off a face), the man-lift boom (0.35 m),",
-    "the pipe spools on the ground, the skid beams the legs stand on.",
+    "Class other: the pipe spools on the ground (5+ m off), the skid beams the legs stand on (1.2 m",
+    "girders); marked ambiguous (scored apart): the conductors (vertical 300 mm tubes inside the",
+    "frame, crossing the plan bracing), the risers and J-tube (160-250 mm tubes parallel to a leg,",
+    "0.6-1.2 m off it), the boat landing (tubes as big as the braces, 1.5 m off a face), the",
+    "man-lift boom (0.35 m, 3-5 m off a face).",
     "Sensor: on_structure on an X brace (roles [brace], face_normal, 30 cm off): inside or on a",
     "face of the frame, 1-25 m up, tilted with the brace.",
     "Exercises: big round members (0.18-0.4 m, several times the thin families'), with tubular",

@@ -3,7 +3,7 @@
 # trestles across a plant road, its pipes and cable trays (other) running through it on the
 # cross beams; sensor on the truss.
 # Rerun: /usr/bin/python3 tools/validation/final/gen_pipe_bridge.py   (or tools/validation/make-all.sh)
-from finalgen import (Comment, Flow, Lattice, box, box_truss, choice, profile, repo_path, rod_box,
+from finalgen import (Comment, Flow, Lattice, ambiguous, box, box_truss, choice, profile, repo_path, rod_box,
                       square_column, uniform, write_scene)
 
 SPAN, PANELS = 36.0, 12          # truss from x = -18 to 18, 3 m panels
@@ -49,11 +49,11 @@ for k, y in enumerate((-0.8, 0.8)):
     pipe_lat.node(f"q{k}a", [-SPAN / 2 - 3.0, y, z])
     pipe_lat.node(f"q{k}b", [SPAN / 2 + 3.0, y, z])
     pipe_lat.member(f"q{k}a", f"q{k}b", profile=profile("round_tube", 0.25, 0.25, 0.01, 20))
-objs.append(pipe_lat.obj())
+objs.append(ambiguous(pipe_lat.obj()))
 objs += [
     Comment("cable trays (other): 0.6 x 0.1 m ladders hung 0.5 m under the top chords on each side"),
-    box([0.0, -W / 2 + 0.45, Z0 + DEPTH - 0.6], [SPAN, 0.6, 0.1], reflectivity=0.5),
-    box([0.0, W / 2 - 0.45, Z0 + DEPTH - 0.6], [SPAN, 0.6, 0.1], reflectivity=0.5),
+    ambiguous(box([0.0, -W / 2 + 0.45, Z0 + DEPTH - 0.6], [SPAN, 0.6, 0.1], reflectivity=0.5)),
+    ambiguous(box([0.0, W / 2 - 0.45, Z0 + DEPTH - 0.6], [SPAN, 0.6, 0.1], reflectivity=0.5)),
     Comment("pipe shoes / guides (other): small blocks under the big pipes at every strut"),
 ]
 for i in range(PANELS + 1):
@@ -99,9 +99,10 @@ header = [
     "bottom cross struts and two 250 mm pipes on the top ones, running 3-6 m beyond the ends and",
     "dropping to grade at one end; two cable trays; shoes; footings; a lorry under the span, cars,",
     "tanks, a pump house, valve skids, lighting columns, a bund wall, trees. Flat ground.",
-    "Class other (ambiguous): the pipes (round, long, level, resting on and running parallel to",
-    "the chords inside the lattice), their vertical drops (as slender as the trestle legs), the",
-    "cable trays and the pipe shoes, the lighting columns (0.15 m).",
+    "Class other: the pipe shoes (small blocks), the lighting columns (0.15 m, standing apart);",
+    "marked ambiguous (scored apart): the pipes (round, long, level, resting on and running",
+    "parallel to the chords inside the lattice), their vertical drops (as slender as the trestle",
+    "legs), the cable trays.",
     "Sensor: on_structure on the truss or the trestles (face_normal, 25 cm off).",
     "Exercises: long slender non-structure inside a lattice, parallel to its members and touching",
     "them - the hardest case for a slenderness or connectivity rule; a lattice 7 m up over a road.",

@@ -3,7 +3,7 @@
 # frames (square L-angle columns, box-truss beams, earth-wire peaks) among busbars, insulators,
 # conductors, breakers, a transformer and the yard fence; sensor on its side on a column leg.
 # Rerun: /usr/bin/python3 tools/validation/final/gen_substation_gantry.py   (or tools/validation/make-all.sh)
-from finalgen import (Comment, Flow, Lattice, box, box_truss, choice, profile, repo_path, rod_box,
+from finalgen import (Comment, Flow, Lattice, ambiguous, box, box_truss, choice, profile, repo_path, rod_box,
                       square_column, uniform, write_scene)
 
 COLS_X = (-9.0, 0.0, 9.0)      # three columns, two 9 m bays
@@ -39,19 +39,19 @@ for j in range(2):
         x = (COLS_X[j] + COLS_X[j + 1]) / 2 + 2.6 * k
         top = [x, -0.3, zb]
         low = [x, -2.4, zb - 0.9]
-        objs.append(rod_box(top, low, 0.22, reflectivity=0.5))
-        objs.append(rod_box(low, [x, -14.0, zb - 3.5], 0.032, reflectivity=0.3))
-        objs.append(rod_box(low, [x, -3.0, 5.6], 0.032, reflectivity=0.3))
+        objs.append(ambiguous(rod_box(top, low, 0.22, reflectivity=0.5)))
+        objs.append(ambiguous(rod_box(low, [x, -14.0, zb - 3.5], 0.032, reflectivity=0.3)))
+        objs.append(ambiguous(rod_box(low, [x, -3.0, 5.6], 0.032, reflectivity=0.3)))
 objs.append(Comment("busbars (other): 120 mm tubes at 5.6 m on post insulators (0.25 m) on I-section "
                     "steel stands (other, 0.2 m) - slender, level, right beside the columns: ambiguous"))
 for k in (-1, 0, 1):
     y = -3.0 + 0.9 * k
-    objs.append(rod_box([-13.0, y, 5.6], [13.0, y, 5.6], 0.12, reflectivity=0.55))
+    objs.append(ambiguous(rod_box([-13.0, y, 5.6], [13.0, y, 5.6], 0.12, reflectivity=0.55)))
 for x in (-10.5, -4.5, 1.5, 7.5, 12.5):
     for k in (-1, 0, 1):
         y = -3.0 + 0.9 * k
-        objs.append(box([x, y, 1.5], [0.2, 0.2, 3.0], reflectivity=0.4))
-        objs.append(box([x, y, 4.3], [0.25, 0.25, 2.4], reflectivity=0.6))
+        objs.append(ambiguous(box([x, y, 1.5], [0.2, 0.2, 3.0], reflectivity=0.4)))
+        objs.append(ambiguous(box([x, y, 4.3], [0.25, 0.25, 2.4], reflectivity=0.6)))
 objs += [
     Comment("circuit breakers and disconnectors (other): tanks on stands, drawn per cloud"),
     {"type": "parallelepipeds", "class": "other", "count": uniform(3, 6),
@@ -91,9 +91,10 @@ header = [
     "lacing) between them at 10.3-11 m. Strain insulator strings, sagging conductors and droppers,",
     "three 120 mm busbars on post insulators and I-section steel stands, breakers, a transformer,",
     "cable-trench covers, a kiosk, a van, the yard fence and trees beyond it. Flat gravel ground.",
-    "Class other (ambiguous, slender or attached): the insulator strings (touch the beams), the",
-    "conductors and droppers (32 mm lines), the busbars (level 120 mm tubes) and their steel",
-    "stands (0.2 m vertical posts), the fence posts and rails.",
+    "Class other: the breakers, transformer, kiosk, the fence posts and rails (standing apart, at",
+    "+-15 m); marked ambiguous (slender and attached or right beside the columns, scored apart): the",
+    "insulator strings (touch the beams), the conductors and droppers (32 mm lines), the busbars",
+    "(level 120 mm tubes), their post insulators and steel stands (0.2 m vertical posts).",
     "Sensor: on_structure on a column leg (roles [leg]), face_normal - the robot clamped on a",
     "vertical member, so the sensor lies on its side and the scan fan is vertical.",
     "Exercises: many slender level and vertical non-structure members of the same size as the",

@@ -5,7 +5,7 @@
 # Rerun: /usr/bin/python3 tools/validation/final/gen_telecom_hillside.py   (or tools/validation/make-all.sh)
 import math
 
-from finalgen import (Comment, Flow, Lattice, angle_roll, box, choice, profile, repo_path, sub,
+from finalgen import (Comment, Flow, Lattice, ambiguous, angle_roll, box, choice, profile, repo_path, sub,
                       uniform, unit, write_scene)
 
 SLOPE = (0.45, 0.12)             # 24 deg down-slope towards -x, a cross-fall along y
@@ -128,12 +128,12 @@ for k, (ux, uy) in enumerate(FACES):
     att.node(f"mp{k}a", [ux * r, uy * r, top - 2.6])
     att.node(f"mp{k}b", [ux * r, uy * r, top + 0.4])
     att.member(f"mp{k}a", f"mp{k}b", profile=profile("round_tube", 0.076, 0.076, 0.005))
-objs.append(att.obj())
+objs.append(ambiguous(att.obj()))
 objs.append(Comment("panel antennas (other, 0.3 x 0.12 x 2 m) on the pipes, a 1.2 m dish (other)"))
 for ux, uy in FACES:
     r = W1 / (2 * S3) + 0.7
-    objs.append(box([ux * r, uy * r, top - 1.0], [0.12, 0.3, 2.0], reflectivity=0.6,
-                    rotation_deg=[0, 0, round(math.degrees(math.atan2(uy, ux)), 2)]))
+    objs.append(ambiguous(box([ux * r, uy * r, top - 1.0], [0.12, 0.3, 2.0], reflectivity=0.6,
+                              rotation_deg=[0, 0, round(math.degrees(math.atan2(uy, ux)), 2)])))
 objs.append(box([-NRM[0] * 1.3, NRM[1] * 1.3, top - 4.0], [0.5, 1.2, 1.2], reflectivity=0.6,
                 rotation_deg=[0, 0, 150]))
 objs += [
@@ -161,9 +161,11 @@ header = [
     "10-16 oaks / pines 2.4-5 m from the axis (trunks within about 1 m of the legs, crowns grown",
     "through the lattice) and 15-25 more around, rocks. Fixed terrain (its heights are computed",
     "in the generator, so the feet meet it); trees, rocks and the sensor vary per cloud.",
-    "Class other (ambiguous): the ladder (65x12 mm stiles and 22 mm rungs every 0.3 m, parallel to a",
-    "face 0.4 m out - a lattice itself), the cable tray (400x80 mm flat strip along a face), the ice",
-    "bridge tray and its 89 mm posts, the 76 mm antenna pipes, the footings.",
+    "Class other: the dish, the shelter, the footings; marked ambiguous (scored apart): the ladder",
+    "(65x12 mm stiles and 22 mm rungs every 0.3 m, parallel to a face 0.4 m out - a lattice",
+    "itself), the cable tray (400x80 mm flat strip along a face), the ice bridge tray and its 89 mm",
+    "posts, the 76 mm antenna pipes and the panel antennas on them (0.3 x 0.12 x 2 m bars, as in",
+    "tower_k_high).",
     "Sensor: on_structure on a leg (roles [leg], face_normal, 25 cm off): on its side on a",
     "vertical-ish member, 0.5-26 m above the ground, among the crowns.",
     "Exercises: steep ground (a plane fit tilts 24 deg; a height rule sees feet 1.6 m apart); foliage",
