@@ -15,15 +15,20 @@ using namespace trellis::test;
 
 fs::path sceneScratch(const std::string& name) { return scratch("scene-" + name); }
 
+// Every scene in the repository, the validation suites under scenes/validation/ included (their
+// generators write them; a change to the scene format must keep them readable).
 TEST(ValidateCli, EveryShippedSceneValidates) {
   const fs::path dir = sceneScratch("validate");
-  for (const auto& entry : fs::directory_iterator(kSource + "/scenes")) {
+  int scenes = 0;
+  for (const auto& entry : fs::recursive_directory_iterator(kSource + "/scenes")) {
     if (entry.path().extension() != ".yaml") continue;
-    const std::string relative = "scenes/" + entry.path().filename().string();
+    ++scenes;
+    const std::string relative = fs::relative(entry.path(), kSource).generic_string();
     const CliRun run = runTrellis("validate " + relative, dir);
     EXPECT_EQ(run.exitCode, 0) << relative << ": " << run.err;
     EXPECT_EQ(run.out.rfind(relative + ": ok", 0), 0u) << run.out;
   }
+  EXPECT_GT(scenes, 30);  // the walk reached the suites
 }
 
 TEST(ValidateCli, BadSceneIsOneLineWithFileAndLine) {
