@@ -168,11 +168,15 @@ class LatticeVote {
   double slenderShare() {
     walkLines(kDirections[0], false);
     walkLines(kDirections[1], false);
+    // Only seen points vote, as in the object test: slender, or wide both ways. A member next to
+    // the sensor cut by the field of view or by an occluder is neither, and is no evidence that
+    // the band is ground.
     std::size_t seen = 0, slender = 0;
     for (std::size_t i = 0; i < cloud_.points.size(); ++i) {
       if (!candidateHere_[i]) continue;
-      ++seen;
-      slender += slender_[i] != 0;
+      const bool isSlender = slender_[i] != 0;
+      seen += isSlender || wideDirections_[i] >= 2;
+      slender += isSlender;
     }
     return seen > 0 ? static_cast<double>(slender) / static_cast<double>(seen) : 0.0;
   }

@@ -22,8 +22,8 @@ std::vector<std::uint8_t> latticeObjects(const LabelledCloud& cloud, const ScanG
                                          const std::vector<std::uint8_t>& candidate,
                                          const ObjectConfig& config);
 
-// The share of the points in `mask` that are seen to be slender (0 for an empty mask): near 0 for
-// the ground, near 1 for a face of a lattice.
+// The share of the seen points in `mask` (slender, or wide along rows and columns) that are
+// slender (0 when none is seen): near 0 for the ground, near 1 for a face of a lattice.
 double slenderShare(const LabelledCloud& cloud, const ScanGrid& grid, const std::vector<std::uint8_t>& mask,
                     const ObjectConfig& config);
 

@@ -93,3 +93,30 @@ TEST(HeavyMembers, BoxSeenAcrossItsCornerIsSlenderRoundTrunkIsNot) {
   EXPECT_LT(slenderShare(cloud, grid, trunk, config), 0.1);
   EXPECT_LT(slenderShare(cloud, grid, big, config), 0.1);
 }
+
+// The plane check (GroundChoice.hpp) asks slenderShare whether a band is a lattice face. A beam
+// 0.15 m above the sensor fills the top of the view: rows run along it (wide), columns cross it
+// but end at the image border, so no run through it is bounded; it is neither slender nor wide
+// both ways, and like the object test's vote the share must not count it. Counted, its ~5000
+// pixels outweighed the posts seen around it, and a face of members next to the sensor was taken
+// for the ground (final floodlight_mast: the sensor 0.25 m off its headframe).
+TEST(HeavyMembers, AMemberCutByTheViewIsNoEvidenceInTheSlenderShare) {
+  const float ground = -kDepth;
+  std::vector<trellis::test::Box> boxes;
+  boxes.push_back({{0.3f, -0.8f, 0.15f}, {0.6f, 0.8f, 0.45f}, kBigBox});  // the beam over the sensor
+  for (const auto& xy : std::vector<Eigen::Vector2f>{{-3.0f, 0.5f}, {-3.0f, -0.5f}, {0.5f, -3.0f}, {0.5f, 3.0f}})
+    boxes.push_back({{xy.x() - 0.05f, xy.y() - 0.05f, ground}, {xy.x() + 0.05f, xy.y() + 0.05f, 2.0f}, kBox});
+  const trellis::LabelledCloud cloud = trellis::test::scanScene(boxes, {}, kDepth, 4);
+  const ObjectConfig config;
+  const ScanGrid grid = scanGridOf(cloud, config);
+  const std::vector<std::uint8_t> beam = ofClass(cloud, kBigBox), posts = ofClass(cloud, kBox);
+  std::vector<std::uint8_t> face(cloud.points.size(), 0);
+  for (std::size_t i = 0; i < face.size(); ++i) face[i] = beam[i] || posts[i];
+  const auto beamPoints = std::count(beam.begin(), beam.end(), 1);
+  const auto postPoints = std::count(posts.begin(), posts.end(), 1);
+  ASSERT_GT(beamPoints, 2 * postPoints);  // the beam alone outweighs the posts
+  ASSERT_GT(postPoints, 300);
+  EXPECT_GT(slenderShare(cloud, grid, posts, config), 0.8);
+  // The face passes as a lattice (the plane check's bound); counting the beam it did not.
+  EXPECT_GT(slenderShare(cloud, grid, face, config), config.minSlenderFraction);
+}
