@@ -142,10 +142,16 @@ class LatticeVote {
         wideDirections_(cloud.points.size(), 0), flat_(cloud.points.size(), 0),
         parent_(cloud.points.size()) {
     for (std::size_t i = 0; i < cloud.points.size(); ++i) {
-      if (cloud.hasReturn(i)) range_[i] = cloud.points[i].norm();
+      // owner >= 0 exactly for a return (imageOf): one finiteness test per point, not two
+      if (image_.owner[i] >= 0) range_[i] = cloud.points[i].norm();
       candidateHere_[i] = candidate[i] && image_.owner[i] == static_cast<int>(i);
+      if (candidateHere_[i]) candidates_.push_back(static_cast<int>(i));
       parent_[i] = static_cast<int>(i);
     }
+    // The walks look at every pixel of every line in four directions; a byte per pixel finds a
+    // line's candidates without following point indices (walkLines).
+    candidatePixel_.resize(image_.point.size());
+    for (std::size_t p = 0; p < image_.point.size(); ++p) candidatePixel_[p] = isCandidate(image_.point[p]);
   }
 
   std::vector<std::uint8_t> run() {
@@ -169,10 +175,9 @@ class LatticeVote {
     walkLines(kDirections[0], false);
     walkLines(kDirections[1], false);
     std::size_t seen = 0, slender = 0;
-    for (std::size_t i = 0; i < cloud_.points.size(); ++i) {
-      if (!candidateHere_[i]) continue;
+    for (const int i : candidates_) {
       ++seen;
-      slender += slender_[i] != 0;
+      slender += slender_[static_cast<std::size_t>(i)] != 0;
     }
     return seen > 0 ? static_cast<double>(slender) / static_cast<double>(seen) : 0.0;
   }
@@ -368,34 +373,47 @@ class LatticeVote {
     rowsWalk_ = d.dr == 0;
     narrow_.assign(cloud_.points.size(), 0);
     const int w = image_.width, h = image_.height;
+    // Each line is handed to walk() only from its first to its last candidate, between the
+    // entries beyond them as sentinels: before the first and after the last candidate walk()
+    // only skips entries, so the runs are the same as over the whole line.
+    const std::uint8_t* candidate = candidatePixel_.data();
     if (d.dr == 0) {  // rows wrap around 360 deg: each starts at a pixel that is no candidate
       for (int r = 0; r < h; ++r) {
+        const std::uint8_t* row = candidate + static_cast<std::ptrdiff_t>(r) * w;
         int start = 0;
-        while (start < w && isCandidate(pixel(r, start))) ++start;
+        while (start < w && row[start]) ++start;
         if (start == w) start = 0;  // a full ring of candidates: cut anywhere
-        line_.assign(1, pixel(r, start - 1));
-        bool any = false;
-        for (int k = 0; k < w; ++k) {
-          line_.push_back(pixel(r, start + k));
-          any = any || isCandidate(line_.back());
-        }
-        line_.push_back(pixel(r, start));
-        if (any) walk();
+        const auto held = [&](int k) { return row[k < w ? k : k - w]; };  // k in [0, 2w)
+        int first = 0, last = w - 1;
+        while (first < w && !held(start + first)) ++first;
+        if (first == w) continue;  // no candidate in this row
+        while (!held(start + last)) --last;
+        line_.resize(static_cast<std::size_t>(last - first + 3));
+        for (int k = first - 1; k <= last + 1; ++k) line_[static_cast<std::size_t>(k - first + 1)] = pixel(r, start + k);
+        walk();
       }
       settleCorners();
       return;
     }
+    std::vector<int>& columnAt = lineColumns_;  // the column of each row's pixel on the line
+    columnAt.resize(static_cast<std::size_t>(h));
     for (int c = 0; c < w; ++c) {  // columns and diagonals, from the top row down
-      line_.assign(1, kBorder);
-      bool any = false;
+      int first = -1, last = -1;
       for (int r = 0, column = c; r < h; ++r, column += d.dc) {
         if (column < 0) column += w;  // a diagonal wraps around 360 deg
         else if (column >= w) column -= w;
-        line_.push_back(pixel(r, column));
-        any = any || isCandidate(line_.back());
+        columnAt[static_cast<std::size_t>(r)] = column;
+        if (!candidate[static_cast<std::size_t>(r * w + column)]) continue;
+        if (first < 0) first = r;
+        last = r;
       }
-      line_.push_back(kBorder);
-      if (any) walk();
+      if (first < 0) continue;  // no candidate on this line
+      line_.resize(static_cast<std::size_t>(last - first + 3));
+      int* out = line_.data();
+      *out++ = first == 0 ? kBorder : pixel(first - 1, columnAt[static_cast<std::size_t>(first - 1)]);
+      for (int r = first; r <= last; ++r) *out++ = pixel(r, columnAt[static_cast<std::size_t>(r)]);
+      *out = last == h - 1 ? kBorder : pixel(last + 1, columnAt[static_cast<std::size_t>(last + 1)]);
+      walk();
     }
     settleCorners();
   }
@@ -484,8 +502,9 @@ class LatticeVote {
     // sensor sees the patch, so a rough patch's grazing pixels do not weigh more in it.
     const double pixel = image_.rowStep * image_.colStep;
     std::vector<double> flatArea(n, 0.0), area(n, 0.0), flatFacing(n, 0.0);
-    for (std::size_t i = 0; i < n; ++i) {
-      if (!isCandidate(static_cast<int>(i)) || !isWide(static_cast<int>(i))) continue;
+    for (const int point : candidates_) {
+      const auto i = static_cast<std::size_t>(point);
+      if (!isWide(point)) continue;
       const auto r = static_cast<std::size_t>(rootOf(static_cast<int>(i)));
       const double facing = pixel * range_[i] * range_[i];
       area[r] += facing;
@@ -494,8 +513,9 @@ class LatticeVote {
       flatArea[r] += pixelArea(static_cast<int>(i));
     }
     surface_.assign(n, 0);
-    for (std::size_t i = 0; i < n; ++i) {
-      if (!isCandidate(static_cast<int>(i)) || !isWide(static_cast<int>(i))) continue;
+    for (const int point : candidates_) {
+      const auto i = static_cast<std::size_t>(point);
+      if (!isWide(point)) continue;
       const auto r = static_cast<std::size_t>(rootOf(static_cast<int>(i)));
       surface_[i] = flatArea[r] > kSurfaceArea && flatFacing[r] >= kSurfaceFlatShare * area[r];
     }
@@ -508,14 +528,15 @@ class LatticeVote {
   void markFringe() {
     const std::size_t n = cloud_.points.size();
     std::size_t count = 0;
-    for (std::size_t i = 0; i < n; ++i) count += surface_[i];
+    for (const int i : candidates_) count += surface_[static_cast<std::size_t>(i)];
     fringe_.assign(n, 0);
     if (count == 0) return;
     // The surface's cells, then those cells grown by one cell each way: a point is fringe when
     // its own cell is in the grown set (one lookup per point instead of 27).
     CellTable surfaceCells(count);
     std::vector<Cell> cells;
-    for (std::size_t i = 0; i < n; ++i) {
+    for (const int point : candidates_) {
+      const auto i = static_cast<std::size_t>(point);
       if (!surface_[i]) continue;
       const Cell c = cellOf(cloud_.points[i], kFringe);
       const std::uint64_t k = cellKey(c);
@@ -532,8 +553,9 @@ class LatticeVote {
             const std::uint64_t k = cellKey(c[0] + dx, c[1] + dy, c[2] + dz);
             near.put(near.slotOf(k), k, 0);
           }
-    for (std::size_t i = 0; i < n; ++i) {
-      if (surface_[i] || !isCandidate(static_cast<int>(i))) continue;
+    for (const int point : candidates_) {
+      const auto i = static_cast<std::size_t>(point);
+      if (surface_[i]) continue;
       fringe_[i] = near.holds(near.slotOf(cellKey(cellOf(cloud_.points[i], kFringe))));
     }
   }
@@ -556,9 +578,10 @@ class LatticeVote {
     const std::size_t n = cloud_.points.size();
     std::vector<int> seen(n, 0), slender(n, 0);
     objectOf_.assign(n, -1);
-    for (std::size_t i = 0; i < n; ++i) {
-      if (!isCandidate(static_cast<int>(i)) || isSurface(static_cast<int>(i))) continue;
-      const auto r = static_cast<std::size_t>(root(static_cast<int>(i)));
+    for (const int point : candidates_) {
+      const auto i = static_cast<std::size_t>(point);
+      if (isSurface(point)) continue;
+      const auto r = static_cast<std::size_t>(root(point));
       objectOf_[i] = static_cast<int>(r);
       seen[r] += votesSlender(i) || votesWide(i);
       slender[r] += votesSlender(i);
@@ -570,52 +593,38 @@ class LatticeVote {
       anyFailed = anyFailed || (seen[r] > 0 && !objectPasses_[r]);
     }
     if (!anyFailed) return;
-    // Seen slender and wide points per cell, then each cell's verdict over its 27.
-    const float leaf = static_cast<float>(config_.joinDistance);
-    std::size_t count = 0;
-    for (std::size_t i = 0; i < n; ++i) count += objectOf_[i] >= 0;
-    CellTable table(count);
-    std::vector<int> cellOfPoint(n, -1);
-    std::vector<Cell> cells;
-    std::vector<int> slenderIn, wideIn;
-    for (std::size_t i = 0; i < n; ++i) {
+    // Seen slender and wide points per cell (the join cells: cells holding only surface points
+    // count none), then each cell's verdict over its 27.
+    joinCells();
+    const std::size_t cellCount = cellNeighbours_.size();
+    std::vector<int> slenderIn(cellCount, 0), wideIn(cellCount, 0);
+    for (const int point : candidates_) {
+      const auto i = static_cast<std::size_t>(point);
       if (objectOf_[i] < 0) continue;
-      const Cell c = cellOf(cloud_.points[i], leaf);
-      const std::uint64_t k = cellKey(c);
-      const std::size_t s = table.slotOf(k);
-      if (!table.holds(s)) {
-        table.put(s, k, static_cast<int>(cells.size()));
-        cells.push_back(c);
-        slenderIn.push_back(0);
-        wideIn.push_back(0);
-      }
-      const auto id = static_cast<std::size_t>(table.holder(s));
-      cellOfPoint[i] = static_cast<int>(id);
+      const auto id = static_cast<std::size_t>(joinCellOf_[i]);
       slenderIn[id] += votesSlender(i);
       wideIn[id] += votesWide(i);
     }
     constexpr std::uint8_t kUndecided = 2;
-    std::vector<std::uint8_t> cellVerdict(cells.size(), kUndecided);
-    for (std::size_t id = 0; id < cells.size(); ++id) {
-      int sl = 0, wi = 0;
-      for (std::int64_t dx = -1; dx <= 1; ++dx)
-        for (std::int64_t dy = -1; dy <= 1; ++dy)
-          for (std::int64_t dz = -1; dz <= 1; ++dz) {
-            const std::size_t s = table.slotOf(cellKey(cells[id][0] + dx, cells[id][1] + dy, cells[id][2] + dz));
-            if (!table.holds(s)) continue;
-            sl += slenderIn[static_cast<std::size_t>(table.holder(s))];
-            wi += wideIn[static_cast<std::size_t>(table.holder(s))];
-          }
+    std::vector<std::uint8_t> cellVerdict(cellCount, kUndecided);
+    for (std::size_t id = 0; id < cellCount; ++id) {
+      int sl = slenderIn[id], wi = wideIn[id];
+      for (const int other : cellNeighbours_[id]) {
+        if (other < 0) continue;
+        sl += slenderIn[static_cast<std::size_t>(other)];
+        wi += wideIn[static_cast<std::size_t>(other)];
+      }
       if (sl + wi >= kNeighbourhoodEvidence) cellVerdict[id] = sl >= config_.minSlenderFraction * (sl + wi);
     }
     // side: 2 for every point of a passing object (it stays whole), else the point's verdict.
     std::vector<std::uint8_t> side(n, 2);
-    for (std::size_t i = 0; i < n; ++i) {
+    for (const int point : candidates_) {
+      const auto i = static_cast<std::size_t>(point);
       if (objectOf_[i] < 0 || objectPasses_[static_cast<std::size_t>(objectOf_[i])]) continue;
-      const std::uint8_t v = cellVerdict[static_cast<std::size_t>(cellOfPoint[i])];
+      const std::uint8_t v = cellVerdict[static_cast<std::size_t>(joinCellOf_[i])];
       side[i] = v == kUndecided ? 0 : v;  // the object's own verdict: it failed
     }
-    for (std::size_t i = 0; i < n; ++i) parent_[i] = static_cast<int>(i);
+    for (const int i : candidates_) parent_[static_cast<std::size_t>(i)] = i;  // only candidates are ever joined
     for (const auto& [a, b] : links_)
       if (!isSurface(a) && !isSurface(b) && side[static_cast<std::size_t>(a)] == side[static_cast<std::size_t>(b)])
         unite(a, b);
@@ -639,30 +648,63 @@ class LatticeVote {
   // beam) are joined when they come within join_distance in 3D: one voxel grid, each occupied
   // cell joined to its occupied neighbours. take(i): whether point i joins; join(a, b): unites
   // two points' sets.
+  // take(i) holds only for candidates: the cells are the candidates' (joinCells), so each join
+  // looks up arrays, not a hash table.
   template <typename Take, typename Join>
   void joinInSpace(Take take, Join join) {
-    const float leaf = static_cast<float>(config_.joinDistance);
-    std::size_t count = 0;
-    for (std::size_t i = 0; i < cloud_.points.size(); ++i) count += take(static_cast<int>(i));
-    CellTable table(count);
-    std::vector<std::pair<Cell, int>> cells;  // each occupied cell and the point holding it
-    for (std::size_t i = 0; i < cloud_.points.size(); ++i) {
-      if (!take(static_cast<int>(i))) continue;
-      const Cell cell = cellOf(cloud_.points[i], leaf);
-      const std::uint64_t k = cellKey(cell);
-      const std::size_t s = table.slotOf(k);
-      if (!table.holds(s)) {
-        table.put(s, k, static_cast<int>(i));
-        cells.emplace_back(cell, static_cast<int>(i));
+    joinCells();
+    cellHolder_.assign(cellNeighbours_.size(), -1);  // the first point taken in each cell
+    occupied_.clear();
+    for (const int i : candidates_) {
+      if (!take(i)) continue;
+      const int cell = joinCellOf_[static_cast<std::size_t>(i)];
+      int& holder = cellHolder_[static_cast<std::size_t>(cell)];
+      if (holder < 0) {
+        holder = i;
+        occupied_.push_back(cell);
       } else {
-        join(table.holder(s), static_cast<int>(i));
+        join(holder, i);
       }
     }
-    for (const auto& [cell, here] : cells)
-      for (const auto& d : kHalfNeighbours) {
-        const std::size_t s = table.slotOf(cellKey(cell[0] + d[0], cell[1] + d[1], cell[2] + d[2]));
-        if (table.holds(s)) join(here, table.holder(s));
+    for (const int cell : occupied_) {
+      const int here = cellHolder_[static_cast<std::size_t>(cell)];
+      for (std::size_t m = 0; m < kHalfNeighbours.size(); ++m) {
+        const int other = cellNeighbours_[static_cast<std::size_t>(cell)][m];
+        if (other >= 0 && cellHolder_[static_cast<std::size_t>(other)] >= 0)
+          join(here, cellHolder_[static_cast<std::size_t>(other)]);
       }
+    }
+  }
+
+  // The join_distance cells of all candidates, hashed once per cloud: each candidate's cell and
+  // each cell's 26 neighbours among them (the 13 of kHalfNeighbours first, then their opposites).
+  void joinCells() {
+    if (joinCellsBuilt_) return;
+    joinCellsBuilt_ = true;
+    const float leaf = static_cast<float>(config_.joinDistance);
+    joinCellOf_.assign(cloud_.points.size(), -1);
+    CellTable table(candidates_.size());
+    std::vector<Cell> cells;
+    for (const int i : candidates_) {
+      const Cell c = cellOf(cloud_.points[static_cast<std::size_t>(i)], leaf);
+      const std::uint64_t k = cellKey(c);
+      const std::size_t s = table.slotOf(k);
+      if (!table.holds(s)) {
+        table.put(s, k, static_cast<int>(cells.size()));
+        cells.push_back(c);
+      }
+      joinCellOf_[static_cast<std::size_t>(i)] = table.holder(s);
+    }
+    cellNeighbours_.resize(cells.size());
+    const std::size_t half = kHalfNeighbours.size();
+    for (std::size_t id = 0; id < cells.size(); ++id)
+      for (std::size_t m = 0; m < half; ++m)
+        for (const int sign : {1, -1}) {
+          const auto& d = kHalfNeighbours[m];
+          const std::size_t s =
+              table.slotOf(cellKey(cells[id][0] + sign * d[0], cells[id][1] + sign * d[1], cells[id][2] + sign * d[2]));
+          cellNeighbours_[id][sign > 0 ? m : half + m] = table.holds(s) ? table.holder(s) : -1;
+        }
   }
 
   // An object stays when enough of it is slender, counting only points whose shape was seen:
@@ -676,9 +718,10 @@ class LatticeVote {
     // its lattice may be out of view, or merged with the surface it touches (a ledger under a
     // scaffold board).
     std::vector<std::uint8_t> cut(n, 0);
-    for (std::size_t i = 0; i < n; ++i) {
-      if (!isCandidate(static_cast<int>(i)) || isSurface(static_cast<int>(i))) continue;
-      const auto r = static_cast<std::size_t>(root(static_cast<int>(i)));
+    for (const int point : candidates_) {
+      const auto i = static_cast<std::size_t>(point);
+      if (isSurface(point)) continue;
+      const auto r = static_cast<std::size_t>(root(point));
       seen[r] += votesSlender(i) || votesWide(i);
       slender[r] += votesSlender(i);
       ++size[r];
@@ -691,9 +734,9 @@ class LatticeVote {
       lattice[r] = size[r] > 0 && slender[r] >= config_.minSlenderFraction * seen[r];
     // A part split off a failed object (a tree's trunk) is not excused from the lone-member test
     // by the view cutting it: what it is joined to is in view, and failed.
-    for (std::size_t i = 0; i < n; ++i)
-      if (objectOf_[i] >= 0 && !objectPasses_[static_cast<std::size_t>(objectOf_[i])])
-        cut[static_cast<std::size_t>(root(static_cast<int>(i)))] = 0;
+    for (const int i : candidates_)
+      if (objectOf_[static_cast<std::size_t>(i)] >= 0 && !objectPasses_[static_cast<std::size_t>(objectOf_[static_cast<std::size_t>(i)])])
+        cut[static_cast<std::size_t>(root(i))] = 0;
     if (config_.rejectLoneMembers) rejectLoneMembers(size, cut, lattice);
     std::vector<std::uint8_t> keep(n, 0);
     for (std::size_t i = 0; i < n; ++i) {
@@ -715,10 +758,10 @@ class LatticeVote {
     for (std::size_t r = 0; r < n; ++r) start[r + 1] = start[r] + (lattice[r] ? size[r] : 0);
     std::vector<int> members(static_cast<std::size_t>(start[n]));
     std::vector<int> fill(start.begin(), start.end() - 1);
-    for (std::size_t i = 0; i < n; ++i) {
-      if (!isCandidate(static_cast<int>(i)) || isSurface(static_cast<int>(i))) continue;
-      const auto r = static_cast<std::size_t>(root(static_cast<int>(i)));
-      if (lattice[r]) members[static_cast<std::size_t>(fill[r]++)] = static_cast<int>(i);
+    for (const int i : candidates_) {
+      if (isSurface(i)) continue;
+      const auto r = static_cast<std::size_t>(root(i));
+      if (lattice[r]) members[static_cast<std::size_t>(fill[r]++)] = i;
     }
     for (std::size_t r = 0; r < n; ++r) {
       if (!lattice[r] || cut[r]) continue;
@@ -745,6 +788,14 @@ class LatticeVote {
   std::vector<int> objectOf_;                // per point: its object before splitFailedObjects (-1: none)
   std::vector<std::uint8_t> objectPasses_;   // per object root: its vote passed
   std::vector<int> line_, run_;
+  std::vector<int> lineColumns_;             // walkLines: the column of each row along a line
+  std::vector<int> candidates_;              // the points isCandidate holds, ascending
+  std::vector<std::uint8_t> candidatePixel_;  // per pixel: it holds a candidate
+  // joinCells: per point its join_distance cell (-1: no candidate), per cell its neighbours.
+  bool joinCellsBuilt_ = false;
+  std::vector<int> joinCellOf_;
+  std::vector<std::array<int, 26>> cellNeighbours_;
+  std::vector<int> cellHolder_, occupied_;  // joinInSpace's scratch
   std::vector<float> arc_;  // length along the open run up to each of its points
   bool joining_ = false;
   bool columns_ = false;  // walking the scan's columns
