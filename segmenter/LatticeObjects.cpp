@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 
 #include "trellis/core/Rng.hpp"
 #include "trellis/segmenter/CellIndex.hpp"
@@ -138,20 +139,26 @@ class LatticeVote {
   LatticeVote(const LabelledCloud& cloud, const ScanGrid& grid, const std::vector<std::uint8_t>& candidate,
               const ObjectConfig& config)
       : cloud_(cloud), candidate_(candidate), config_(config), image_(imageOf(cloud, grid)),
-        range_(cloud.points.size(), 0.0f), candidateHere_(cloud.points.size(), 0), slender_(cloud.points.size(), 0),
+        range_(cloud.points.size()), candidateHere_(cloud.points.size(), 0), slender_(cloud.points.size(), 0),
         wideDirections_(cloud.points.size(), 0), flat_(cloud.points.size(), 0),
         parent_(cloud.points.size()) {
+    // Only candidates are ever joined or asked their range (a non-candidate's, beyond a run's end,
+    // is taken from its point: bounded), so only theirs are set.
+    candidates_.reserve(cloud.points.size());
     for (std::size_t i = 0; i < cloud.points.size(); ++i) {
-      // owner >= 0 exactly for a return (imageOf): one finiteness test per point, not two
-      if (image_.owner[i] >= 0) range_[i] = cloud.points[i].norm();
       candidateHere_[i] = candidate[i] && image_.owner[i] == static_cast<int>(i);
-      if (candidateHere_[i]) candidates_.push_back(static_cast<int>(i));
+      if (!candidateHere_[i]) continue;
+      candidates_.push_back(static_cast<int>(i));
+      range_[i] = cloud.points[i].norm();
       parent_[i] = static_cast<int>(i);
     }
     // The walks look at every pixel of every line in four directions; a byte per pixel finds a
-    // line's candidates without following point indices (walkLines).
-    candidatePixel_.resize(image_.point.size());
-    for (std::size_t p = 0; p < image_.point.size(); ++p) candidatePixel_[p] = isCandidate(image_.point[p]);
+    // line's candidates without following point indices (walkLines). An organized cloud's pixel
+    // is its point: the candidate flags are that image already.
+    if (!image_.pixelOf.empty()) {
+      candidatePixel_.resize(image_.point.size());
+      for (std::size_t p = 0; p < image_.point.size(); ++p) candidatePixel_[p] = isCandidate(image_.point[p]);
+    }
   }
 
   std::vector<std::uint8_t> run() {
@@ -219,7 +226,7 @@ class LatticeVote {
     if (beyond == kBorder) return false;
     if (beyond == kEmpty) return image_.emptyIsSky;
     if (isCandidate(beyond)) return range(beyond) > range(end) + limit(end);
-    return range(beyond) > range(end) - limit(end);
+    return at(beyond).norm() > range(end) - limit(end);
   }
 
   // Splits one line of entries into runs of linked candidates, joins each run into one object,
@@ -376,7 +383,7 @@ class LatticeVote {
     // Each line is handed to walk() only from its first to its last candidate, between the
     // entries beyond them as sentinels: before the first and after the last candidate walk()
     // only skips entries, so the runs are the same as over the whole line.
-    const std::uint8_t* candidate = candidatePixel_.data();
+    const std::uint8_t* candidate = image_.pixelOf.empty() ? candidateHere_.data() : candidatePixel_.data();
     if (d.dr == 0) {  // rows wrap around 360 deg: each starts at a pixel that is no candidate
       for (int r = 0; r < h; ++r) {
         const std::uint8_t* row = candidate + static_cast<std::ptrdiff_t>(r) * w;
@@ -395,24 +402,39 @@ class LatticeVote {
       settleCorners();
       return;
     }
-    std::vector<int>& columnAt = lineColumns_;  // the column of each row's pixel on the line
-    columnAt.resize(static_cast<std::size_t>(h));
-    for (int c = 0; c < w; ++c) {  // columns and diagonals, from the top row down
-      int first = -1, last = -1;
-      for (int r = 0, column = c; r < h; ++r, column += d.dc) {
-        if (column < 0) column += w;  // a diagonal wraps around 360 deg
-        else if (column >= w) column -= w;
-        columnAt[static_cast<std::size_t>(r)] = column;
-        if (!candidate[static_cast<std::size_t>(r * w + column)]) continue;
-        if (first < 0) first = r;
-        last = r;
+    // Columns and diagonals, from the top row down; line c holds column c + r * dc (wrapping
+    // around 360 deg) in row r. The first and last row of a candidate on each line, from one
+    // pass over the image in memory order (skipping 8 pixels without a candidate at a time).
+    const auto wrap = [w](int c) { return c < 0 ? c + w : c >= w ? c - w : c; };
+    lineFirst_.assign(static_cast<std::size_t>(w), h);
+    lineLast_.assign(static_cast<std::size_t>(w), -1);
+    for (int r = 0, shift = 0; r < h; ++r, shift = wrap(shift + d.dc)) {  // shift = r * dc mod w
+      const std::uint8_t* row = candidate + static_cast<std::ptrdiff_t>(r) * w;
+      for (int c = 0; c < w; ++c) {
+        if ((c & 7) == 0 && c + 8 <= w) {
+          std::uint64_t eight;
+          std::memcpy(&eight, row + c, sizeof eight);
+          if (eight == 0) {
+            c += 7;
+            continue;
+          }
+        }
+        if (!row[c]) continue;
+        const auto line = static_cast<std::size_t>(wrap(c - shift));
+        if (lineFirst_[line] == h) lineFirst_[line] = r;  // rows ascend
+        lineLast_[line] = r;
       }
-      if (first < 0) continue;  // no candidate on this line
+    }
+    for (int c = 0; c < w; ++c) {
+      const int first = lineFirst_[static_cast<std::size_t>(c)], last = lineLast_[static_cast<std::size_t>(c)];
+      if (last < 0) continue;  // no candidate on this line
+      const int shift = static_cast<int>((static_cast<long>(first) * d.dc % w + w) % w);
+      int column = wrap(c + shift);  // the line's column in row `first`
       line_.resize(static_cast<std::size_t>(last - first + 3));
       int* out = line_.data();
-      *out++ = first == 0 ? kBorder : pixel(first - 1, columnAt[static_cast<std::size_t>(first - 1)]);
-      for (int r = first; r <= last; ++r) *out++ = pixel(r, columnAt[static_cast<std::size_t>(r)]);
-      *out = last == h - 1 ? kBorder : pixel(last + 1, columnAt[static_cast<std::size_t>(last + 1)]);
+      *out++ = first == 0 ? kBorder : pixel(first - 1, wrap(column - d.dc));
+      for (int r = first; r <= last; ++r, column = wrap(column + d.dc)) *out++ = pixel(r, column);
+      *out = last == h - 1 ? kBorder : pixel(last + 1, column);
       walk();
     }
     settleCorners();
@@ -586,9 +608,10 @@ class LatticeVote {
       seen[r] += votesSlender(i) || votesWide(i);
       slender[r] += votesSlender(i);
     }
-    objectPasses_.assign(n, 0);
+    objectPasses_.assign(n, 0);  // read only at objects' roots, which are candidates
     bool anyFailed = false;
-    for (std::size_t r = 0; r < n; ++r) {
+    for (const int object : candidates_) {
+      const auto r = static_cast<std::size_t>(object);
       objectPasses_[r] = slender[r] >= config_.minSlenderFraction * seen[r];
       anyFailed = anyFailed || (seen[r] > 0 && !objectPasses_[r]);
     }
@@ -729,9 +752,11 @@ class LatticeVote {
       cut[r] |= row == 0 || row == image_.height - 1 || fringe_[i];
     }
     std::vector<std::uint8_t> lattice(n, 0);
-    for (std::size_t r = 0; r < n; ++r)
+    for (const int object : candidates_) {  // roots are candidates
+      const auto r = static_cast<std::size_t>(object);
       // An object whose shape was nowhere seen cannot be told from a lattice: kept.
       lattice[r] = size[r] > 0 && slender[r] >= config_.minSlenderFraction * seen[r];
+    }
     // A part split off a failed object (a tree's trunk) is not excused from the lone-member test
     // by the view cutting it: what it is joined to is in view, and failed.
     for (const int i : candidates_)
@@ -754,16 +779,23 @@ class LatticeVote {
   void rejectLoneMembers(const std::vector<int>& size, const std::vector<std::uint8_t>& cut,
                          std::vector<std::uint8_t>& lattice) {
     const std::size_t n = cloud_.points.size();
-    std::vector<int> start(n + 1, 0);
-    for (std::size_t r = 0; r < n; ++r) start[r + 1] = start[r] + (lattice[r] ? size[r] : 0);
-    std::vector<int> members(static_cast<std::size_t>(start[n]));
-    std::vector<int> fill(start.begin(), start.end() - 1);
+    // Each lattice root's members at members[start[r] ..), roots in ascending order (roots are
+    // candidates).
+    std::vector<int> start(n, 0);
+    int total = 0;
+    for (const int r : candidates_) {
+      start[static_cast<std::size_t>(r)] = total;
+      total += lattice[static_cast<std::size_t>(r)] ? size[static_cast<std::size_t>(r)] : 0;
+    }
+    std::vector<int> members(static_cast<std::size_t>(total));
+    std::vector<int> fill(start);
     for (const int i : candidates_) {
       if (isSurface(i)) continue;
       const auto r = static_cast<std::size_t>(root(i));
       if (lattice[r]) members[static_cast<std::size_t>(fill[r]++)] = i;
     }
-    for (std::size_t r = 0; r < n; ++r) {
+    for (const int object : candidates_) {
+      const auto r = static_cast<std::size_t>(object);
       if (!lattice[r] || cut[r]) continue;
       const ClusterShape shape = clusterShape(cloud_.points, members.data() + start[r], static_cast<std::size_t>(size[r]));
       // extent[1]: across the object's main axis, in its widest other direction.
@@ -788,7 +820,7 @@ class LatticeVote {
   std::vector<int> objectOf_;                // per point: its object before splitFailedObjects (-1: none)
   std::vector<std::uint8_t> objectPasses_;   // per object root: its vote passed
   std::vector<int> line_, run_;
-  std::vector<int> lineColumns_;             // walkLines: the column of each row along a line
+  std::vector<int> lineFirst_, lineLast_;    // walkLines: per line its first and last candidate's row
   std::vector<int> candidates_;              // the points isCandidate holds, ascending
   std::vector<std::uint8_t> candidatePixel_;  // per pixel: it holds a candidate
   // joinCells: per point its join_distance cell (-1: no candidate), per cell its neighbours.
