@@ -162,6 +162,7 @@ class LatticeVote {
   }
 
   std::vector<std::uint8_t> run() {
+    links_.reserve(4 * candidates_.size());  // at most one link per candidate and direction
     for (const Direction& d : kDirections) walkLines(d, true);
     // Objects are joined only now, when every point's shape is known: a surface (below) joins
     // nothing, so a deck, an abutment or a wall touching the members is its own object and the
@@ -504,7 +505,7 @@ class LatticeVote {
   void findSurfaces() {
     const std::size_t n = cloud_.points.size();
     std::vector<int> parent(n);
-    for (std::size_t i = 0; i < n; ++i) parent[i] = static_cast<int>(i);
+    for (const int i : candidates_) parent[static_cast<std::size_t>(i)] = i;  // only wide candidates join
     const auto rootOf = [&](int a) {
       while (parent[static_cast<std::size_t>(a)] != a)
         a = parent[static_cast<std::size_t>(a)] = parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(a)])];
@@ -718,16 +719,20 @@ class LatticeVote {
       }
       joinCellOf_[static_cast<std::size_t>(i)] = table.holder(s);
     }
-    cellNeighbours_.resize(cells.size());
+    // Neighbourhood is symmetric: the cell at +d of `id` has `id` at -d, so 13 lookups fill 26.
+    std::array<int, 26> none;
+    none.fill(-1);
+    cellNeighbours_.assign(cells.size(), none);
     const std::size_t half = kHalfNeighbours.size();
     for (std::size_t id = 0; id < cells.size(); ++id)
-      for (std::size_t m = 0; m < half; ++m)
-        for (const int sign : {1, -1}) {
-          const auto& d = kHalfNeighbours[m];
-          const std::size_t s =
-              table.slotOf(cellKey(cells[id][0] + sign * d[0], cells[id][1] + sign * d[1], cells[id][2] + sign * d[2]));
-          cellNeighbours_[id][sign > 0 ? m : half + m] = table.holds(s) ? table.holder(s) : -1;
-        }
+      for (std::size_t m = 0; m < half; ++m) {
+        const auto& d = kHalfNeighbours[m];
+        const std::size_t s = table.slotOf(cellKey(cells[id][0] + d[0], cells[id][1] + d[1], cells[id][2] + d[2]));
+        if (!table.holds(s)) continue;
+        const auto other = static_cast<std::size_t>(table.holder(s));
+        cellNeighbours_[id][m] = table.holder(s);
+        cellNeighbours_[other][half + m] = static_cast<int>(id);
+      }
   }
 
   // An object stays when enough of it is slender, counting only points whose shape was seen:
