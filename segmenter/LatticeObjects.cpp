@@ -24,6 +24,7 @@ struct ScanImage {
   // a projected dense cloud it may just as well be a point someone dropped (the authors cut the
   // ground to 25k points), so it says nothing.
   bool emptyIsSky = true;
+  bool organized = true;     // pixel i holds point i (else a dense cloud projected: pixelOf)
   std::vector<int> pixelOf;  // projected dense clouds: point -> pixel (empty when organized)
   int rowOf(int i) const {
     return (pixelOf.empty() ? i : pixelOf[static_cast<std::size_t>(i)]) / width;
@@ -47,6 +48,7 @@ ScanImage imageOf(const LabelledCloud& cloud, const ScanGrid& grid) {
   // A projected dense cloud: the nearer of two points in a pixel holds it, the other follows
   // its decision.
   image.emptyIsSky = false;
+  image.organized = false;
   image.point = grid.pointAt;
   image.pixelOf = grid.pixelOf;
   for (std::size_t i = 0; i < n; ++i)
@@ -155,7 +157,7 @@ class LatticeVote {
     // The walks look at every pixel of every line in four directions; a byte per pixel finds a
     // line's candidates without following point indices (walkLines). An organized cloud's pixel
     // is its point: the candidate flags are that image already.
-    if (!image_.pixelOf.empty()) {
+    if (!image_.organized) {
       candidatePixel_.resize(image_.point.size());
       for (std::size_t p = 0; p < image_.point.size(); ++p) candidatePixel_[p] = isCandidate(image_.point[p]);
     }
@@ -384,7 +386,7 @@ class LatticeVote {
     // Each line is handed to walk() only from its first to its last candidate, between the
     // entries beyond them as sentinels: before the first and after the last candidate walk()
     // only skips entries, so the runs are the same as over the whole line.
-    const std::uint8_t* candidate = image_.pixelOf.empty() ? candidateHere_.data() : candidatePixel_.data();
+    const std::uint8_t* candidate = image_.organized ? candidateHere_.data() : candidatePixel_.data();
     if (d.dr == 0) {  // rows wrap around 360 deg: each starts at a pixel that is no candidate
       for (int r = 0; r < h; ++r) {
         const std::uint8_t* row = candidate + static_cast<std::ptrdiff_t>(r) * w;

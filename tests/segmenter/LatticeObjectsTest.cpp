@@ -194,6 +194,16 @@ TEST(LatticeObjects, DenseCloudsAreProjectedFirst) {
   EXPECT_LT(kept.tree, 0.03);
 }
 
+TEST(LatticeObjects, EmptyDenseCloudsHaveNoObjects) {
+  // No points, but a whole grid to project onto (the config's): the walks see empty lines only.
+  trellis::LabelledCloud empty;
+  empty.height = 1;
+  const ScanGrid grid = scanGridOf(empty, ObjectConfig{});
+  ASSERT_GT(grid.rows * grid.columns, 0);
+  EXPECT_TRUE(latticeObjects(empty, grid, {}, ObjectConfig{}).empty());
+  EXPECT_EQ(slenderShare(empty, grid, {}, ObjectConfig{}), 0.0);
+}
+
 class Feet : public ::testing::TestWithParam<Implementation> {};
 
 TEST_P(Feet, LatticeReachesIntoTheBandGroundDoesNot) {
