@@ -525,12 +525,18 @@ class LatticeVote {
     // Size: the flat points' own area (pixelArea), so a wall or deck seen edge-on from beside it
     // counts its square metres. Flat share: on the facing areas (range^2 x solid angle), as the
     // sensor sees the patch, so a rough patch's grazing pixels do not weigh more in it.
+    // Summed per patch at a compact id of its root (not per point: 24 bytes a pixel to clear).
+    // Candidates ascend and a root is its patch's smallest index, so it is seen first.
     const double pixel = image_.rowStep * image_.colStep;
-    std::vector<double> flatArea(n, 0.0), area(n, 0.0), flatFacing(n, 0.0);
+    std::vector<int> patchOf(n);
+    std::size_t patches = 0;
+    for (const int point : candidates_)
+      if (isWide(point) && rootOf(point) == point) patchOf[static_cast<std::size_t>(point)] = static_cast<int>(patches++);
+    std::vector<double> flatArea(patches, 0.0), area(patches, 0.0), flatFacing(patches, 0.0);
     for (const int point : candidates_) {
       const auto i = static_cast<std::size_t>(point);
       if (!isWide(point)) continue;
-      const auto r = static_cast<std::size_t>(rootOf(static_cast<int>(i)));
+      const auto r = static_cast<std::size_t>(patchOf[static_cast<std::size_t>(rootOf(point))]);
       const double facing = pixel * range_[i] * range_[i];
       area[r] += facing;
       if (!flat_[i]) continue;
@@ -541,7 +547,7 @@ class LatticeVote {
     for (const int point : candidates_) {
       const auto i = static_cast<std::size_t>(point);
       if (!isWide(point)) continue;
-      const auto r = static_cast<std::size_t>(rootOf(static_cast<int>(i)));
+      const auto r = static_cast<std::size_t>(patchOf[static_cast<std::size_t>(rootOf(point))]);
       surface_[i] = flatArea[r] > kSurfaceArea && flatFacing[r] >= kSurfaceFlatShare * area[r];
     }
   }
