@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 
 #include "trellis/core/Rng.hpp"
 #include "trellis/segmenter/CellIndex.hpp"
@@ -23,6 +24,7 @@ struct ScanImage {
   // a projected dense cloud it may just as well be a point someone dropped (the authors cut the
   // ground to 25k points), so it says nothing.
   bool emptyIsSky = true;
+  bool organized = true;     // pixel i holds point i (else a dense cloud projected: pixelOf)
   std::vector<int> pixelOf;  // projected dense clouds: point -> pixel (empty when organized)
   int rowOf(int i) const {
     return (pixelOf.empty() ? i : pixelOf[static_cast<std::size_t>(i)]) / width;
@@ -46,6 +48,7 @@ ScanImage imageOf(const LabelledCloud& cloud, const ScanGrid& grid) {
   // A projected dense cloud: the nearer of two points in a pixel holds it, the other follows
   // its decision.
   image.emptyIsSky = false;
+  image.organized = false;
   image.point = grid.pointAt;
   image.pixelOf = grid.pixelOf;
   for (std::size_t i = 0; i < n; ++i)
@@ -138,17 +141,30 @@ class LatticeVote {
   LatticeVote(const LabelledCloud& cloud, const ScanGrid& grid, const std::vector<std::uint8_t>& candidate,
               const ObjectConfig& config)
       : cloud_(cloud), candidate_(candidate), config_(config), image_(imageOf(cloud, grid)),
-        range_(cloud.points.size(), 0.0f), candidateHere_(cloud.points.size(), 0), slender_(cloud.points.size(), 0),
+        range_(cloud.points.size()), candidateHere_(cloud.points.size(), 0), slender_(cloud.points.size(), 0),
         wideDirections_(cloud.points.size(), 0), flat_(cloud.points.size(), 0),
         parent_(cloud.points.size()) {
+    // Only candidates are ever joined or asked their range (a non-candidate's, beyond a run's end,
+    // is taken from its point: bounded), so only theirs are set.
+    candidates_.reserve(cloud.points.size());
     for (std::size_t i = 0; i < cloud.points.size(); ++i) {
-      if (cloud.hasReturn(i)) range_[i] = cloud.points[i].norm();
       candidateHere_[i] = candidate[i] && image_.owner[i] == static_cast<int>(i);
+      if (!candidateHere_[i]) continue;
+      candidates_.push_back(static_cast<int>(i));
+      range_[i] = cloud.points[i].norm();
       parent_[i] = static_cast<int>(i);
+    }
+    // The walks look at every pixel of every line in four directions; a byte per pixel finds a
+    // line's candidates without following point indices (walkLines). An organized cloud's pixel
+    // is its point: the candidate flags are that image already.
+    if (!image_.organized) {
+      candidatePixel_.resize(image_.point.size());
+      for (std::size_t p = 0; p < image_.point.size(); ++p) candidatePixel_[p] = isCandidate(image_.point[p]);
     }
   }
 
   std::vector<std::uint8_t> run() {
+    links_.reserve(4 * candidates_.size());  // at most one link per candidate and direction
     for (const Direction& d : kDirections) walkLines(d, true);
     // Objects are joined only now, when every point's shape is known: a surface (below) joins
     // nothing, so a deck, an abutment or a wall touching the members is its own object and the
@@ -172,10 +188,9 @@ class LatticeVote {
     // the sensor cut by the field of view or by an occluder is neither, and is no evidence that
     // the band is ground.
     std::size_t seen = 0, slender = 0;
-    for (std::size_t i = 0; i < cloud_.points.size(); ++i) {
-      if (!candidateHere_[i]) continue;
-      const bool isSlender = slender_[i] != 0;
-      seen += isSlender || wideDirections_[i] >= 2;
+    for (const int i : candidates_) {
+      const bool isSlender = slender_[static_cast<std::size_t>(i)] != 0;
+      seen += isSlender || wideDirections_[static_cast<std::size_t>(i)] >= 2;
       slender += isSlender;
     }
     return seen > 0 ? static_cast<double>(slender) / static_cast<double>(seen) : 0.0;
@@ -218,7 +233,7 @@ class LatticeVote {
     if (beyond == kBorder) return false;
     if (beyond == kEmpty) return image_.emptyIsSky;
     if (isCandidate(beyond)) return range(beyond) > range(end) + limit(end);
-    return range(beyond) > range(end) - limit(end);
+    return at(beyond).norm() > range(end) - limit(end);
   }
 
   // Splits one line of entries into runs of linked candidates, joins each run into one object,
@@ -372,34 +387,62 @@ class LatticeVote {
     rowsWalk_ = d.dr == 0;
     narrow_.assign(cloud_.points.size(), 0);
     const int w = image_.width, h = image_.height;
+    // Each line is handed to walk() only from its first to its last candidate, between the
+    // entries beyond them as sentinels: before the first and after the last candidate walk()
+    // only skips entries, so the runs are the same as over the whole line.
+    const std::uint8_t* candidate = image_.organized ? candidateHere_.data() : candidatePixel_.data();
     if (d.dr == 0) {  // rows wrap around 360 deg: each starts at a pixel that is no candidate
       for (int r = 0; r < h; ++r) {
+        const std::uint8_t* row = candidate + static_cast<std::ptrdiff_t>(r) * w;
         int start = 0;
-        while (start < w && isCandidate(pixel(r, start))) ++start;
+        while (start < w && row[start]) ++start;
         if (start == w) start = 0;  // a full ring of candidates: cut anywhere
-        line_.assign(1, pixel(r, start - 1));
-        bool any = false;
-        for (int k = 0; k < w; ++k) {
-          line_.push_back(pixel(r, start + k));
-          any = any || isCandidate(line_.back());
-        }
-        line_.push_back(pixel(r, start));
-        if (any) walk();
+        const auto held = [&](int k) { return row[k < w ? k : k - w]; };  // k in [0, 2w)
+        int first = 0, last = w - 1;
+        while (first < w && !held(start + first)) ++first;
+        if (first == w) continue;  // no candidate in this row
+        while (!held(start + last)) --last;
+        line_.resize(static_cast<std::size_t>(last - first + 3));
+        for (int k = first - 1; k <= last + 1; ++k) line_[static_cast<std::size_t>(k - first + 1)] = pixel(r, start + k);
+        walk();
       }
       settleCorners();
       return;
     }
-    for (int c = 0; c < w; ++c) {  // columns and diagonals, from the top row down
-      line_.assign(1, kBorder);
-      bool any = false;
-      for (int r = 0, column = c; r < h; ++r, column += d.dc) {
-        if (column < 0) column += w;  // a diagonal wraps around 360 deg
-        else if (column >= w) column -= w;
-        line_.push_back(pixel(r, column));
-        any = any || isCandidate(line_.back());
+    // Columns and diagonals, from the top row down; line c holds column c + r * dc (wrapping
+    // around 360 deg) in row r. The first and last row of a candidate on each line, from one
+    // pass over the image in memory order (skipping 8 pixels without a candidate at a time).
+    const auto wrap = [w](int c) { return c < 0 ? c + w : c >= w ? c - w : c; };
+    lineFirst_.assign(static_cast<std::size_t>(w), h);
+    lineLast_.assign(static_cast<std::size_t>(w), -1);
+    for (int r = 0, shift = 0; r < h; ++r, shift = wrap(shift + d.dc)) {  // shift = r * dc mod w
+      const std::uint8_t* row = candidate + static_cast<std::ptrdiff_t>(r) * w;
+      for (int c = 0; c < w; ++c) {
+        if ((c & 7) == 0 && c + 8 <= w) {
+          std::uint64_t eight;
+          std::memcpy(&eight, row + c, sizeof eight);
+          if (eight == 0) {
+            c += 7;
+            continue;
+          }
+        }
+        if (!row[c]) continue;
+        const auto line = static_cast<std::size_t>(wrap(c - shift));
+        if (lineFirst_[line] == h) lineFirst_[line] = r;  // rows ascend
+        lineLast_[line] = r;
       }
-      line_.push_back(kBorder);
-      if (any) walk();
+    }
+    for (int c = 0; c < w; ++c) {
+      const int first = lineFirst_[static_cast<std::size_t>(c)], last = lineLast_[static_cast<std::size_t>(c)];
+      if (last < 0) continue;  // no candidate on this line
+      const int shift = static_cast<int>((static_cast<long>(first) * d.dc % w + w) % w);
+      int column = wrap(c + shift);  // the line's column in row `first`
+      line_.resize(static_cast<std::size_t>(last - first + 3));
+      int* out = line_.data();
+      *out++ = first == 0 ? kBorder : pixel(first - 1, wrap(column - d.dc));
+      for (int r = first; r <= last; ++r, column = wrap(column + d.dc)) *out++ = pixel(r, column);
+      *out = last == h - 1 ? kBorder : pixel(last + 1, column);
+      walk();
     }
     settleCorners();
   }
@@ -468,7 +511,7 @@ class LatticeVote {
   void findSurfaces() {
     const std::size_t n = cloud_.points.size();
     std::vector<int> parent(n);
-    for (std::size_t i = 0; i < n; ++i) parent[i] = static_cast<int>(i);
+    for (const int i : candidates_) parent[static_cast<std::size_t>(i)] = i;  // only wide candidates join
     const auto rootOf = [&](int a) {
       while (parent[static_cast<std::size_t>(a)] != a)
         a = parent[static_cast<std::size_t>(a)] = parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(a)])];
@@ -486,11 +529,18 @@ class LatticeVote {
     // Size: the flat points' own area (pixelArea), so a wall or deck seen edge-on from beside it
     // counts its square metres. Flat share: on the facing areas (range^2 x solid angle), as the
     // sensor sees the patch, so a rough patch's grazing pixels do not weigh more in it.
+    // Summed per patch at a compact id of its root (not per point: 24 bytes a pixel to clear).
+    // Candidates ascend and a root is its patch's smallest index, so it is seen first.
     const double pixel = image_.rowStep * image_.colStep;
-    std::vector<double> flatArea(n, 0.0), area(n, 0.0), flatFacing(n, 0.0);
-    for (std::size_t i = 0; i < n; ++i) {
-      if (!isCandidate(static_cast<int>(i)) || !isWide(static_cast<int>(i))) continue;
-      const auto r = static_cast<std::size_t>(rootOf(static_cast<int>(i)));
+    std::vector<int> patchOf(n);
+    std::size_t patches = 0;
+    for (const int point : candidates_)
+      if (isWide(point) && rootOf(point) == point) patchOf[static_cast<std::size_t>(point)] = static_cast<int>(patches++);
+    std::vector<double> flatArea(patches, 0.0), area(patches, 0.0), flatFacing(patches, 0.0);
+    for (const int point : candidates_) {
+      const auto i = static_cast<std::size_t>(point);
+      if (!isWide(point)) continue;
+      const auto r = static_cast<std::size_t>(patchOf[static_cast<std::size_t>(rootOf(point))]);
       const double facing = pixel * range_[i] * range_[i];
       area[r] += facing;
       if (!flat_[i]) continue;
@@ -498,9 +548,10 @@ class LatticeVote {
       flatArea[r] += pixelArea(static_cast<int>(i));
     }
     surface_.assign(n, 0);
-    for (std::size_t i = 0; i < n; ++i) {
-      if (!isCandidate(static_cast<int>(i)) || !isWide(static_cast<int>(i))) continue;
-      const auto r = static_cast<std::size_t>(rootOf(static_cast<int>(i)));
+    for (const int point : candidates_) {
+      const auto i = static_cast<std::size_t>(point);
+      if (!isWide(point)) continue;
+      const auto r = static_cast<std::size_t>(patchOf[static_cast<std::size_t>(rootOf(point))]);
       surface_[i] = flatArea[r] > kSurfaceArea && flatFacing[r] >= kSurfaceFlatShare * area[r];
     }
   }
@@ -512,14 +563,15 @@ class LatticeVote {
   void markFringe() {
     const std::size_t n = cloud_.points.size();
     std::size_t count = 0;
-    for (std::size_t i = 0; i < n; ++i) count += surface_[i];
+    for (const int i : candidates_) count += surface_[static_cast<std::size_t>(i)];
     fringe_.assign(n, 0);
     if (count == 0) return;
     // The surface's cells, then those cells grown by one cell each way: a point is fringe when
     // its own cell is in the grown set (one lookup per point instead of 27).
     CellTable surfaceCells(count);
     std::vector<Cell> cells;
-    for (std::size_t i = 0; i < n; ++i) {
+    for (const int point : candidates_) {
+      const auto i = static_cast<std::size_t>(point);
       if (!surface_[i]) continue;
       const Cell c = cellOf(cloud_.points[i], kFringe);
       const std::uint64_t k = cellKey(c);
@@ -536,8 +588,9 @@ class LatticeVote {
             const std::uint64_t k = cellKey(c[0] + dx, c[1] + dy, c[2] + dz);
             near.put(near.slotOf(k), k, 0);
           }
-    for (std::size_t i = 0; i < n; ++i) {
-      if (surface_[i] || !isCandidate(static_cast<int>(i))) continue;
+    for (const int point : candidates_) {
+      const auto i = static_cast<std::size_t>(point);
+      if (surface_[i]) continue;
       fringe_[i] = near.holds(near.slotOf(cellKey(cellOf(cloud_.points[i], kFringe))));
     }
   }
@@ -560,66 +613,54 @@ class LatticeVote {
     const std::size_t n = cloud_.points.size();
     std::vector<int> seen(n, 0), slender(n, 0);
     objectOf_.assign(n, -1);
-    for (std::size_t i = 0; i < n; ++i) {
-      if (!isCandidate(static_cast<int>(i)) || isSurface(static_cast<int>(i))) continue;
-      const auto r = static_cast<std::size_t>(root(static_cast<int>(i)));
+    for (const int point : candidates_) {
+      const auto i = static_cast<std::size_t>(point);
+      if (isSurface(point)) continue;
+      const auto r = static_cast<std::size_t>(root(point));
       objectOf_[i] = static_cast<int>(r);
       seen[r] += votesSlender(i) || votesWide(i);
       slender[r] += votesSlender(i);
     }
-    objectPasses_.assign(n, 0);
+    objectPasses_.assign(n, 0);  // read only at objects' roots, which are candidates
     bool anyFailed = false;
-    for (std::size_t r = 0; r < n; ++r) {
+    for (const int object : candidates_) {
+      const auto r = static_cast<std::size_t>(object);
       objectPasses_[r] = slender[r] >= config_.minSlenderFraction * seen[r];
       anyFailed = anyFailed || (seen[r] > 0 && !objectPasses_[r]);
     }
     if (!anyFailed) return;
-    // Seen slender and wide points per cell, then each cell's verdict over its 27.
-    const float leaf = static_cast<float>(config_.joinDistance);
-    std::size_t count = 0;
-    for (std::size_t i = 0; i < n; ++i) count += objectOf_[i] >= 0;
-    CellTable table(count);
-    std::vector<int> cellOfPoint(n, -1);
-    std::vector<Cell> cells;
-    std::vector<int> slenderIn, wideIn;
-    for (std::size_t i = 0; i < n; ++i) {
+    // Seen slender and wide points per cell (the join cells: cells holding only surface points
+    // count none), then each cell's verdict over its 27.
+    joinCells();
+    const std::size_t cellCount = cellNeighbours_.size();
+    std::vector<int> slenderIn(cellCount, 0), wideIn(cellCount, 0);
+    for (const int point : candidates_) {
+      const auto i = static_cast<std::size_t>(point);
       if (objectOf_[i] < 0) continue;
-      const Cell c = cellOf(cloud_.points[i], leaf);
-      const std::uint64_t k = cellKey(c);
-      const std::size_t s = table.slotOf(k);
-      if (!table.holds(s)) {
-        table.put(s, k, static_cast<int>(cells.size()));
-        cells.push_back(c);
-        slenderIn.push_back(0);
-        wideIn.push_back(0);
-      }
-      const auto id = static_cast<std::size_t>(table.holder(s));
-      cellOfPoint[i] = static_cast<int>(id);
+      const auto id = static_cast<std::size_t>(joinCellOf_[i]);
       slenderIn[id] += votesSlender(i);
       wideIn[id] += votesWide(i);
     }
     constexpr std::uint8_t kUndecided = 2;
-    std::vector<std::uint8_t> cellVerdict(cells.size(), kUndecided);
-    for (std::size_t id = 0; id < cells.size(); ++id) {
-      int sl = 0, wi = 0;
-      for (std::int64_t dx = -1; dx <= 1; ++dx)
-        for (std::int64_t dy = -1; dy <= 1; ++dy)
-          for (std::int64_t dz = -1; dz <= 1; ++dz) {
-            const std::size_t s = table.slotOf(cellKey(cells[id][0] + dx, cells[id][1] + dy, cells[id][2] + dz));
-            if (!table.holds(s)) continue;
-            sl += slenderIn[static_cast<std::size_t>(table.holder(s))];
-            wi += wideIn[static_cast<std::size_t>(table.holder(s))];
-          }
+    std::vector<std::uint8_t> cellVerdict(cellCount, kUndecided);
+    for (std::size_t id = 0; id < cellCount; ++id) {
+      int sl = slenderIn[id], wi = wideIn[id];
+      for (const int other : cellNeighbours_[id]) {
+        if (other < 0) continue;
+        sl += slenderIn[static_cast<std::size_t>(other)];
+        wi += wideIn[static_cast<std::size_t>(other)];
+      }
       if (sl + wi >= kNeighbourhoodEvidence) cellVerdict[id] = sl >= config_.minSlenderFraction * (sl + wi);
     }
     // side: 2 for every point of a passing object (it stays whole), else the point's verdict.
     std::vector<std::uint8_t> side(n, 2);
-    for (std::size_t i = 0; i < n; ++i) {
+    for (const int point : candidates_) {
+      const auto i = static_cast<std::size_t>(point);
       if (objectOf_[i] < 0 || objectPasses_[static_cast<std::size_t>(objectOf_[i])]) continue;
-      const std::uint8_t v = cellVerdict[static_cast<std::size_t>(cellOfPoint[i])];
+      const std::uint8_t v = cellVerdict[static_cast<std::size_t>(joinCellOf_[i])];
       side[i] = v == kUndecided ? 0 : v;  // the object's own verdict: it failed
     }
-    for (std::size_t i = 0; i < n; ++i) parent_[i] = static_cast<int>(i);
+    for (const int i : candidates_) parent_[static_cast<std::size_t>(i)] = i;  // only candidates are ever joined
     for (const auto& [a, b] : links_)
       if (!isSurface(a) && !isSurface(b) && side[static_cast<std::size_t>(a)] == side[static_cast<std::size_t>(b)])
         unite(a, b);
@@ -643,29 +684,66 @@ class LatticeVote {
   // beam) are joined when they come within join_distance in 3D: one voxel grid, each occupied
   // cell joined to its occupied neighbours. take(i): whether point i joins; join(a, b): unites
   // two points' sets.
+  // take(i) holds only for candidates: the cells are the candidates' (joinCells), so each join
+  // looks up arrays, not a hash table.
   template <typename Take, typename Join>
   void joinInSpace(Take take, Join join) {
-    const float leaf = static_cast<float>(config_.joinDistance);
-    std::size_t count = 0;
-    for (std::size_t i = 0; i < cloud_.points.size(); ++i) count += take(static_cast<int>(i));
-    CellTable table(count);
-    std::vector<std::pair<Cell, int>> cells;  // each occupied cell and the point holding it
-    for (std::size_t i = 0; i < cloud_.points.size(); ++i) {
-      if (!take(static_cast<int>(i))) continue;
-      const Cell cell = cellOf(cloud_.points[i], leaf);
-      const std::uint64_t k = cellKey(cell);
-      const std::size_t s = table.slotOf(k);
-      if (!table.holds(s)) {
-        table.put(s, k, static_cast<int>(i));
-        cells.emplace_back(cell, static_cast<int>(i));
+    joinCells();
+    cellHolder_.assign(cellNeighbours_.size(), -1);  // the first point taken in each cell
+    occupied_.clear();
+    for (const int i : candidates_) {
+      if (!take(i)) continue;
+      const int cell = joinCellOf_[static_cast<std::size_t>(i)];
+      int& holder = cellHolder_[static_cast<std::size_t>(cell)];
+      if (holder < 0) {
+        holder = i;
+        occupied_.push_back(cell);
       } else {
-        join(table.holder(s), static_cast<int>(i));
+        join(holder, i);
       }
     }
-    for (const auto& [cell, here] : cells)
-      for (const auto& d : kHalfNeighbours) {
-        const std::size_t s = table.slotOf(cellKey(cell[0] + d[0], cell[1] + d[1], cell[2] + d[2]));
-        if (table.holds(s)) join(here, table.holder(s));
+    for (const int cell : occupied_) {
+      const int here = cellHolder_[static_cast<std::size_t>(cell)];
+      for (std::size_t m = 0; m < kHalfNeighbours.size(); ++m) {
+        const int other = cellNeighbours_[static_cast<std::size_t>(cell)][m];
+        if (other >= 0 && cellHolder_[static_cast<std::size_t>(other)] >= 0)
+          join(here, cellHolder_[static_cast<std::size_t>(other)]);
+      }
+    }
+  }
+
+  // The join_distance cells of all candidates, hashed once per cloud: each candidate's cell and
+  // each cell's 26 neighbours among them (the 13 of kHalfNeighbours first, then their opposites).
+  void joinCells() {
+    if (joinCellsBuilt_) return;
+    joinCellsBuilt_ = true;
+    const float leaf = static_cast<float>(config_.joinDistance);
+    joinCellOf_.assign(cloud_.points.size(), -1);
+    CellTable table(candidates_.size());
+    std::vector<Cell> cells;
+    for (const int i : candidates_) {
+      const Cell c = cellOf(cloud_.points[static_cast<std::size_t>(i)], leaf);
+      const std::uint64_t k = cellKey(c);
+      const std::size_t s = table.slotOf(k);
+      if (!table.holds(s)) {
+        table.put(s, k, static_cast<int>(cells.size()));
+        cells.push_back(c);
+      }
+      joinCellOf_[static_cast<std::size_t>(i)] = table.holder(s);
+    }
+    // Neighbourhood is symmetric: the cell at +d of `id` has `id` at -d, so 13 lookups fill 26.
+    std::array<int, 26> none;
+    none.fill(-1);
+    cellNeighbours_.assign(cells.size(), none);
+    const std::size_t half = kHalfNeighbours.size();
+    for (std::size_t id = 0; id < cells.size(); ++id)
+      for (std::size_t m = 0; m < half; ++m) {
+        const auto& d = kHalfNeighbours[m];
+        const std::size_t s = table.slotOf(cellKey(cells[id][0] + d[0], cells[id][1] + d[1], cells[id][2] + d[2]));
+        if (!table.holds(s)) continue;
+        const auto other = static_cast<std::size_t>(table.holder(s));
+        cellNeighbours_[id][m] = table.holder(s);
+        cellNeighbours_[other][half + m] = static_cast<int>(id);
       }
   }
 
@@ -680,9 +758,10 @@ class LatticeVote {
     // its lattice may be out of view, or merged with the surface it touches (a ledger under a
     // scaffold board).
     std::vector<std::uint8_t> cut(n, 0);
-    for (std::size_t i = 0; i < n; ++i) {
-      if (!isCandidate(static_cast<int>(i)) || isSurface(static_cast<int>(i))) continue;
-      const auto r = static_cast<std::size_t>(root(static_cast<int>(i)));
+    for (const int point : candidates_) {
+      const auto i = static_cast<std::size_t>(point);
+      if (isSurface(point)) continue;
+      const auto r = static_cast<std::size_t>(root(point));
       seen[r] += votesSlender(i) || votesWide(i);
       slender[r] += votesSlender(i);
       ++size[r];
@@ -690,14 +769,16 @@ class LatticeVote {
       cut[r] |= row == 0 || row == image_.height - 1 || fringe_[i];
     }
     std::vector<std::uint8_t> lattice(n, 0);
-    for (std::size_t r = 0; r < n; ++r)
+    for (const int object : candidates_) {  // roots are candidates
+      const auto r = static_cast<std::size_t>(object);
       // An object whose shape was nowhere seen cannot be told from a lattice: kept.
       lattice[r] = size[r] > 0 && slender[r] >= config_.minSlenderFraction * seen[r];
+    }
     // A part split off a failed object (a tree's trunk) is not excused from the lone-member test
     // by the view cutting it: what it is joined to is in view, and failed.
-    for (std::size_t i = 0; i < n; ++i)
-      if (objectOf_[i] >= 0 && !objectPasses_[static_cast<std::size_t>(objectOf_[i])])
-        cut[static_cast<std::size_t>(root(static_cast<int>(i)))] = 0;
+    for (const int i : candidates_)
+      if (objectOf_[static_cast<std::size_t>(i)] >= 0 && !objectPasses_[static_cast<std::size_t>(objectOf_[static_cast<std::size_t>(i)])])
+        cut[static_cast<std::size_t>(root(i))] = 0;
     if (config_.rejectLoneMembers) rejectLoneMembers(size, cut, lattice);
     std::vector<std::uint8_t> keep(n, 0);
     for (std::size_t i = 0; i < n; ++i) {
@@ -715,16 +796,23 @@ class LatticeVote {
   void rejectLoneMembers(const std::vector<int>& size, const std::vector<std::uint8_t>& cut,
                          std::vector<std::uint8_t>& lattice) {
     const std::size_t n = cloud_.points.size();
-    std::vector<int> start(n + 1, 0);
-    for (std::size_t r = 0; r < n; ++r) start[r + 1] = start[r] + (lattice[r] ? size[r] : 0);
-    std::vector<int> members(static_cast<std::size_t>(start[n]));
-    std::vector<int> fill(start.begin(), start.end() - 1);
-    for (std::size_t i = 0; i < n; ++i) {
-      if (!isCandidate(static_cast<int>(i)) || isSurface(static_cast<int>(i))) continue;
-      const auto r = static_cast<std::size_t>(root(static_cast<int>(i)));
-      if (lattice[r]) members[static_cast<std::size_t>(fill[r]++)] = static_cast<int>(i);
+    // Each lattice root's members at members[start[r] ..), roots in ascending order (roots are
+    // candidates).
+    std::vector<int> start(n, 0);
+    int total = 0;
+    for (const int r : candidates_) {
+      start[static_cast<std::size_t>(r)] = total;
+      total += lattice[static_cast<std::size_t>(r)] ? size[static_cast<std::size_t>(r)] : 0;
     }
-    for (std::size_t r = 0; r < n; ++r) {
+    std::vector<int> members(static_cast<std::size_t>(total));
+    std::vector<int> fill(start);
+    for (const int i : candidates_) {
+      if (isSurface(i)) continue;
+      const auto r = static_cast<std::size_t>(root(i));
+      if (lattice[r]) members[static_cast<std::size_t>(fill[r]++)] = i;
+    }
+    for (const int object : candidates_) {
+      const auto r = static_cast<std::size_t>(object);
       if (!lattice[r] || cut[r]) continue;
       const ClusterShape shape = clusterShape(cloud_.points, members.data() + start[r], static_cast<std::size_t>(size[r]));
       // extent[1]: across the object's main axis, in its widest other direction.
@@ -749,6 +837,14 @@ class LatticeVote {
   std::vector<int> objectOf_;                // per point: its object before splitFailedObjects (-1: none)
   std::vector<std::uint8_t> objectPasses_;   // per object root: its vote passed
   std::vector<int> line_, run_;
+  std::vector<int> lineFirst_, lineLast_;    // walkLines: per line its first and last candidate's row
+  std::vector<int> candidates_;              // the points isCandidate holds, ascending
+  std::vector<std::uint8_t> candidatePixel_;  // per pixel: it holds a candidate
+  // joinCells: per point its join_distance cell (-1: no candidate), per cell its neighbours.
+  bool joinCellsBuilt_ = false;
+  std::vector<int> joinCellOf_;
+  std::vector<std::array<int, 26>> cellNeighbours_;
+  std::vector<int> cellHolder_, occupied_;  // joinInSpace's scratch
   std::vector<float> arc_;  // length along the open run up to each of its points
   bool joining_ = false;
   bool columns_ = false;  // walking the scan's columns
