@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstdint>
 
+#include <Eigen/Geometry>
+
 #include "trellis/core/Rng.hpp"
 #include "trellis/segmenter/CellIndex.hpp"
 #include "trellis/segmenter/ClusterShape.hpp"
@@ -133,6 +135,19 @@ constexpr std::array<std::array<int, 3>, 13> kHalfNeighbours = {{{1, -1, -1}, {1
                                                                  {0, 1, -1},  {0, 1, 0},  {0, 1, 1},
                                                                  {0, 0, 1}}};
 
+// The cells up to two away along each axis (5 x 5 x 5 less the centre) on one side of a cell:
+// with the other half they make the 124 joinWithin compares, each pair once.
+constexpr std::array<std::array<int, 3>, 62> halfReach() {
+  std::array<std::array<int, 3>, 62> half{};
+  std::size_t k = 0;
+  for (int dx = -2; dx <= 2; ++dx)
+    for (int dy = -2; dy <= 2; ++dy)
+      for (int dz = -2; dz <= 2; ++dz)
+        if (dx > 0 || (dx == 0 && (dy > 0 || (dy == 0 && dz > 0)))) half[k++] = {dx, dy, dz};
+  return half;
+}
+constexpr std::array<std::array<int, 3>, 62> kHalfReach = halfReach();
+
 class LatticeVote {
  public:
   LatticeVote(const LabelledCloud& cloud, const ScanGrid& grid, const std::vector<std::uint8_t>& candidate,
@@ -157,8 +172,7 @@ class LatticeVote {
     markFringe();
     for (const auto& [a, b] : links_)
       if (!isSurface(a) && !isSurface(b)) unite(a, b);
-    joinInSpace([this](int i) { return candidateHere_[static_cast<std::size_t>(i)] && !isSurface(i); },
-                [this](int a, int b) { unite(a, b); });
+    joinWithin([this](int i) { return candidateHere_[static_cast<std::size_t>(i)] && !isSurface(i); });
     splitFailedObjects();
     return keepLatticeObjects();
   }
@@ -623,9 +637,10 @@ class LatticeVote {
     for (const auto& [a, b] : links_)
       if (!isSurface(a) && !isSurface(b) && side[static_cast<std::size_t>(a)] == side[static_cast<std::size_t>(b)])
         unite(a, b);
-    for (const std::uint8_t which : {std::uint8_t{0}, std::uint8_t{1}, std::uint8_t{2}})
-      joinInSpace([&](int i) { return objectOf_[static_cast<std::size_t>(i)] >= 0 && side[static_cast<std::size_t>(i)] == which; },
-                  [this](int a, int b) { unite(a, b); });
+    for (const std::uint8_t which : {std::uint8_t{0}, std::uint8_t{1}})
+      joinWithin([&](int i) { return objectOf_[static_cast<std::size_t>(i)] >= 0 && side[static_cast<std::size_t>(i)] == which; });
+    joinInSpace([&](int i) { return objectOf_[static_cast<std::size_t>(i)] >= 0 && side[static_cast<std::size_t>(i)] == 2; },
+                [this](int a, int b) { unite(a, b); });
   }
 
   int root(int a) {
@@ -639,10 +654,11 @@ class LatticeVote {
     if (a != b) parent_[static_cast<std::size_t>(std::max(a, b))] = std::min(a, b);
   }
 
-  // Pieces of one object split in the image by something in front of them (a post across a
-  // beam) are joined when they come within join_distance in 3D: one voxel grid, each occupied
-  // cell joined to its occupied neighbours. take(i): whether point i joins; join(a, b): unites
-  // two points' sets.
+  // Pieces of a surface cut apart in the image by the members in front of it are joined when
+  // they come near in 3D: one voxel grid of join_distance, each occupied cell joined to its
+  // occupied neighbours (so pieces up to about 3 x join_distance apart join: a deck's pieces lie
+  // a member's width apart, and a generous join only makes a surface more whole). take(i):
+  // whether point i joins; join(a, b): unites two points' sets.
   template <typename Take, typename Join>
   void joinInSpace(Take take, Join join) {
     const float leaf = static_cast<float>(config_.joinDistance);
@@ -666,6 +682,73 @@ class LatticeVote {
       for (const auto& d : kHalfNeighbours) {
         const std::size_t s = table.slotOf(cellKey(cell[0] + d[0], cell[1] + d[1], cell[2] + d[2]));
         if (table.holds(s)) join(here, table.holder(s));
+      }
+  }
+
+  // Pieces of one object split in the image by something in front of them (a post cut in two by
+  // a beam) are joined when two of their points come within join_distance in 3D - point to
+  // point: whole cells of join_distance joined to their 26 neighbours reach up to 3.5 x as far,
+  // and joined a trunk 0.6-1 m beside a tower's leg, or a lamp post beside a fence, to it.
+  // Points are binned in cells of side join_distance / sqrt(3), so any two in one cell are
+  // within join_distance and one set at once; a pair within join_distance lies in cells at most
+  // two apart along each axis, and two such cells are compared only when their sets still
+  // differ and their points' boxes come that close. take(i): whether point i joins.
+  template <typename Take>
+  void joinWithin(Take take) {
+    const float reach = static_cast<float>(config_.joinDistance);
+    const float reach2 = reach * reach;
+    const float leaf = reach / 1.7321f;  // a hair under reach / sqrt(3): a cell's diagonal stays within reach
+    const std::size_t n = cloud_.points.size();
+    std::size_t count = 0;
+    for (std::size_t i = 0; i < n; ++i) count += take(static_cast<int>(i));
+    if (count == 0) return;
+    CellTable table(count);
+    std::vector<Cell> cells;
+    std::vector<int> cellOfPoint(n, -1);
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!take(static_cast<int>(i))) continue;
+      const Cell c = cellOf(cloud_.points[i], leaf);
+      const std::uint64_t k = cellKey(c);
+      const std::size_t s = table.slotOf(k);
+      if (!table.holds(s)) {
+        table.put(s, k, static_cast<int>(cells.size()));
+        cells.push_back(c);
+      }
+      cellOfPoint[i] = table.holder(s);
+    }
+    // Each cell's points contiguous (a counting sort), its box, and all of them one set.
+    std::vector<int> start(cells.size() + 1, 0), order(count);
+    for (std::size_t i = 0; i < n; ++i)
+      if (cellOfPoint[i] >= 0) ++start[static_cast<std::size_t>(cellOfPoint[i]) + 1];
+    for (std::size_t c = 0; c < cells.size(); ++c) start[c + 1] += start[c];
+    std::vector<int> fill(start.begin(), start.end() - 1);
+    std::vector<Eigen::AlignedBox3f> box(cells.size());
+    for (std::size_t i = 0; i < n; ++i) {
+      if (cellOfPoint[i] < 0) continue;
+      const auto c = static_cast<std::size_t>(cellOfPoint[i]);
+      order[static_cast<std::size_t>(fill[c]++)] = static_cast<int>(i);
+      box[c].extend(cloud_.points[i]);
+      unite(order[static_cast<std::size_t>(start[c])], static_cast<int>(i));
+    }
+    // Whether some point of cell a is within reach of some point of cell b.
+    const auto touch = [&](std::size_t a, std::size_t b) {
+      for (int x = start[a]; x < start[a + 1]; ++x) {
+        const Eigen::Vector3f& p = at(order[static_cast<std::size_t>(x)]);
+        if (box[b].squaredExteriorDistance(p) > reach2) continue;
+        for (int y = start[b]; y < start[b + 1]; ++y)
+          if ((p - at(order[static_cast<std::size_t>(y)])).squaredNorm() <= reach2) return true;
+      }
+      return false;
+    };
+    for (std::size_t c = 0; c < cells.size(); ++c)
+      for (const auto& d : kHalfReach) {
+        const std::size_t s = table.slotOf(cellKey(cells[c][0] + d[0], cells[c][1] + d[1], cells[c][2] + d[2]));
+        if (!table.holds(s)) continue;
+        const auto other = static_cast<std::size_t>(table.holder(s));
+        const int here = order[static_cast<std::size_t>(start[c])], there = order[static_cast<std::size_t>(start[other])];
+        if (root(here) == root(there)) continue;
+        if (box[c].squaredExteriorDistance(box[other]) > reach2) continue;
+        if (touch(c, other)) unite(here, there);
       }
   }
 
