@@ -6,6 +6,8 @@
 #include <cstdint>
 #include <cstring>
 
+#include <Eigen/Geometry>
+
 #include "trellis/core/Rng.hpp"
 #include "trellis/segmenter/CellIndex.hpp"
 #include "trellis/segmenter/ClusterShape.hpp"
@@ -136,6 +138,7 @@ constexpr std::array<std::array<int, 3>, 13> kHalfNeighbours = {{{1, -1, -1}, {1
                                                                  {0, 1, -1},  {0, 1, 0},  {0, 1, 1},
                                                                  {0, 0, 1}}};
 
+
 class LatticeVote {
  public:
   LatticeVote(const LabelledCloud& cloud, const ScanGrid& grid, const std::vector<std::uint8_t>& candidate,
@@ -173,8 +176,7 @@ class LatticeVote {
     markFringe();
     for (const auto& [a, b] : links_)
       if (!isSurface(a) && !isSurface(b)) unite(a, b);
-    joinInSpace([this](int i) { return candidateHere_[static_cast<std::size_t>(i)] && !isSurface(i); },
-                [this](int a, int b) { unite(a, b); });
+    joinWithin([this](int i) { return candidateHere_[static_cast<std::size_t>(i)] && !isSurface(i); });
     splitFailedObjects();
     return keepLatticeObjects();
   }
@@ -664,9 +666,13 @@ class LatticeVote {
     for (const auto& [a, b] : links_)
       if (!isSurface(a) && !isSurface(b) && side[static_cast<std::size_t>(a)] == side[static_cast<std::size_t>(b)])
         unite(a, b);
-    for (const std::uint8_t which : {std::uint8_t{0}, std::uint8_t{1}, std::uint8_t{2}})
-      joinInSpace([&](int i) { return objectOf_[static_cast<std::size_t>(i)] >= 0 && side[static_cast<std::size_t>(i)] == which; },
-                  [this](int a, int b) { unite(a, b); });
+    for (const std::uint8_t which : {std::uint8_t{0}, std::uint8_t{1}})
+      joinWithin([&](int i) { return objectOf_[static_cast<std::size_t>(i)] >= 0 && side[static_cast<std::size_t>(i)] == which; });
+    // Passing objects are joined by the wider cell join: a piece of a member cut off by an
+    // occluder (more than join_distance of it hidden) is taken in by the lattice beside it, which
+    // has passed (point to point here cost pylon and transmission_tower recall).
+    joinInSpace([&](int i) { return objectOf_[static_cast<std::size_t>(i)] >= 0 && side[static_cast<std::size_t>(i)] == 2; },
+                [this](int a, int b) { unite(a, b); });
   }
 
   int root(int a) {
@@ -680,12 +686,12 @@ class LatticeVote {
     if (a != b) parent_[static_cast<std::size_t>(std::max(a, b))] = std::min(a, b);
   }
 
-  // Pieces of one object split in the image by something in front of them (a post across a
-  // beam) are joined when they come within join_distance in 3D: one voxel grid, each occupied
-  // cell joined to its occupied neighbours. take(i): whether point i joins; join(a, b): unites
-  // two points' sets.
-  // take(i) holds only for candidates: the cells are the candidates' (joinCells), so each join
-  // looks up arrays, not a hash table.
+  // Pieces of a surface cut apart in the image by the members in front of it are joined when
+  // they come near in 3D: one voxel grid of join_distance, each occupied cell joined to its
+  // occupied neighbours, so pieces up to about 3 x join_distance apart join (a deck's pieces lie
+  // a member's width apart). take(i): whether point i joins, only ever candidates: the cells are
+  // the candidates' (joinCells), so each join looks up arrays, not a hash table; join(a, b):
+  // unites two points' sets.
   template <typename Take, typename Join>
   void joinInSpace(Take take, Join join) {
     joinCells();
@@ -744,6 +750,123 @@ class LatticeVote {
         const auto other = static_cast<std::size_t>(table.holder(s));
         cellNeighbours_[id][m] = table.holder(s);
         cellNeighbours_[other][half + m] = static_cast<int>(id);
+      }
+  }
+
+  // Pieces of one object split in the image by something in front of them (a post cut in two by
+  // a beam) are joined when two of their points come within join_distance in 3D - point to
+  // point: whole cells of join_distance joined to their 26 neighbours reach up to 3.5 x as far,
+  // and joined a trunk 0.6-1 m beside a tower's leg, or a lamp post beside a fence, to it.
+  // The cells are reachCells' (side join_distance / sqrt(3)): any two points taken in one cell
+  // are within join_distance and one set at once; a pair within join_distance lies in cells at
+  // most two apart along each axis, and two such cells are compared only when their sets still
+  // differ and the boxes of their points taken come that close. take(i): whether point i joins,
+  // only ever candidates off every surface.
+  template <typename Take>
+  void joinWithin(Take take) {
+    reachCells();
+    const float reach = static_cast<float>(config_.joinDistance);
+    const float reach2 = reach * reach;
+    const std::size_t cellCount = reachCellCount_;
+    // Each cell's points taken, contiguous (a counting sort), their box, and all of them one set.
+    std::vector<int> start(cellCount + 1, 0);
+    std::size_t count = 0;
+    for (const int i : candidates_) {
+      if (!take(i)) continue;
+      ++start[static_cast<std::size_t>(reachCellOf_[static_cast<std::size_t>(i)]) + 1];
+      ++count;
+    }
+    if (count == 0) return;
+    for (std::size_t c = 0; c < cellCount; ++c) start[c + 1] += start[c];
+    std::vector<int> order(count), fill(start.begin(), start.end() - 1);
+    std::vector<Eigen::AlignedBox3f> box(cellCount);
+    for (const int point : candidates_) {
+      if (!take(point)) continue;
+      const auto c = static_cast<std::size_t>(reachCellOf_[static_cast<std::size_t>(point)]);
+      order[static_cast<std::size_t>(fill[c]++)] = point;
+      box[c].extend(at(point));
+      unite(order[static_cast<std::size_t>(start[c])], point);
+    }
+    // Whether some point of cell a is within reach of some point of cell b.
+    const auto touch = [&](std::size_t a, std::size_t b) {
+      for (int x = start[a]; x < start[a + 1]; ++x) {
+        const Eigen::Vector3f& p = at(order[static_cast<std::size_t>(x)]);
+        if (box[b].squaredExteriorDistance(p) > reach2) continue;
+        for (int y = start[b]; y < start[b + 1]; ++y)
+          if ((p - at(order[static_cast<std::size_t>(y)])).squaredNorm() <= reach2) return true;
+      }
+      return false;
+    };
+    for (const auto& [a, b] : reachPairs_) {
+      const auto c = static_cast<std::size_t>(a), other = static_cast<std::size_t>(b);
+      if (start[c] == start[c + 1] || start[other] == start[other + 1]) continue;
+      const int here = order[static_cast<std::size_t>(start[c])], there = order[static_cast<std::size_t>(start[other])];
+      if (root(here) == root(there)) continue;
+      if (box[c].squaredExteriorDistance(box[other]) > reach2) continue;
+      if (touch(c, other)) unite(here, there);
+    }
+  }
+
+  // joinWithin's cells (side a hair under join_distance / sqrt(3), so that a cell's diagonal
+  // stays within join_distance) of the candidates not on a surface, once per cloud, numbered in
+  // (x, y, z) order, and the pairs of occupied cells at most two apart along each axis (each
+  // pair once). In that order the cells at (x + dx, y + dy, z - 2 ... z + 2) are a run, and the
+  // run's start only moves on as the cell does: one sweep per (dx, dy), no hashing.
+  void reachCells() {
+    if (reachBuilt_) return;
+    reachBuilt_ = true;
+    const float leaf = static_cast<float>(config_.joinDistance) / 1.7321f;
+    reachCellOf_.assign(cloud_.points.size(), -1);
+    CellTable table(candidates_.size());
+    std::vector<Cell> found;
+    for (const int i : candidates_) {
+      if (isSurface(i)) continue;  // a surface joins no object
+      const Cell c = cellOf(at(i), leaf);
+      const std::uint64_t k = cellKey(c);
+      const std::size_t s = table.slotOf(k);
+      if (!table.holds(s)) {
+        table.put(s, k, static_cast<int>(found.size()));
+        found.push_back(c);
+      }
+      reachCellOf_[static_cast<std::size_t>(i)] = table.holder(s);
+    }
+    // Keys whose order is (x, y, z) order: each index offset to be non-negative, 21 bits each.
+    const auto ordered = [](std::int64_t x, std::int64_t y, std::int64_t z) {
+      constexpr std::int64_t kOffset = 1 << 20;
+      return (static_cast<std::uint64_t>(x + kOffset) << 42) | (static_cast<std::uint64_t>(y + kOffset) << 21) |
+             static_cast<std::uint64_t>(z + kOffset);
+    };
+    std::vector<std::pair<std::uint64_t, int>> byKey(found.size());
+    for (std::size_t c = 0; c < found.size(); ++c) byKey[c] = {ordered(found[c][0], found[c][1], found[c][2]), static_cast<int>(c)};
+    std::sort(byKey.begin(), byKey.end());
+    std::vector<int> rank(found.size());
+    std::vector<std::uint64_t> keys(found.size());
+    std::vector<Cell> cells(found.size());
+    for (std::size_t r = 0; r < byKey.size(); ++r) {
+      keys[r] = byKey[r].first;
+      cells[r] = found[static_cast<std::size_t>(byKey[r].second)];
+      rank[static_cast<std::size_t>(byKey[r].second)] = static_cast<int>(r);
+    }
+    for (const int i : candidates_) {
+      int& cell = reachCellOf_[static_cast<std::size_t>(i)];
+      if (cell >= 0) cell = rank[static_cast<std::size_t>(cell)];
+    }
+    reachCellCount_ = cells.size();
+    reachPairs_.clear();
+    const int count = static_cast<int>(cells.size());
+    for (int dx = 0; dx <= 2; ++dx)
+      for (int dy = -2; dy <= 2; ++dy) {
+        if (dx == 0 && dy < 0) continue;  // the other half
+        int from = 0;
+        for (int c = 0; c < count; ++c) {
+          const Cell& here = cells[static_cast<std::size_t>(c)];
+          const std::uint64_t lowest = ordered(here[0] + dx, here[1] + dy, here[2] - 2);
+          const std::uint64_t highest = ordered(here[0] + dx, here[1] + dy, here[2] + 2);
+          if (dx == 0 && dy == 0) from = c + 1;  // the same column: the cells above this one
+          else
+            while (from < count && keys[static_cast<std::size_t>(from)] < lowest) ++from;
+          for (int q = from; q < count && keys[static_cast<std::size_t>(q)] <= highest; ++q) reachPairs_.emplace_back(c, q);
+        }
       }
   }
 
@@ -845,6 +968,11 @@ class LatticeVote {
   std::vector<int> joinCellOf_;
   std::vector<std::array<int, 26>> cellNeighbours_;
   std::vector<int> cellHolder_, occupied_;  // joinInSpace's scratch
+  // reachCells: per point its joinWithin cell (-1: none), the cells' count, the pairs to compare.
+  bool reachBuilt_ = false;
+  std::vector<int> reachCellOf_;
+  std::size_t reachCellCount_ = 0;
+  std::vector<std::pair<int, int>> reachPairs_;
   std::vector<float> arc_;  // length along the open run up to each of its points
   bool joining_ = false;
   bool columns_ = false;  // walking the scan's columns

@@ -156,6 +156,30 @@ TEST(LatticeObjects, LoneMembersAreNotLattices) {
   }
 }
 
+// Objects are joined point to point within join_distance (0.3 m): a lamp post 0.32 m beside a
+// lattice's last post, in the next 0.3 m cell, is its own object - a lone member, rejected. (Cells
+// joined to their neighbours joined it to the lattice, which kept it.)
+TEST(LatticeObjects, PiecesFartherApartThanTheJoinDistanceAreNotJoined) {
+  const float ground = -1.8f;
+  std::vector<trellis::test::Box> boxes;
+  for (const float y : {-1.5f, 0.0f, 1.5f})  // three posts 6 m out, clear of the view's bottom row
+    boxes.push_back({{5.9f, y - 0.1f, ground}, {6.1f, y + 0.1f, ground + 4.0f}});
+  for (const float z : {1.0f, 2.8f}) boxes.push_back({{5.9f, -1.5f, ground + z}, {6.1f, 1.5f, ground + z + 0.2f}});
+  boxes.push_back({{5.91f, 1.92f, ground}, {6.09f, 2.09f, ground + 3.0f}, 6});  // the lamp post, class other
+  const trellis::LabelledCloud cloud = trellis::test::scanScene(boxes, {}, -ground, 1);
+  const std::vector<std::uint8_t> candidate = offTheGround(cloud);
+  const std::vector<std::uint8_t> kept = latticeObjects(cloud, scanGridOf(cloud, ObjectConfig{}), candidate, ObjectConfig{});
+  std::size_t structure = 0, structureKept = 0, post = 0, postKept = 0;
+  for (std::size_t i = 0; i < cloud.points.size(); ++i) {
+    if (!candidate[i]) continue;
+    (cloud.classes[i] == kStructure ? structure : post) += 1;
+    (cloud.classes[i] == kStructure ? structureKept : postKept) += kept[i];
+  }
+  ASSERT_GT(post, 100u);
+  EXPECT_GT(static_cast<double>(structureKept), 0.9 * static_cast<double>(structure));
+  EXPECT_EQ(postKept, 0u);
+}
+
 TEST(LatticeObjects, WideObjectsFailWhateverTheirRange) {
   // With a 10 m "member" width crowns pass as lattice; with 5 cm the 0.2 m bars fail.
   const trellis::LabelledCloud cloud = trellis::test::scanBarsAndCrowns();
@@ -190,7 +214,10 @@ TEST(LatticeObjects, DenseCloudsAreProjectedFirst) {
   shuffled.height = 1;
   const std::vector<std::uint8_t> candidate = offTheGround(shuffled);
   const Kept kept = keptFractions(shuffled, candidate, latticeObjects(shuffled, scanGridOf(shuffled, ObjectConfig{}), candidate, ObjectConfig{}));
-  EXPECT_GT(kept.structure, 0.97);
+  // Projected, the grid's phase is estimated and a pixel may hold two returns (the nearer decides
+  // for both), so a few bar pieces are cut off from their bar by more than join_distance and fail
+  // alone: nearly all, not all (the organized scan keeps all).
+  EXPECT_GT(kept.structure, 0.96);
   EXPECT_LT(kept.tree, 0.03);
 }
 
