@@ -176,7 +176,7 @@ class LatticeVote {
     markFringe();
     for (const auto& [a, b] : links_)
       if (!isSurface(a) && !isSurface(b)) unite(a, b);
-    joinWithin([this](int i) { return candidateHere_[static_cast<std::size_t>(i)] && !isSurface(i); });
+    joinObjects([this](int i) { return candidateHere_[static_cast<std::size_t>(i)] && !isSurface(i); });
     splitFailedObjects();
     return keepLatticeObjects();
   }
@@ -188,11 +188,12 @@ class LatticeVote {
     walkLines(kDirections[1], false);
     // Only seen points vote, as in the object test: slender, or wide both ways. A member next to
     // the sensor cut by the field of view or by an occluder is neither, and is no evidence that
-    // the band is ground.
+    // the band is ground. In a projected dense cloud an empty pixel says nothing, so a thinned
+    // ground (the authors' 25k cut) is mostly neither too: there every point votes.
     std::size_t seen = 0, slender = 0;
     for (const int i : candidates_) {
       const bool isSlender = slender_[static_cast<std::size_t>(i)] != 0;
-      seen += isSlender || wideDirections_[static_cast<std::size_t>(i)] >= 2;
+      seen += isSlender || wideDirections_[static_cast<std::size_t>(i)] >= 2 || !image_.emptyIsSky;
       slender += isSlender;
     }
     return seen > 0 ? static_cast<double>(slender) / static_cast<double>(seen) : 0.0;
@@ -667,7 +668,7 @@ class LatticeVote {
       if (!isSurface(a) && !isSurface(b) && side[static_cast<std::size_t>(a)] == side[static_cast<std::size_t>(b)])
         unite(a, b);
     for (const std::uint8_t which : {std::uint8_t{0}, std::uint8_t{1}})
-      joinWithin([&](int i) { return objectOf_[static_cast<std::size_t>(i)] >= 0 && side[static_cast<std::size_t>(i)] == which; });
+      joinObjects([&](int i) { return objectOf_[static_cast<std::size_t>(i)] >= 0 && side[static_cast<std::size_t>(i)] == which; });
     // Passing objects are joined by the wider cell join: a piece of a member cut off by an
     // occluder (more than join_distance of it hidden) is taken in by the lattice beside it, which
     // has passed (point to point here cost pylon and transmission_tower recall).
@@ -751,6 +752,18 @@ class LatticeVote {
         cellNeighbours_[id][m] = table.holder(s);
         cellNeighbours_[other][half + m] = static_cast<int>(id);
       }
+  }
+
+  // An organized scan's pieces join point to point (joinWithin). A projected dense cloud's join
+  // cell to cell (joinInSpace): its estimated grid and its pixels lost to collisions break the
+  // runs' links that hold a member together in an organized scan, and left to a point join its
+  // members' pieces were lost (the authors' 25k cut: recall 0.938 -> 0.927).
+  template <typename Take>
+  void joinObjects(Take take) {
+    if (image_.emptyIsSky)
+      joinWithin(take);
+    else
+      joinInSpace(take, [this](int a, int b) { unite(a, b); });
   }
 
   // Pieces of one object split in the image by something in front of them (a post cut in two by

@@ -214,10 +214,7 @@ TEST(LatticeObjects, DenseCloudsAreProjectedFirst) {
   shuffled.height = 1;
   const std::vector<std::uint8_t> candidate = offTheGround(shuffled);
   const Kept kept = keptFractions(shuffled, candidate, latticeObjects(shuffled, scanGridOf(shuffled, ObjectConfig{}), candidate, ObjectConfig{}));
-  // Projected, the grid's phase is estimated and a pixel may hold two returns (the nearer decides
-  // for both), so a few bar pieces are cut off from their bar by more than join_distance and fail
-  // alone: nearly all, not all (the organized scan keeps all).
-  EXPECT_GT(kept.structure, 0.96);
+  EXPECT_GT(kept.structure, 0.97);
   EXPECT_LT(kept.tree, 0.03);
 }
 
