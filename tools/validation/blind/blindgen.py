@@ -41,6 +41,32 @@ class Terrain:
         return s
 
 
+def triangular_column(lat, corner, panels, z0, panel, leg, bracing, first_strut=0):
+    """A triangular lattice column of `panels` panels of height `panel` from z0: nodes
+    <level><a|b|c> at corner(k, z), legs (profile `leg`, part 1), struts round every level from
+    `first_strut` up (part 2, the lattice's default profile) and face bracing (part 3): 'zigzag'
+    (one diagonal per face and panel, alternating) or 'x' (both)."""
+    for i in range(panels + 1):
+        for k in range(3):
+            lat.node(f"{i}{'abc'[k]}", corner(k, z0 + i * panel))
+    for i in range(panels):
+        for k in range(3):
+            lat.member(f"{i}{'abc'[k]}", f"{i + 1}{'abc'[k]}", profile=leg, part=1)
+    for i in range(first_strut, panels + 1):
+        for k in range(3):
+            lat.member(f"{i}{'abc'[k]}", f"{i}{'abc'[(k + 1) % 3]}", part=2)
+    for i in range(panels):
+        for k in range(3):
+            a, b = "abc"[k], "abc"[(k + 1) % 3]
+            if bracing == "x":
+                lat.member(f"{i}{a}", f"{i + 1}{b}", part=3)
+                lat.member(f"{i}{b}", f"{i + 1}{a}", part=3)
+            elif i % 2 == 0:
+                lat.member(f"{i}{a}", f"{i + 1}{b}", part=3)
+            else:
+                lat.member(f"{i}{b}", f"{i + 1}{a}", part=3)
+
+
 def extend_to_ground(a, b, terrain, sink=0.15):
     """The point on the line b -> a (continued past a) where it meets the ground, `sink` below it."""
     d = [b[i] - a[i] for i in range(3)]

@@ -6,7 +6,7 @@
 import math
 
 from blindgen import (Comment, Flow, Lattice, Terrain, box, crates, generator_line, ground_box,
-                      path, profile, trees, uniform, write_scene)
+                      path, profile, trees, triangular_column, uniform, write_scene)
 
 T = Terrain([160, 160], [200, 200], slope=(0.035, -0.02),
             bumps=[(-18, 10, 1.4, 7), (22, 16, -1.0, 8), (10, -25, 1.8, 9), (-30, -20, 1.2, 10),
@@ -27,22 +27,7 @@ def corner(k, z):
 
 lat = Lattice(**{"class": "structure", "reflectivity": 0.55, "profile": LACE, "joints": False})
 lat.comment("legs 64 mm tubes; horizontals and zig-zag diagonals 32 mm round bar, 1.25 m panels")
-for i in range(PANELS + 1):
-    for k in range(3):
-        lat.node(f"{i}{'abc'[k]}", corner(k, Z0 + i * PANEL))
-for i in range(PANELS):
-    for k in range(3):
-        lat.member(f"{i}{'abc'[k]}", f"{i + 1}{'abc'[k]}", profile=LEG, part=1)
-for i in range(PANELS + 1):
-    for k in range(3):
-        lat.member(f"{i}{'abc'[k]}", f"{i}{'abc'[(k + 1) % 3]}", part=2)
-for i in range(PANELS):
-    for k in range(3):
-        c, n = "abc"[k], "abc"[(k + 1) % 3]
-        if i % 2 == 0:
-            lat.member(f"{i}{c}", f"{i + 1}{n}", part=3)
-        else:
-            lat.member(f"{i}{n}", f"{i + 1}{c}", part=3)
+triangular_column(lat, corner, PANELS, Z0, PANEL, LEG, "zigzag")
 objs = [dict(lat.obj(), name="mast")]
 objs.append(Comment("base plinth (other)"))
 objs.append(box([0, 0, Z0 - 0.3], [1.6, 1.6, 0.6], reflectivity=0.35))

@@ -5,8 +5,8 @@
 # Rerun: /usr/bin/python3 tools/validation/blind/gen_rooftop_telecom.py   (or tools/validation/make-all.sh)
 import math
 
-from blindgen import (Comment, Flow, Lattice, box, generator_line, path, profile, trees, uniform,
-                      write_scene)
+from blindgen import (Comment, Flow, Lattice, box, generator_line, path, profile, trees,
+                      triangular_column, uniform, write_scene)
 
 ROOF = 0.0                        # the roof's surface; the street (the ground) is 18 m below
 FACE, PANEL, PANELS = 1.4, 1.5, 10
@@ -26,20 +26,7 @@ def corner(k, z):
 
 lat = Lattice(**{"class": "structure", "reflectivity": 0.5, "profile": BRACE, "joints": False})
 lat.comment("mast: 89 mm tube legs, L 50 horizontals and X braces, 10 panels of 1.5 m, 1.4 m faces")
-for i in range(PANELS + 1):
-    for k in range(3):
-        lat.node(f"{i}{'abc'[k]}", corner(k, Z0 + i * PANEL))
-for i in range(PANELS):
-    for k in range(3):
-        lat.member(f"{i}{'abc'[k]}", f"{i + 1}{'abc'[k]}", profile=LEG, part=1)
-for i in range(1, PANELS + 1):
-    for k in range(3):
-        lat.member(f"{i}{'abc'[k]}", f"{i}{'abc'[(k + 1) % 3]}", part=2)
-for i in range(PANELS):
-    for k in range(3):
-        a, b = "abc"[k], "abc"[(k + 1) % 3]
-        lat.member(f"{i}{a}", f"{i + 1}{b}", part=3)
-        lat.member(f"{i}{b}", f"{i + 1}{a}", part=3)
+triangular_column(lat, corner, PANELS, Z0, PANEL, LEG, "x", first_strut=1)
 lat.comment("grillage: I 200 x 300 beams on the roof under the legs (two along x, two across)")
 ya, yb = corner(0, 0)[1], corner(1, 0)[1]
 zg = ROOF + 0.1 + 0.15
