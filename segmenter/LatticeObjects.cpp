@@ -138,7 +138,6 @@ constexpr std::array<std::array<int, 3>, 13> kHalfNeighbours = {{{1, -1, -1}, {1
                                                                  {0, 1, -1},  {0, 1, 0},  {0, 1, 1},
                                                                  {0, 0, 1}}};
 
-
 class LatticeVote {
  public:
   LatticeVote(const LabelledCloud& cloud, const ScanGrid& grid, const std::vector<std::uint8_t>& candidate,
@@ -719,25 +718,35 @@ class LatticeVote {
     }
   }
 
-  // The join_distance cells of all candidates, hashed once per cloud: each candidate's cell and
-  // each cell's 26 neighbours among them (the 13 of kHalfNeighbours first, then their opposites).
-  void joinCells() {
-    if (joinCellsBuilt_) return;
-    joinCellsBuilt_ = true;
-    const float leaf = static_cast<float>(config_.joinDistance);
-    joinCellOf_.assign(cloud_.points.size(), -1);
-    CellTable table(candidates_.size());
+  // The cells of side `leaf` holding the candidates that take(i) accepts, in order of first use:
+  // each such candidate's cell id in cellOfPoint (-1 for every other point), and the ids by key
+  // in `table` (sized for the candidates).
+  template <typename Take>
+  std::vector<Cell> binCandidates(float leaf, Take take, CellTable& table, std::vector<int>& cellOfPoint) const {
+    cellOfPoint.assign(cloud_.points.size(), -1);
     std::vector<Cell> cells;
     for (const int i : candidates_) {
-      const Cell c = cellOf(cloud_.points[static_cast<std::size_t>(i)], leaf);
+      if (!take(i)) continue;
+      const Cell c = cellOf(at(i), leaf);
       const std::uint64_t k = cellKey(c);
       const std::size_t s = table.slotOf(k);
       if (!table.holds(s)) {
         table.put(s, k, static_cast<int>(cells.size()));
         cells.push_back(c);
       }
-      joinCellOf_[static_cast<std::size_t>(i)] = table.holder(s);
+      cellOfPoint[static_cast<std::size_t>(i)] = table.holder(s);
     }
+    return cells;
+  }
+
+  // The join_distance cells of all candidates, hashed once per cloud: each candidate's cell and
+  // each cell's 26 neighbours among them (the 13 of kHalfNeighbours first, then their opposites).
+  void joinCells() {
+    if (joinCellsBuilt_) return;
+    joinCellsBuilt_ = true;
+    const float leaf = static_cast<float>(config_.joinDistance);
+    CellTable table(candidates_.size());
+    const std::vector<Cell> cells = binCandidates(leaf, [](int) { return true; }, table, joinCellOf_);
     // Neighbourhood is symmetric: the cell at +d of `id` has `id` at -d, so 13 lookups fill 26.
     std::array<int, 26> none;
     none.fill(-1);
@@ -829,20 +838,9 @@ class LatticeVote {
     if (reachBuilt_) return;
     reachBuilt_ = true;
     const float leaf = static_cast<float>(config_.joinDistance) / 1.7321f;
-    reachCellOf_.assign(cloud_.points.size(), -1);
     CellTable table(candidates_.size());
-    std::vector<Cell> found;
-    for (const int i : candidates_) {
-      if (isSurface(i)) continue;  // a surface joins no object
-      const Cell c = cellOf(at(i), leaf);
-      const std::uint64_t k = cellKey(c);
-      const std::size_t s = table.slotOf(k);
-      if (!table.holds(s)) {
-        table.put(s, k, static_cast<int>(found.size()));
-        found.push_back(c);
-      }
-      reachCellOf_[static_cast<std::size_t>(i)] = table.holder(s);
-    }
+    // A surface joins no object.
+    const std::vector<Cell> found = binCandidates(leaf, [this](int i) { return !isSurface(i); }, table, reachCellOf_);
     // Keys whose order is (x, y, z) order: each index offset to be non-negative, 21 bits each.
     const auto ordered = [](std::int64_t x, std::int64_t y, std::int64_t z) {
       constexpr std::int64_t kOffset = 1 << 20;
