@@ -10,14 +10,16 @@
 # Usage: tools/segment-scenes.sh [--config NAME|FILE] [--implementation fast|reference]
 #                                [--count N] [--seed S] [--threads T] [--out DIR]
 #                                [--sensor FILE]   (sensors/..., from the repository root)
-#                                [--scenes "a b ..."] [--suite validation|holdout|final|blind]
+#                                [--scenes "a b ..."] [--suite validation|holdout|final|blind|unseen]
 # --scenes takes scene names (pylon = scenes/pylon.yaml), paths to scene YAML files
 # (scenes/validation/mast_square_x.yaml) and folders (every *.yaml directly inside, not
 # recursive). --suite validation is every scene in scenes/validation/ (not its holdout/);
 # --suite holdout is scenes/validation/holdout/ (see scenes/validation/README.md before using
 # it); --suite final is scenes/validation/final/, the unseen set of the last session (now seen);
-# --suite blind is scenes/validation/blind/, the unseen set: do not run it until the segmenter's
-# design is frozen, then once at the end of a design round (scenes/validation/blind/README.md).
+# --suite blind is scenes/validation/blind/, the unseen set of the first 2026-12-21 session (run
+# once at its end, seen since); --suite unseen is scenes/validation/unseen/, the unseen set: do not
+# run it until the segmenter's design is frozen, then once at the end of a design round
+# (scenes/validation/unseen/README.md).
 # --scenes and --suite may be given together and repeated; the lists are joined.
 # Defaults: improved, fast, 50 clouds, seed 99, all cores, out/segment-scenes,
 # scenes eval_reticular truss_orthogonal truss_crossed pylon. TRELLIS=path picks the binary.
@@ -48,7 +50,8 @@ while [ $# -gt 0 ]; do
         holdout) words+=("$root/scenes/validation/holdout") ;;
         final) words+=("$root/scenes/validation/final") ;;
         blind) words+=("$root/scenes/validation/blind") ;;
-        *) echo "segment-scenes.sh: unknown suite '$2' (validation, holdout, final or blind)" >&2; exit 2 ;;
+        unseen) words+=("$root/scenes/validation/unseen") ;;
+        *) echo "segment-scenes.sh: unknown suite '$2' (validation, holdout, final, blind or unseen)" >&2; exit 2 ;;
       esac
       shift 2 ;;
     *) echo "segment-scenes.sh: unknown option $1 (see the header of $0)" >&2; exit 2 ;;
