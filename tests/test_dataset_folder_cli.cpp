@@ -72,6 +72,41 @@ TEST(DatasetFolderCli, ResumeChecksItIsTheSameDataset) {
   EXPECT_EQ(slurp(out / "dataset.yaml"), yaml) << "dataset.yaml is not rewritten by a refused run";
 }
 
+// A mesh the scene names draws the clouds as much as the scene's own text does: a changed mesh
+// is another dataset, by its contents (a moved folder is the same one), and a folder made before
+// the inputs were recorded still resumes.
+TEST(DatasetFolderCli, ResumeChecksTheFilesTheSceneReads) {
+  const fs::path dir = scratch("resume-inputs");
+  const fs::path scenes = dir / "scenes";
+  fs::create_directories(scenes);
+  const std::string box = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\n"
+                          "f 1 2 3\nf 1 3 4\nf 5 6 7\nf 5 7 8\nf 1 2 6\nf 1 6 5\nf 3 4 8\nf 3 8 7\n";
+  std::ofstream(dir / "crate.obj") << box;
+  std::ofstream(scenes / "crate.yaml") << "ground: {z: 0}\nobjects:\n  - {type: mesh, file: ../crate.obj, count: 2, "
+                                          "position: {uniform: [[-4, -4, 0], [4, 4, 0]]}}\n"
+                                          "sensor: {region: {min: [0, 0, 1], max: [0, 0, 1]}}\n";
+  const std::string args = "generate --scene " + (scenes / "crate.yaml").string() + " --count 1 --seed 3 --out ";
+  const fs::path out = dir / "out";
+  ASSERT_EQ(runTrellis(args + out.string(), dir).exitCode, 0);
+  const std::string yaml = slurp(out / "dataset.yaml");
+  EXPECT_NE(yaml.find("scene_inputs:\n  - path: ../crate.obj\n    sha256: "), std::string::npos) << yaml;
+  ASSERT_EQ(runTrellis(args + out.string() + " --resume", dir).exitCode, 0) << "the same files resume";
+
+  std::ofstream(dir / "crate.obj", std::ios::app) << "f 2 3 7\n";
+  const CliRun changed = runTrellis(args + out.string() + " --resume", dir);
+  expectOneLineFailure(changed, "the scene's input files (../crate.obj) have changed since this folder was made");
+  EXPECT_EQ(slurp(out / "dataset.yaml"), yaml) << "a refused run changes nothing";
+
+  // dataset.yaml of a folder made before scene_inputs existed: its inputs are not known, not "none".
+  std::string old = yaml;
+  const std::size_t from = old.find("# The files the scene reads");
+  const std::size_t to = old.find("# The scene and sensor files");
+  ASSERT_NE(from, std::string::npos);
+  old.erase(from, to - from);
+  std::ofstream(out / "dataset.yaml", std::ios::trunc) << old;
+  EXPECT_EQ(runTrellis(args + out.string() + " --resume", dir).exitCode, 0) << slurp(dir / "stderr");
+}
+
 TEST(DatasetFolderCli, UserFilesAreNeverRemovedAndVerifyReportsThem) {
   const fs::path dir = scratch("user-files");
   const fs::path plain = dir / "plain";

@@ -13,6 +13,7 @@
 #include "trellis/core/Error.hpp"
 #include "trellis/dataset/CloudFactory.hpp"
 #include "trellis/dataset/DatasetRun.hpp"
+#include "trellis/dataset/Sha256.hpp"
 #include "trellis/io/AtomicFile.hpp"
 #include "trellis/io/DatasetFolder.hpp"
 #include "trellis/io/Manifest.hpp"
@@ -43,6 +44,12 @@ DatasetInfo datasetInfo(const GenerateArgs& args, const SensorSpec& sensor, cons
   info.kitti = args.kitti;
   info.previews = args.previews;
   info.sceneFile = readWholeFile(args.scene);
+  const fs::path sceneFolder = fs::path(args.scene).parent_path().lexically_normal();
+  for (const std::string& input : scene.inputFiles) {
+    const fs::path normal = fs::path(input).lexically_normal();
+    const fs::path relative = normal.lexically_relative(sceneFolder);
+    info.sceneInputs.push_back({(relative.empty() ? normal : relative).generic_string(), sha256OfFile(input)});
+  }
   info.sensorFile = readWholeFile(args.sensor);
   const std::string metadata = sensorMetadataPath(args.sensor);
   if (!metadata.empty()) info.sensorMetadataFile = readWholeFile(metadata);

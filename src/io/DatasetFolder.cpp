@@ -94,7 +94,7 @@ bool DatasetInfo::operator==(const DatasetInfo& o) const {
   const auto fields = [](const DatasetInfo& d) {
     return std::tie(d.tool, d.scenePath, d.sceneName, d.sensorPath, d.sensorName, d.seed, d.count, d.frame, d.layout,
                     d.columnOrder, d.encoding, d.kitti, d.previews, d.positiveClasses, d.sceneFile, d.sensorFile,
-                    d.sensorMetadataFile);
+                    d.sensorMetadataFile, d.sceneInputs);
   };
   return fields(*this) == fields(o);
 }
@@ -114,6 +114,17 @@ std::vector<std::string> datasetDifferences(const DatasetInfo& held, const Datas
   };
   differ("tool", held.tool, asked.tool);
   file("scene", held.scenePath, asked.scenePath, held.sceneFile, asked.sceneFile);
+  if (held.sceneInputsKnown && asked.sceneInputsKnown && held.sceneInputs != asked.sceneInputs) {
+    std::string changed;
+    for (const auto& wanted : asked.sceneInputs)
+      if (std::find(held.sceneInputs.begin(), held.sceneInputs.end(), wanted) == held.sceneInputs.end())
+        changed += (changed.empty() ? "" : ", ") + wanted.path;
+    for (const auto& had : held.sceneInputs)
+      if (std::none_of(asked.sceneInputs.begin(), asked.sceneInputs.end(),
+                       [&](const DatasetInfo::Input& i) { return i.path == had.path; }))
+        changed += (changed.empty() ? "" : ", ") + had.path;
+    differences.push_back("the scene's input files (" + changed + ") have changed since this folder was made");
+  }
   file("sensor", held.sensorPath, asked.sensorPath, held.sensorFile + held.sensorMetadataFile,
        asked.sensorFile + asked.sensorMetadataFile);
   differ("seed", std::to_string(held.seed), std::to_string(asked.seed));
@@ -150,6 +161,13 @@ std::string formatDatasetYaml(const DatasetInfo& d) {
   for (std::size_t i = 0; i < d.positiveClasses.size(); ++i)
     y += (i ? ", " : "") + std::string(className(d.positiveClasses[i]));
   y += "]\n";
+  // Written only when there are some, so that a scene without meshes keeps the layout generate
+  // has always written; an absent key is then "nothing to compare".
+  if (!d.sceneInputs.empty()) {
+    y += "# The files the scene reads besides itself, by content (paths from the scene's folder):\n";
+    y += "scene_inputs:\n";
+    for (const auto& input : d.sceneInputs) y += "  - path: " + scalar(input.path) + "\n    sha256: " + input.sha256 + "\n";
+  }
   y += "# The scene and sensor files as they were read:\n";
   y += block("scene_file", d.sceneFile);
   y += block("sensor_file", d.sensorFile);
@@ -197,6 +215,16 @@ DatasetInfo readDatasetYaml(const std::string& path) {
       const SemanticClass c = positiveClass(top, item);
       if (std::find(d.positiveClasses.begin(), d.positiveClasses.end(), c) == d.positiveClasses.end())
         d.positiveClasses.push_back(c);
+    }
+  }
+  d.sceneInputsKnown = top.has("scene_inputs");
+  if (const YAML::Node inputs = top.child("scene_inputs")) {
+    if (!inputs.IsSequence()) top.fail(inputs, "'scene_inputs' must be a list of {path, sha256}");
+    for (const YAML::Node& item : inputs) {
+      YamlMap input(item, path, "a scene input");
+      DatasetInfo::Input read{input.requireText("path"), input.requireText("sha256")};
+      input.finish();
+      d.sceneInputs.push_back(read);
     }
   }
   d.sceneFile = top.text("scene_file", d.sceneFile);

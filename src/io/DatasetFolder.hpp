@@ -45,6 +45,17 @@ struct DatasetInfo {
   // The vendor metadata file a Trellis sensor YAML names (`metadata:`), so that the sensor can
   // be rebuilt from dataset.yaml alone; empty when the sensor file names none.
   std::string sensorMetadataFile;
+  // The other files the scene reads (meshes, a URDF and its meshes), by content: a path relative
+  // to the scene file's folder and the file's SHA-256. `sceneInputsKnown` is false when
+  // dataset.yaml lists none (a scene without meshes, or a folder made before Trellis recorded
+  // them): then they are not compared.
+  struct Input {
+    std::string path;
+    std::string sha256;
+    bool operator==(const Input& o) const { return path == o.path && sha256 == o.sha256; }
+  };
+  std::vector<Input> sceneInputs;
+  bool sceneInputsKnown = true;
 
   bool operator==(const DatasetInfo& other) const;
   bool operator!=(const DatasetInfo& other) const { return !(*this == other); }

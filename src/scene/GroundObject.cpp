@@ -71,8 +71,9 @@ std::unique_ptr<ObjectTemplate> readGround(YamlMap& ground, const ReadContext& c
     const double resolution = ground.number("resolution", 0.25);
     if (resolution <= 0) ground.fail(ground.child("resolution"), "'resolution' must be > 0 metres");
     try {
-      auto group = std::make_shared<MeshGroup>(
-          *loadMeshFile(context.resolve(fileNode.Scalar()), {SemanticClass::kGround, 0, reflectivity, 0}));
+      const std::string path = context.resolve(fileNode.Scalar());
+      context.reads(path);
+      auto group = std::make_shared<MeshGroup>(*loadMeshFile(path, {SemanticClass::kGround, 0, reflectivity, 0}));
       for (auto& m : group->meshes)
         for (auto& v : m.vertices) v *= static_cast<float>(scale);
       const auto grid = std::make_shared<const HeightGrid>(*group, resolution);

@@ -136,6 +136,7 @@ std::unique_ptr<ObjectTemplate> readTrees(YamlMap& map, const ReadContext& conte
   if (const YAML::Node meshNode = map.child("mesh")) {
     if (map.has("species")) map.fail(meshNode, "give either 'species' (procedural) or 'mesh' (a file), not both");
     const std::string path = context.resolve(meshNode.Scalar());
+    context.reads(path);
     try {
       s->shapes.push_back({loadMeshFile(path, {SemanticClass::kTree, 0, readReflectivity(map, 0.4), 0})});
     } catch (const Error& e) {
@@ -202,6 +203,7 @@ std::unique_ptr<ObjectTemplate> readMeshObject(YamlMap& map, const ReadContext& 
   const YAML::Node fileNode = map.requireChild("file");
   const Surface surface{readClass(map, SemanticClass::kOther), 0, readReflectivity(map, 0.5), readPart(map, 0)};
   const std::string path = context.resolve(fileNode.Scalar());
+  context.reads(path);
   try {
     s->shapes.push_back({loadMeshFile(path, surface)});
   } catch (const Error& e) {

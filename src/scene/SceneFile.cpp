@@ -205,6 +205,7 @@ SceneTemplate loadSceneTemplate(const std::string& path) {
   ReadContext context{path, std::filesystem::path(path).parent_path().string(), top.has("ground")};
   SceneTemplate scene;
   scene.file = path;
+  context.inputFiles = &scene.inputFiles;
   scene.name = top.text("name", path);
   try {
     if (const YAML::Node n = top.child("ground")) {
@@ -266,6 +267,8 @@ SceneTemplate loadSceneTemplate(const std::string& path) {
   }
   top.finish();
   if (scene.objects.empty()) top.fail("the scene has no ground and no objects");
+  std::sort(scene.inputFiles.begin(), scene.inputFiles.end());
+  scene.inputFiles.erase(std::unique(scene.inputFiles.begin(), scene.inputFiles.end()), scene.inputFiles.end());
   return scene;
 }
 

@@ -12,6 +12,10 @@ std::string ReadContext::resolve(const std::string& path) const {
   return p.is_absolute() || dir.empty() ? path : (std::filesystem::path(dir) / p).string();
 }
 
+void ReadContext::reads(const std::string& path) const {
+  if (inputFiles) inputFiles->push_back(path);
+}
+
 Mat3 rotationFromDegrees(const Vec3& rollPitchYawDeg) {
   const Vec3 r = rollPitchYawDeg * M_PI / 180.0;
   return (Eigen::AngleAxisd(r.z(), Vec3::UnitZ()) * Eigen::AngleAxisd(r.y(), Vec3::UnitY()) *

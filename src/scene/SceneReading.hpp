@@ -15,8 +15,13 @@ struct ReadContext {
   std::string file;  // the scene file, for messages
   std::string dir;   // its folder: relative mesh and URDF paths start here
   bool hasGround = false;  // the file has a 'ground' (drawn first, so objects may stand on it)
+  // Where the other files the scene reads are recorded (meshes, URDFs): a dataset made from it
+  // counts them by their contents, as it counts the scene file's text.
+  std::vector<std::string>* inputFiles = nullptr;
   // A path as written in the file, resolved against the scene's folder.
   std::string resolve(const std::string& path) const;
+  // Records `path` (as resolved) as one of the scene's input files.
+  void reads(const std::string& path) const;
 };
 
 // Extrinsic x-y-z (roll, then pitch, then yaw) in degrees, as URDF's rpy.

@@ -59,6 +59,8 @@ class SceneTemplate {
  public:
   std::string name;
   std::string file;
+  // The other files it read (meshes, a URDF and its meshes), as resolved, sorted, each once.
+  std::vector<std::string> inputFiles;
   std::vector<std::unique_ptr<ObjectTemplate>> objects;  // the ground first, when there is one
   SensorPlacement placement;
   std::unique_ptr<SensorMount> mount;  // empty: the sensor is placed directly

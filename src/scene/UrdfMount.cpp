@@ -150,6 +150,7 @@ std::unique_ptr<SensorMount> readUrdfMount(YamlMap& sensor, const YAML::Node& no
   auto m = std::make_unique<UrdfMount>();
   const YAML::Node fileNode = map.requireChild("file");
   const std::string path = context.resolve(fileNode.Scalar());
+  context.reads(path);
   if (!std::filesystem::exists(path))
     map.fail(fileNode, "URDF file '" + path + "' not found; paths are relative to the scene file's folder");
   if (std::filesystem::is_directory(path)) map.fail(fileNode, "URDF file '" + path + "' is a folder, not a file");
@@ -235,8 +236,10 @@ std::unique_ptr<SensorMount> readUrdfMount(YamlMap& sensor, const YAML::Node& no
           }
         if (file.empty()) map.fail(fileNode, "'" + path + "': a mesh of link '" + name + "' names no file");
         const std::filesystem::path resolved = std::filesystem::path(path).parent_path() / file;
+        const std::string meshPath = file.front() == '/' ? file : resolved.string();
+        context.reads(meshPath);
         try {
-          v.file = loadMeshFile(file.front() == '/' ? file : resolved.string(), v.mesh.surface);
+          v.file = loadMeshFile(meshPath, v.mesh.surface);
         } catch (const Error& e) {
           map.fail(fileNode, std::string(e.what()) + " (a visual of link '" + name + "')");
         }

@@ -51,6 +51,14 @@ py::object datasetInfo(const fs::path& dir) {
   d["previews"] = info->previews;
   d["positive_classes"] = positive;
   d["scene_file"] = info->sceneFile;
+  py::list inputs;
+  for (const auto& input : info->sceneInputs) {
+    py::dict i;
+    i["path"] = input.path;
+    i["sha256"] = input.sha256;
+    inputs.append(i);
+  }
+  d["scene_inputs"] = inputs;
   d["sensor_file"] = info->sensorFile;
   d["sensor_metadata_file"] = info->sensorMetadataFile;
   return d;
