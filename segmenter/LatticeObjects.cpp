@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <cstring>
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 
 #include "trellis/core/Rng.hpp"
@@ -88,6 +89,9 @@ constexpr float kFringe = 0.1f;  // m
 // that many points of a 0.1 m member only within about 4 m of the sensor, where the scan resolves
 // a member from a crown's edge; further out a few pixels of a crown's rim would look slender.
 constexpr int kNeighbourhoodEvidence = 40;  // points
+// A wide patch most of whose points spread like a sheet (markSheets) is carried, not built of
+// members: "most" as in the vote.
+constexpr double kSheetShare = 0.5;
 
 // 3D cells of side `leaf`, keyed for an open-addressing table (21 bits per axis).
 using Cell = std::array<std::int64_t, 3>;
@@ -550,11 +554,13 @@ class LatticeVote {
       flatArea[r] += pixelArea(static_cast<int>(i));
     }
     surface_.assign(n, 0);
+    patch_.assign(n, -1);
     for (const int point : candidates_) {
       const auto i = static_cast<std::size_t>(point);
       if (!isWide(point)) continue;
       const auto r = static_cast<std::size_t>(patchOf[static_cast<std::size_t>(rootOf(point))]);
       surface_[i] = flatArea[r] > kSurfaceArea && flatFacing[r] >= kSurfaceFlatShare * area[r];
+      patch_[i] = rootOf(point);
     }
   }
   bool isSurface(int i) const { return surface_[static_cast<std::size_t>(i)] != 0; }
@@ -881,6 +887,91 @@ class LatticeVote {
       }
   }
 
+  // A wide patch riding on a lattice that passes (a crown grown into the members, a board or a
+  // heap on them) is not split off by the vote, so it is told apart here by its shape. A heavy
+  // member seen wide (a beam running away from the sensor, cut at a grazing angle every way; a
+  // joint) is still a prism: within the join cell and the 26 around it (0.9 m) its patch's wide
+  // points lie within a member's section of one line. A crown, a board or a heap spreads over
+  // that neighbourhood both ways. Spread: the width of a uniform strip with the points' middle
+  // principal variance, sqrt(12 x lambda1); a point is sheet-like when its neighbourhood's spread
+  // exceeds a member's section (sqrt(2) x max_member_width, a box's diagonal, as in
+  // rejectLoneMembers), decided on at least kNeighbourhoodEvidence points of its patch. A patch
+  // at least kSheetShare of whose points are sheet-like is a sheet: not structure, whatever its
+  // object's vote (the vote itself is unchanged).
+  void markSheets() {
+    const std::size_t n = cloud_.points.size();
+    sheet_.assign(n, 0);
+    const auto takes = [this](int i) { return isWide(i) && !isSurface(i); };
+    std::size_t count = 0;
+    for (const int i : candidates_) count += takes(i);
+    if (count == 0) return;
+    joinCells();
+    // Moments of each patch's wide points per join cell, keyed by (cell, patch root).
+    const auto keyOf = [](int cell, int patch) {
+      return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(cell)) << 32) | static_cast<std::uint32_t>(patch);
+    };
+    struct Moments {
+      double n = 0;
+      Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+      Eigen::Matrix3d outer = Eigen::Matrix3d::Zero();
+    };
+    CellTable table(count);
+    std::vector<Moments> moments;
+    std::vector<int> entryCell, entryPatch, entryOf(n, -1);
+    for (const int i : candidates_) {
+      if (!takes(i)) continue;
+      const int cell = joinCellOf_[static_cast<std::size_t>(i)], patch = patch_[static_cast<std::size_t>(i)];
+      const std::uint64_t k = keyOf(cell, patch);
+      const std::size_t s = table.slotOf(k);
+      if (!table.holds(s)) {
+        table.put(s, k, static_cast<int>(moments.size()));
+        moments.emplace_back();
+        entryCell.push_back(cell);
+        entryPatch.push_back(patch);
+      }
+      const int e = table.holder(s);
+      entryOf[static_cast<std::size_t>(i)] = e;
+      Moments& m = moments[static_cast<std::size_t>(e)];
+      const Eigen::Vector3d x = at(i).cast<double>();
+      m.n += 1;
+      m.sum += x;
+      m.outer += x * x.transpose();
+    }
+    const double section = std::sqrt(2.0) * config_.maxMemberWidth;
+    std::vector<std::uint8_t> sheetLike(moments.size(), 0);
+    for (std::size_t e = 0; e < moments.size(); ++e) {
+      Moments total = moments[e];
+      for (const int other : cellNeighbours_[static_cast<std::size_t>(entryCell[e])]) {
+        if (other < 0) continue;
+        const std::size_t s = table.slotOf(keyOf(other, entryPatch[e]));
+        if (!table.holds(s)) continue;
+        const Moments& m = moments[static_cast<std::size_t>(table.holder(s))];
+        total.n += m.n;
+        total.sum += m.sum;
+        total.outer += m.outer;
+      }
+      if (total.n < kNeighbourhoodEvidence) continue;
+      const Eigen::Vector3d mean = total.sum / total.n;
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver;
+      solver.computeDirect(total.outer / total.n - mean * mean.transpose(), Eigen::EigenvaluesOnly);
+      sheetLike[e] = std::sqrt(12.0 * std::max(solver.eigenvalues()[1], 0.0)) > section;
+    }
+    // Per patch (at its root): its wide points, and how many are sheet-like.
+    std::vector<int> wide(n, 0), sheetLikeCount(n, 0);
+    for (const int i : candidates_) {
+      const int e = entryOf[static_cast<std::size_t>(i)];
+      if (e < 0) continue;
+      const auto r = static_cast<std::size_t>(patch_[static_cast<std::size_t>(i)]);
+      ++wide[r];
+      sheetLikeCount[r] += sheetLike[static_cast<std::size_t>(e)];
+    }
+    for (const int i : candidates_) {
+      if (entryOf[static_cast<std::size_t>(i)] < 0) continue;
+      const auto r = static_cast<std::size_t>(patch_[static_cast<std::size_t>(i)]);
+      sheet_[static_cast<std::size_t>(i)] = sheetLikeCount[r] > 0 && sheetLikeCount[r] >= kSheetShare * wide[r];
+    }
+  }
+
   // An object stays when enough of it is slender, counting only points whose shape was seen:
   // slender (a member-wide run bounded at both ends in some direction) or wide (wider than a
   // member in every direction). A bar filling the view next to the sensor, cut by the edge of
@@ -914,10 +1005,11 @@ class LatticeVote {
       if (objectOf_[static_cast<std::size_t>(i)] >= 0 && !objectPasses_[static_cast<std::size_t>(objectOf_[static_cast<std::size_t>(i)])])
         cut[static_cast<std::size_t>(root(i))] = 0;
     if (config_.rejectLoneMembers) rejectLoneMembers(size, cut, lattice);
+    markSheets();
     std::vector<std::uint8_t> keep(n, 0);
     for (std::size_t i = 0; i < n; ++i) {
       if (!candidate_[i] || !isCandidate(image_.owner[i])) continue;  // its pixel holds something else
-      if (isSurface(image_.owner[i])) continue;
+      if (isSurface(image_.owner[i]) || sheet_[static_cast<std::size_t>(image_.owner[i])]) continue;
       keep[i] = lattice[static_cast<std::size_t>(root(image_.owner[i]))];
     }
     return keep;
@@ -967,6 +1059,8 @@ class LatticeVote {
   std::vector<std::pair<int, int>> links_;    // neighbours on one surface, joined after the walks
   std::vector<std::uint8_t> surface_;         // per point: on a surface (findSurfaces)
   std::vector<std::uint8_t> fringe_;          // per point: near a surface (markFringe)
+  std::vector<int> patch_;                    // per wide point: its patch's root (findSurfaces), else -1
+  std::vector<std::uint8_t> sheet_;           // per point: in a patch that is a sheet (markSheets)
   std::vector<int> parent_;
   std::vector<int> objectOf_;                // per point: its object before splitFailedObjects (-1: none)
   std::vector<std::uint8_t> objectPasses_;   // per object root: its vote passed

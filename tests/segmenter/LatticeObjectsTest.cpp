@@ -180,6 +180,42 @@ TEST(LatticeObjects, PiecesFartherApartThanTheJoinDistanceAreNotJoined) {
   EXPECT_EQ(postKept, 0u);
 }
 
+// A crown grown into a lattice that outvotes it: a frame of five posts and three rails 5 m out,
+// a 0.4 m box beam running away from the sensor along its foot (seen at a grazing angle, wide
+// every way and not flat: no surface), and a 0.9 m crown against the middle post. The object
+// passes and is not split, so the crown rode on it. Its wide patch spreads over the 0.9 m
+// neighbourhoods both ways, the beam's stays within a member's section of its axis: the crown
+// goes, the beam and the frame stay (segmenter/README.md, rule 5).
+TEST(LatticeObjects, ACrownCarriedByAPassingLatticeIsNotStructure) {
+  const float ground = -1.8f;
+  std::vector<trellis::test::Box> boxes;
+  for (const float y : {-3.0f, -1.5f, 0.0f, 1.5f, 3.0f})
+    boxes.push_back({{4.9f, y - 0.1f, ground}, {5.1f, y + 0.1f, ground + 4.0f}});
+  for (const float z : {1.0f, 2.2f, 3.4f}) boxes.push_back({{4.9f, -3.0f, ground + z}, {5.1f, 3.0f, ground + z + 0.2f}});
+  boxes.push_back({{0.8f, -3.5f, ground}, {5.1f, -3.1f, ground + 0.4f}});  // the heavy beam, 0.4 m
+  const std::vector<trellis::test::Ball> crowns = {{{5.0f, 0.0f, ground + 2.8f}, 0.9f}};
+  const trellis::LabelledCloud cloud = trellis::test::scanScene(boxes, crowns, -ground, 1);
+  const std::vector<std::uint8_t> candidate = offTheGround(cloud);
+  std::size_t structure = 0, tree = 0, beam = 0, beamKept = 0;
+  const std::vector<std::uint8_t> kept = latticeObjects(cloud, scanGridOf(cloud, ObjectConfig{}), candidate, ObjectConfig{});
+  for (std::size_t i = 0; i < cloud.points.size(); ++i) {
+    if (!candidate[i]) continue;
+    structure += cloud.classes[i] == kStructure;
+    tree += cloud.classes[i] == kTree;
+    if (cloud.classes[i] == kStructure && cloud.points[i].x() < 4.5f) {
+      ++beam;
+      beamKept += kept[i];
+    }
+  }
+  ASSERT_GT(structure, tree);  // the lattice outvotes the crown
+  ASSERT_GT(tree, 1000u);
+  ASSERT_GT(beam, 500u);
+  const Kept fractions = keptFractions(cloud, candidate, kept);
+  EXPECT_GT(fractions.structure, 0.95);
+  EXPECT_GT(static_cast<double>(beamKept), 0.95 * static_cast<double>(beam));
+  EXPECT_LT(fractions.tree, 0.05);
+}
+
 TEST(LatticeObjects, WideObjectsFailWhateverTheirRange) {
   // With a 10 m "member" width crowns pass as lattice; with 5 cm the 0.2 m bars fail.
   const trellis::LabelledCloud cloud = trellis::test::scanBarsAndCrowns();
