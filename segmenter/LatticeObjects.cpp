@@ -240,35 +240,21 @@ class LatticeVote {
 
   // Splits one line of entries into runs of linked candidates, joins each run into one object,
   // and marks the points of each run that is bounded at both ends and at most a member wide as
-  // slender. A single empty pixel between two linked candidates (a dropout) is bridged. line_
-  // holds the line between two sentinels: what lies before its first and after its last entry
-  // (the image border, or for a cyclic row its wrap-around).
+  // slender. A single empty pixel between two linked candidates (a dropout) is bridged, and so are
+  // an occluder and a crack (bridgesGap). line_ holds the line between two sentinels: what lies before
+  // its first and after its last entry (the image border, or for a cyclic row its wrap-around).
   void walk() {
     const int* line = line_.data() + 1;  // line[-1] and line[n] are the sentinels
     const int n = static_cast<int>(line_.size()) - 2;
     run_.clear();
+    pieces_.clear();
+    piecePoints_.clear();
     int before = kBorder;  // the entry before the open run
+    int firstK = 0, lastK = 0;  // the line positions of the open run's first and last point
     const auto close = [&](int beyond) {
       if (run_.empty()) return;
-      const int first = run_.front(), last = run_.back();
-      const float r = 0.5f * (range(first) + range(last));
-      const float width = (at(first) - at(last)).norm() + footprint_ * r;
-      const float widest = std::max(static_cast<float>(config_.maxMemberWidth), 2.0f * footprint_ * r);
-      const bool corner = width > widest && showsCorner(width, r);
-      for (int i : run_) narrow_[static_cast<std::size_t>(i)] = width <= widest || corner;
-      if (corner) {  // decided once the lines beside it are known (settleCorners)
-        cornerRuns_.push_back({cornerPoints_.size(), run_.size(), bounded(first, before) && bounded(last, beyond)});
-        cornerPoints_.insert(cornerPoints_.end(), run_.begin(), run_.end());
-        run_.clear();
-        return;
-      }
-      if (width > widest) {  // wide whatever lies beyond its ends
-        for (int i : run_) ++wideDirections_[static_cast<std::size_t>(i)];
-        if (columns_ && joining_) markFlat();  // flatness only tells surfaces (run), not slenderShare
-      } else if (run_.size() >= 2 && bounded(first, before) && bounded(last, beyond)) {
-        // (a lone pixel shows no width: a member must span two to be seen as one)
-        for (int i : run_) slender_[static_cast<std::size_t>(i)] = 1;
-      }
+      pieces_.push_back({piecePoints_.size(), run_.size(), firstK, lastK, before, beyond});
+      piecePoints_.insert(piecePoints_.end(), run_.begin(), run_.end());
       run_.clear();
     };
     for (int k = 0; k < n; ++k) {
@@ -282,12 +268,14 @@ class LatticeVote {
           if (linked(beforeLast, last, e, after, adjacent ? 1 : 2)) {
             if (joining_) links_.push_back({last, e});
             run_.push_back(e);
+            lastK = k;
             continue;
           }
           close(adjacent ? e : kEmpty);
         }
         before = line[k - 1];
         run_.push_back(e);
+        firstK = lastK = k;
         continue;
       }
       if (run_.empty()) continue;
@@ -295,6 +283,113 @@ class LatticeVote {
       if (!dropout) close(e);
     }
     close(line[n]);
+    // Pieces of one surface on either side of something in front of it, or of a crack seen
+    // through it, are one run (bridgesGap): the occluder or the crack does not end the surface.
+    pieceAt_.assign(static_cast<std::size_t>(n), -1);
+    for (std::size_t p = 0; p < pieces_.size(); ++p) pieceAt_[static_cast<std::size_t>(pieces_[p].firstK)] = static_cast<int>(p);
+    taken_.assign(pieces_.size(), 0);
+    for (std::size_t p = 0; p < pieces_.size(); ++p) {
+      if (taken_[p]) continue;
+      std::size_t tail = p;
+      run_.assign(piecePoints_.begin() + static_cast<std::ptrdiff_t>(pieces_[p].from),
+                  piecePoints_.begin() + static_cast<std::ptrdiff_t>(pieces_[p].from + pieces_[p].size));
+      // (No link is added across the gap: what lies behind an occluder joins its object in 3D
+      // or not at all; a link there joined a deck's patch to a crown's and bent it below the
+      // surface's flat share.)
+      for (int next; config_.bridgeGaps && (next = bridgesGap(line, tail)) >= 0;) {
+        const auto q = static_cast<std::size_t>(next);
+        run_.insert(run_.end(), piecePoints_.begin() + static_cast<std::ptrdiff_t>(pieces_[q].from),
+                    piecePoints_.begin() + static_cast<std::ptrdiff_t>(pieces_[q].from + pieces_[q].size));
+        taken_[q] = 1;
+        tail = q;
+      }
+      classifyRun(pieces_[p].before, pieces_[tail].beyond);
+    }
+  }
+
+  // The piece of the same line that continues piece p's surface across a gap, or -1.
+  // - An occluder: a deck seen through the guard rails in front of it, a wall behind posts. The
+  //   lines crossing the occluder break into pieces that neither show the surface's width (each
+  //   ends at an occluder: not bounded) nor let it be wide, and the deck's strips rode on the
+  //   lattice's vote. Everything between the pieces (at least one entry) is a return nearer than
+  //   p's last point by more than the link distance.
+  // - A crack: one pixel between the pieces sees past them (a return farther by more than the
+  //   link distance). The 5 mm gap between two scaffold boards, seen across, shows the ground
+  //   through one pixel, and each board was a bounded 0.22 m run: a flat bar, slender.
+  // Either way the two pieces must lie on one line to within the link distance: the next
+  // piece's first point on the line through p's ends, and p's last point on the line through
+  // the next piece's ends, each where that piece is longer than the link distance. Where
+  // neither is, behind an occluder the pieces must be within the link distance per pixel (as
+  // `linked`); across a crack they are not bridged (a beam and a pipe a crack apart at 12 m, 0.36 m
+  // apart in depth, were one wide run). A member's run across it ends at the background, not
+  // behind an occluder, and a member in front of a wall is off the wall's line.
+  int bridgesGap(const int* line, std::size_t p) const {
+    const Piece& a = pieces_[p];
+    const int last = piecePoints_[a.from + a.size - 1];
+    const float l = limit(last), nearer = range(last) - l;
+    const auto rangeOf = [&](int e) { return isCandidate(e) ? range(e) : at(e).norm(); };
+    const int n = static_cast<int>(pieceAt_.size());
+    int k = a.lastK + 1;
+    bool crack = false;
+    if (k + 1 < n && line[k] >= 0 && rangeOf(line[k]) > range(last) + l && pieceAt_[static_cast<std::size_t>(k + 1)] >= 0) {
+      ++k;  // a crack
+      crack = true;
+    } else {
+      for (;; ++k) {
+        if (k >= n) return -1;
+        const int e = line[k];
+        if (e < 0) return -1;  // sky or the image border: nothing in front
+        if (rangeOf(e) >= nearer) break;
+      }
+      if (k == a.lastK + 1) return -1;
+    }
+    const int next = pieceAt_[static_cast<std::size_t>(k)];
+    if (next < 0 || taken_[static_cast<std::size_t>(next)]) return -1;
+    const Piece& b = pieces_[static_cast<std::size_t>(next)];
+    const int first = piecePoints_[b.from];
+    // +1: q continues the line from p0 through p1, 0: it does not, -1: p0-p1 too short to tell.
+    const auto continues = [&](int p0, int p1, int q) {
+      const Eigen::Vector3f d = at(p1) - at(p0);
+      const float length = d.norm();
+      if (length < l) return -1;
+      const Eigen::Vector3f u = d / length, e = at(q) - at(p1);
+      const float along = e.dot(u);
+      return along > 0 && (e - along * u).squaredNorm() <= l * l ? 1 : 0;
+    };
+    const int fromA = continues(piecePoints_[a.from], last, first);
+    const int fromB = continues(piecePoints_[b.from + b.size - 1], first, last);
+    if (fromA == 0 || fromB == 0) return -1;
+    if (fromA < 0 && fromB < 0) {
+      if (crack) return -1;
+      const float pixels = static_cast<float>(k - a.lastK);
+      if ((at(first) - at(last)).squaredNorm() > l * l * pixels * pixels) return -1;
+    }
+    return next;
+  }
+
+  // Decides the run in run_ (the entries before its first and after its last point: before,
+  // beyond): member-wide and bounded at both ends is slender, wider than a member is wide.
+  void classifyRun(int before, int beyond) {
+    const int first = run_.front(), last = run_.back();
+    const float r = 0.5f * (range(first) + range(last));
+    const float width = (at(first) - at(last)).norm() + footprint_ * r;
+    const float widest = std::max(static_cast<float>(config_.maxMemberWidth), 2.0f * footprint_ * r);
+    const bool corner = width > widest && showsCorner(width, r);
+    for (int i : run_) narrow_[static_cast<std::size_t>(i)] = width <= widest || corner;
+    if (corner) {  // decided once the lines beside it are known (settleCorners)
+      cornerRuns_.push_back({cornerPoints_.size(), run_.size(), bounded(first, before) && bounded(last, beyond)});
+      cornerPoints_.insert(cornerPoints_.end(), run_.begin(), run_.end());
+      run_.clear();
+      return;
+    }
+    if (width > widest) {  // wide whatever lies beyond its ends
+      for (int i : run_) ++wideDirections_[static_cast<std::size_t>(i)];
+      if (columns_ && joining_) markFlat();  // flatness only tells surfaces (run), not slenderShare
+    } else if (run_.size() >= 2 && bounded(first, before) && bounded(last, beyond)) {
+      // (a lone pixel shows no width: a member must span two to be seen as one)
+      for (int i : run_) slender_[static_cast<std::size_t>(i)] = 1;
+    }
+    run_.clear();
   }
 
   // A box member seen across its corner is up to sqrt(2) x its section wide (a 0.4 m section:
@@ -971,6 +1066,16 @@ class LatticeVote {
   std::vector<int> objectOf_;                // per point: its object before splitFailedObjects (-1: none)
   std::vector<std::uint8_t> objectPasses_;   // per object root: its vote passed
   std::vector<int> line_, run_;
+  // walk(): the line's runs before occluders are bridged, their points, and per line position
+  // the piece starting there (-1: none).
+  struct Piece {
+    std::size_t from, size;  // their points in piecePoints_
+    int firstK, lastK;       // line positions of the first and last point
+    int before, beyond;      // the entries before the first and after the last point
+  };
+  std::vector<Piece> pieces_;
+  std::vector<int> piecePoints_, pieceAt_;
+  std::vector<std::uint8_t> taken_;
   std::vector<int> lineFirst_, lineLast_;    // walkLines: per line its first and last candidate's row
   std::vector<int> candidates_;              // the points isCandidate holds, ascending
   std::vector<std::uint8_t> candidatePixel_;  // per pixel: it holds a candidate

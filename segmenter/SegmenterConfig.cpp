@@ -129,6 +129,7 @@ void readObjects(YamlMap& m, ObjectConfig& c) {
   if (c.minSlenderFraction > 1)
     m.fail(m.child("min_slender_fraction"), "'min_slender_fraction' must be in (0, 1]");
   c.rejectLoneMembers = m.boolean("reject_lone_members", c.rejectLoneMembers);
+  c.bridgeGaps = m.boolean("bridge_gaps", c.bridgeGaps);
   c.linkPixels = positive(m, "link_pixels", c.linkPixels);
   c.minLink = positive(m, "min_link", c.minLink);
   c.joinDistance = cellSize(m, "join_distance", c.joinDistance, false);
@@ -267,6 +268,7 @@ std::string toYaml(const SegmenterConfig& c) {
       << "  max_member_width: " << c.objects.maxMemberWidth << "\n"
       << "  min_slender_fraction: " << c.objects.minSlenderFraction << "\n"
       << "  reject_lone_members: " << b(c.objects.rejectLoneMembers) << "\n"
+      << "  bridge_gaps: " << b(c.objects.bridgeGaps) << "\n"
       << "  link_pixels: " << c.objects.linkPixels << "\n"
       << "  min_link: " << c.objects.minLink << "\n"
       << "  join_distance: " << c.objects.joinDistance << "\n"

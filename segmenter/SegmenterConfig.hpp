@@ -79,6 +79,9 @@ struct ObjectConfig {
   double verticalFovDeg = 45.0;       // rows spread evenly over +-fov/2
   double lidarHeight = 0.03618;       // m: the beams' origin above the cloud's frame (OS1: 36.18 mm)
   double beamRadius = 0.015806;       // m: ...and off its axis (OS1: 15.806 mm)
+  // A line's pieces on either side of an occluder in front of them, or of a one-pixel crack seen
+  // through them, are one run when they lie on one line: the gap does not end the surface.
+  bool bridgeGaps = false;
 };
 
 // Improved only: structure reaches down into the near-ground band over steep surfaces (a post's

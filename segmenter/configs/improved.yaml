@@ -41,6 +41,8 @@ objects:
                               #   this count when they show a box's corner (segmenter/README.md, 5)
   min_slender_fraction: 0.5   # an object is structure when at least half of its points are slender
   reject_lone_members: true   # ...and it is more than one straight member (not a post, wire, person)
+  bridge_gaps: true           # a line's pieces either side of an occluder or a one-pixel crack, on one
+                              #   line, are one run (a deck seen through rails, boards; README, 5)
   link_pixels: 3              # neighbouring pixels are one surface within 3 pixel footprints...
   min_link: 0.1               # m ...or this
   join_distance: 0.3          # m: pieces of one object split by an occluder are joined in 3D

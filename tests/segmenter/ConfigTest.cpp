@@ -85,7 +85,7 @@ TEST(SegmenterConfig, ResolvedYamlRoundTrips) {
   c.coarse = {false, 0.07, 0.45, 900, false, true, true, 0.15, 1000, true, 3.5, 0.06, true, 2, true};
   c.fine = {false, 25, 12.0, 0.9, 8, 40, 20000, ClusterTest::kModule, 0.3, 0.6};
   c.flood = {true, 25.0, 12.0, 9, 20, true, 0.8, 3.0, 40.0};
-  c.objects = {true, 0.35, 0.6, false, 2.5, 0.12, 0.25, 1024, 64, 33.0, 0.04, 0.02};
+  c.objects = {true, 0.35, 0.6, false, 2.5, 0.12, 0.25, 1024, 64, 33.0, 0.04, 0.02, true};
   c.feet = {true, 50.0, 25.0, 0.25, 9, 12};
   c.density = {false, 0.15, 4, true, 2.0, 2048};
   c.fast = {2.5, 5.0, 2.5, 0.12, false, false, true};
@@ -113,9 +113,9 @@ TEST(SegmenterConfig, ResolvedYamlRoundTrips) {
   const auto& o = c.objects;
   const auto& q = b.objects;
   EXPECT_EQ(std::tie(q.enabled, q.maxMemberWidth, q.minSlenderFraction, q.rejectLoneMembers, q.linkPixels, q.minLink, q.joinDistance,
-                     q.columns, q.rows, q.verticalFovDeg, q.lidarHeight, q.beamRadius),
+                     q.columns, q.rows, q.verticalFovDeg, q.lidarHeight, q.beamRadius, q.bridgeGaps),
             std::tie(o.enabled, o.maxMemberWidth, o.minSlenderFraction, o.rejectLoneMembers, o.linkPixels, o.minLink, o.joinDistance,
-                     o.columns, o.rows, o.verticalFovDeg, o.lidarHeight, o.beamRadius));
+                     o.columns, o.rows, o.verticalFovDeg, o.lidarHeight, o.beamRadius, o.bridgeGaps));
   EXPECT_EQ(std::tie(b.feet.enabled, b.feet.minSteepDeg, b.feet.smoothnessDeg, b.feet.reach, b.feet.neighbours,
                      b.feet.normalsK),
             std::tie(c.feet.enabled, c.feet.minSteepDeg, c.feet.smoothnessDeg, c.feet.reach, c.feet.neighbours,

@@ -42,6 +42,27 @@ std::vector<std::uint8_t> offTheGround(const trellis::LabelledCloud& cloud) {
     candidate[i] = cloud.hasReturn(i) && cloud.classes[i] != kGround;
   return candidate;
 }
+
+// Kept shares of a lattice (structure) and of the class-6 clutter beside it, with bridge_gaps on
+// and off.
+struct KeptShares {
+  double structure = 0, other = 0;
+  std::size_t others = 0;
+};
+KeptShares keptWithGaps(const trellis::LabelledCloud& cloud, bool bridge) {
+  const std::vector<std::uint8_t> candidate = offTheGround(cloud);
+  ObjectConfig config;
+  config.bridgeGaps = bridge;
+  const std::vector<std::uint8_t> kept = latticeObjects(cloud, scanGridOf(cloud, config), candidate, config);
+  std::size_t structure = 0, structureKept = 0, other = 0, otherKept = 0;
+  for (std::size_t i = 0; i < cloud.points.size(); ++i) {
+    if (!candidate[i]) continue;
+    (cloud.classes[i] == kStructure ? structure : other) += 1;
+    (cloud.classes[i] == kStructure ? structureKept : otherKept) += kept[i];
+  }
+  return {static_cast<double>(structureKept) / static_cast<double>(structure),
+          static_cast<double>(otherKept) / static_cast<double>(other), other};
+}
 }  // namespace
 
 TEST(LatticeObjects, KeepsBarsDropsCrowns) {
@@ -154,6 +175,29 @@ TEST(LatticeObjects, LoneMembersAreNotLattices) {
       EXPECT_EQ(postKept, post);
     }
   }
+}
+
+// A hoarding of boards (class other) 1.3 m in front of the sensor, fixed to a frame behind it:
+// the 5 mm cracks between the boards show the ground through one pixel, so each board was a
+// bounded 0.22 m run across - a flat bar, slender - and the boards passed with the frame. Bridged
+// across the cracks the hoarding is wide every way, a surface.
+TEST(LatticeObjects, BoardsACrackApartAreASurface) {
+  const float ground = -1.8f;
+  std::vector<trellis::test::Box> boxes;
+  for (int k = 0; k < 5; ++k) {  // boards 0.22 m tall, 5 mm apart, 10 mm thick, around the sensor's height
+    const float z = -0.56f + 0.225f * static_cast<float>(k);
+    boxes.push_back({{1.3f, -1.5f, z}, {1.31f, 1.5f, z + 0.22f}, 6});
+  }
+  // A building behind: no candidate, as the ground the cracks show in a scaffold deck.
+  boxes.push_back({{6.0f, -6.0f, ground}, {6.3f, 6.0f, ground + 6.0f}, 1});
+  for (const float y : {-1.4f, 0.0f, 1.4f}) boxes.push_back({{1.45f, y - 0.025f, ground}, {1.5f, y + 0.025f, 1.2f}});
+  for (const float z : {0.6f, 1.1f}) boxes.push_back({{1.45f, -1.4f, z}, {1.5f, 1.4f, z + 0.05f}});
+  const trellis::LabelledCloud cloud = trellis::test::scanScene(boxes, {}, -ground, 1);
+  const KeptShares off = keptWithGaps(cloud, false), on = keptWithGaps(cloud, true);
+  ASSERT_GT(on.others, 2000u);
+  EXPECT_GT(off.other, 0.2);  // without bridge_gaps the boards pass with the frame
+  EXPECT_GT(on.structure, 0.9);
+  EXPECT_LT(on.other, 0.05);
 }
 
 // Objects are joined point to point within join_distance (0.3 m): a lamp post 0.32 m beside a
