@@ -1,6 +1,7 @@
 #include "trellis/segmenter/GroundPlane.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include <pcl/common/eigen.h>
@@ -101,49 +102,89 @@ PlaneFit fitGroundPlane(const std::vector<Eigen::Vector3f>& points, const Coarse
   Score best;
   Eigen::Vector4f bestPlane = Eigen::Vector4f::Zero();
   int iteration = 0;
-  while (iteration < needed && iteration < config.iterations && skipped < maxSkip) {
-    const int a = rng.below(n), b = rng.below(n), c = rng.below(n);
-    const Eigen::Vector3f ab = points[static_cast<std::size_t>(b)] - points[static_cast<std::size_t>(a)];
-    const Eigen::Vector3f ac = points[static_cast<std::size_t>(c)] - points[static_cast<std::size_t>(a)];
-    Eigen::Vector3f normal = ab.cross(ac);
-    const float norm = normal.norm();
-    if (a == b || a == c || b == c || !(norm > 1e-6f)) {
-      ++skipped;
-      continue;
-    }
-    normal /= norm;
-    const float nx = normal.x(), ny = normal.y(), nz = normal.z();
-    const float d = -normal.dot(points[static_cast<std::size_t>(a)]);
-    int inliers = 0;
-    double score = 0;
-    if (!config.areaWeighted && !config.oneSidedScore) {  // the paper: count inliers
-      for (std::size_t i = 0; i < m; ++i)
-        inliers += std::fabs(nx * xs[i] + ny * ys[i] + nz * zs[i] + d) <= band;
-      score = inliers;
-    } else {
-      // Float sums in a branch-free loop (vectorises); areas are ~1e-3..1 m^2, ~1e5 of them.
-      float in = 0, above = 0, below = 0;
-      for (std::size_t i = 0; i < m; ++i) {
-        const float s = nx * xs[i] + ny * ys[i] + nz * zs[i] + d;
-        const bool isIn = std::fabs(s) <= band;
-        inliers += isIn;
-        in += isIn ? area[i] : 0.0f;
-        above += s > band ? area[i] : 0.0f;
-        below += s < -band ? area[i] : 0.0f;
+  const auto going = [&] { return iteration < needed && iteration < config.iterations && skipped < maxSkip; };
+  // Hypotheses are drawn kBatch at a time and scored in one pass over the points: the samples do
+  // not depend on the scores, each hypothesis's sums still add up point by point in order (the
+  // same floats), and a pass over the points per hypothesis was bound by the latency of its three
+  // sums. The loop's bookkeeping (skips, stop, best) is then replayed hypothesis by hypothesis as
+  // before, so a hypothesis drawn beyond the stop is never counted.
+  constexpr int kBatch = 8;
+  struct Drawn {
+    float nx, ny, nz, d;
+    int skipsBefore;  // degenerate samples drawn before it
+  };
+  std::array<Drawn, kBatch> drawn;
+  while (going()) {
+    int count = 0, skips = 0, ahead = skipped;
+    while (count < kBatch && ahead < maxSkip && iteration + count < config.iterations) {
+      const int a = rng.below(n), b = rng.below(n), c = rng.below(n);
+      const Eigen::Vector3f ab = points[static_cast<std::size_t>(b)] - points[static_cast<std::size_t>(a)];
+      const Eigen::Vector3f ac = points[static_cast<std::size_t>(c)] - points[static_cast<std::size_t>(a)];
+      Eigen::Vector3f normal = ab.cross(ac);
+      const float norm = normal.norm();
+      if (a == b || a == c || b == c || !(norm > 1e-6f)) {
+        ++skips;
+        ++ahead;
+        continue;
       }
+      normal /= norm;
+      drawn[static_cast<std::size_t>(count++)] = {normal.x(), normal.y(), normal.z(),
+                                                  -normal.dot(points[static_cast<std::size_t>(a)]), skips};
+      skips = 0;
+    }
+    std::array<float, kBatch> nx{}, ny{}, nz{}, dd{}, in{}, above{}, below{};
+    std::array<int, kBatch> inliers{};
+    for (int h = 0; h < count; ++h) {
+      nx[static_cast<std::size_t>(h)] = drawn[static_cast<std::size_t>(h)].nx;
+      ny[static_cast<std::size_t>(h)] = drawn[static_cast<std::size_t>(h)].ny;
+      nz[static_cast<std::size_t>(h)] = drawn[static_cast<std::size_t>(h)].nz;
+      dd[static_cast<std::size_t>(h)] = drawn[static_cast<std::size_t>(h)].d;
+    }
+    if (count > 0) {
+      if (!config.areaWeighted && !config.oneSidedScore) {  // the paper: count inliers
+        for (std::size_t i = 0; i < m; ++i)
+          for (std::size_t h = 0; h < kBatch; ++h)
+            inliers[h] += std::fabs(nx[h] * xs[i] + ny[h] * ys[i] + nz[h] * zs[i] + dd[h]) <= band;
+      } else {
+        // Float sums, branch-free; areas are ~1e-3..1 m^2, ~1e5 of them.
+        for (std::size_t i = 0; i < m; ++i) {
+          const float x = xs[i], y = ys[i], z = zs[i], w = area[i];
+          for (std::size_t h = 0; h < kBatch; ++h) {
+            const float s = nx[h] * x + ny[h] * y + nz[h] * z + dd[h];
+            const bool isIn = std::fabs(s) <= band;
+            inliers[h] += isIn;
+            in[h] += isIn ? w : 0.0f;
+            above[h] += s > band ? w : 0.0f;
+            below[h] += s < -band ? w : 0.0f;
+          }
+        }
+      }
+    }
+    // The loop as it was, one draw at a time.
+    bool stop = false;
+    for (int h = 0; h < count && !stop; ++h) {
+      const auto k = static_cast<std::size_t>(h);
+      for (int s = 0; s < drawn[k].skipsBefore && !stop; ++s) {
+        if (!going()) stop = true;
+        else ++skipped;
+      }
+      if (stop || !going()) break;
+      double score = inliers[k];
       // One-sided: the ground has (almost) the whole scene on one side; a layer of beams has the
       // ground under it, so its minority side is large and its score collapses.
-      score = static_cast<double>(in) - (config.oneSidedScore ? std::min(above, below) : 0.0f);
+      if (config.areaWeighted || config.oneSidedScore)
+        score = static_cast<double>(in[k]) - (config.oneSidedScore ? std::min(above[k], below[k]) : 0.0f);
+      ++iteration;
+      if (score > best.value) {
+        best.value = score;
+        best.inliers = inliers[k];
+        bestPlane = {drawn[k].nx, drawn[k].ny, drawn[k].nz, drawn[k].d};
+        const double w = static_cast<double>(inliers[k]) / static_cast<double>(m);
+        const double pNoOutliers = std::clamp(1.0 - w * w * w, 1e-12, 1.0 - 1e-12);
+        needed = logProbability / std::log(pNoOutliers);
+      }
     }
-    ++iteration;
-    if (score > best.value) {
-      best.value = score;
-      best.inliers = inliers;
-      bestPlane = {nx, ny, nz, d};
-      const double w = static_cast<double>(inliers) / static_cast<double>(m);
-      const double pNoOutliers = std::clamp(1.0 - w * w * w, 1e-12, 1.0 - 1e-12);
-      needed = logProbability / std::log(pNoOutliers);
-    }
+    for (int s = 0; s < skips && going(); ++s) ++skipped;  // degenerate draws after the last one
   }
   if (best.value == -1e300) return fit;
   fit.found = true;

@@ -20,7 +20,7 @@ namespace {
 struct ScanImage {
   int width = 0, height = 0;
   std::vector<int> point;   // pixel -> point index, -1 = empty
-  std::vector<int> owner;   // point -> the point holding its pixel (itself, or the nearer one)
+  std::vector<int> owner;   // point -> the point holding its pixel (itself, or the nearer one); dense only
   double rowStep = 0, colStep = 0;  // rad
   // An empty pixel of an organized scan is a ray without a return: sky, or beyond the range. In
   // a projected dense cloud it may just as well be a point someone dropped (the authors cut the
@@ -28,6 +28,8 @@ struct ScanImage {
   bool emptyIsSky = true;
   bool organized = true;     // pixel i holds point i (else a dense cloud projected: pixelOf)
   std::vector<int> pixelOf;  // projected dense clouds: point -> pixel (empty when organized)
+  // An organized cloud's point holds its own pixel: its owner is `point` (no copy of it).
+  int ownerOf(std::size_t i) const { return organized ? point[i] : owner[i]; }
   int rowOf(int i) const {
     return (pixelOf.empty() ? i : pixelOf[static_cast<std::size_t>(i)]) / width;
   }
@@ -36,7 +38,6 @@ struct ScanImage {
 ScanImage imageOf(const LabelledCloud& cloud, const ScanGrid& grid) {
   ScanImage image;
   const std::size_t n = cloud.points.size();
-  image.owner.assign(n, -1);
   image.width = grid.columns;
   image.height = grid.rows;
   image.rowStep = grid.rowStep;
@@ -44,7 +45,7 @@ ScanImage imageOf(const LabelledCloud& cloud, const ScanGrid& grid) {
   if (grid.organized) {
     image.point.assign(n, -1);
     for (std::size_t i = 0; i < n; ++i)
-      if (cloud.hasReturn(i)) image.point[i] = image.owner[i] = static_cast<int>(i);
+      if (cloud.hasReturn(i)) image.point[i] = static_cast<int>(i);
     return image;
   }
   // A projected dense cloud: the nearer of two points in a pixel holds it, the other follows
@@ -53,6 +54,7 @@ ScanImage imageOf(const LabelledCloud& cloud, const ScanGrid& grid) {
   image.organized = false;
   image.point = grid.pointAt;
   image.pixelOf = grid.pixelOf;
+  image.owner.assign(n, -1);
   for (std::size_t i = 0; i < n; ++i)
     if (grid.pixelOf[i] >= 0) image.owner[i] = grid.pointAt[static_cast<std::size_t>(grid.pixelOf[i])];
   return image;
@@ -144,17 +146,15 @@ class LatticeVote {
               const ObjectConfig& config)
       : cloud_(cloud), candidate_(candidate), config_(config), image_(imageOf(cloud, grid)),
         range_(cloud.points.size()), candidateHere_(cloud.points.size(), 0), slender_(cloud.points.size(), 0),
-        wideDirections_(cloud.points.size(), 0), flat_(cloud.points.size(), 0),
-        parent_(cloud.points.size()) {
+        wideDirections_(cloud.points.size(), 0) {
     // Only candidates are ever joined or asked their range (a non-candidate's, beyond a run's end,
     // is taken from its point: bounded), so only theirs are set.
     candidates_.reserve(cloud.points.size());
     for (std::size_t i = 0; i < cloud.points.size(); ++i) {
-      candidateHere_[i] = candidate[i] && image_.owner[i] == static_cast<int>(i);
+      candidateHere_[i] = candidate[i] && image_.ownerOf(i) == static_cast<int>(i);
       if (!candidateHere_[i]) continue;
       candidates_.push_back(static_cast<int>(i));
       range_[i] = cloud.points[i].norm();
-      parent_[i] = static_cast<int>(i);
     }
     // The walks look at every pixel of every line in four directions; a byte per pixel finds a
     // line's candidates without following point indices (walkLines). An organized cloud's pixel
@@ -166,6 +166,10 @@ class LatticeVote {
   }
 
   std::vector<std::uint8_t> run() {
+    // Flatness and objects are the object test's only (slenderShare needs neither).
+    flat_.assign(cloud_.points.size(), 0);
+    parent_.resize(cloud_.points.size());
+    for (const int i : candidates_) parent_[static_cast<std::size_t>(i)] = i;
     links_.reserve(4 * candidates_.size());  // at most one link per candidate and direction
     for (const Direction& d : kDirections) walkLines(d, true);
     // Objects are joined only now, when every point's shape is known: a surface (below) joins
@@ -250,6 +254,11 @@ class LatticeVote {
     int before = kBorder;  // the entry before the open run
     const auto close = [&](int beyond) {
       if (run_.empty()) return;
+      if (run_.size() == 1) {  // a lone pixel (width = one footprint <= widest): member-wide, no width shown
+        narrow_[static_cast<std::size_t>(run_[0])] = 1;
+        run_.clear();
+        return;
+      }
       const int first = run_.front(), last = run_.back();
       const float r = 0.5f * (range(first) + range(last));
       const float width = (at(first) - at(last)).norm() + footprint_ * r;
@@ -916,9 +925,9 @@ class LatticeVote {
     if (config_.rejectLoneMembers) rejectLoneMembers(size, cut, lattice);
     std::vector<std::uint8_t> keep(n, 0);
     for (std::size_t i = 0; i < n; ++i) {
-      if (!candidate_[i] || !isCandidate(image_.owner[i])) continue;  // its pixel holds something else
-      if (isSurface(image_.owner[i])) continue;
-      keep[i] = lattice[static_cast<std::size_t>(root(image_.owner[i]))];
+      if (!candidate_[i] || !isCandidate(image_.ownerOf(i))) continue;  // its pixel holds something else
+      if (isSurface(image_.ownerOf(i))) continue;
+      keep[i] = lattice[static_cast<std::size_t>(root(image_.ownerOf(i)))];
     }
     return keep;
   }
