@@ -91,8 +91,8 @@ constexpr float kFringe = 0.1f;  // m
 // that many points of a 0.1 m member only within about 4 m of the sensor, where the scan resolves
 // a member from a crown's edge; further out a few pixels of a crown's rim would look slender.
 constexpr int kNeighbourhoodEvidence = 40;  // points
-// A wide patch most of whose points spread like a sheet (markSheets) is carried, not built of
-// members: "most" as in the vote.
+// A wide patch at least half of whose points spread like a sheet (markSheets) is carried, not
+// built of members: the same share as the vote.
 constexpr double kSheetShare = 0.5;
 
 // 3D cells of side `leaf`, keyed for an open-addressing table (21 bits per axis).
@@ -246,10 +246,11 @@ class LatticeVote {
     return at(beyond).norm() > range(end) - limit(end);
   }
 
-  // Splits one line of entries into runs of linked candidates, joins each run into one object,
-  // and marks the points of each run that is bounded at both ends and at most a member wide as
-  // slender. A single empty pixel between two linked candidates (a dropout) is bridged, and so are
-  // an occluder and a crack (bridgesGap). line_ holds the line between two sentinels: what lies before
+  // Splits one line of entries into runs of linked candidates, records the links between their
+  // points, and marks the points of each run that is bounded at both ends and at most a member
+  // wide as slender. A single empty pixel between two linked candidates (a dropout) is bridged,
+  // and with bridge_gaps so are an occluder and a crack (bridgesGap), in the object test and the
+  // plane check alike. line_ holds the line between two sentinels: what lies before
   // its first and after its last entry (the image border, or for a cyclic row its wrap-around).
   void walk() {
     const int* line = line_.data() + 1;  // line[-1] and line[n] are the sentinels
@@ -299,20 +300,24 @@ class LatticeVote {
     for (std::size_t p = 0; p < pieces_.size(); ++p) {
       if (taken_[p]) continue;
       std::size_t tail = p;
-      run_.assign(piecePoints_.begin() + static_cast<std::ptrdiff_t>(pieces_[p].from),
-                  piecePoints_.begin() + static_cast<std::ptrdiff_t>(pieces_[p].from + pieces_[p].size));
+      run_.clear();
+      appendPiece(p);
       // (No link is added across the gap: what lies behind an occluder joins its object in 3D
       // or not at all; a link there joined a deck's patch to a crown's and bent it below the
       // surface's flat share.)
       for (int next; config_.bridgeGaps && (next = bridgesGap(line, tail)) >= 0;) {
         const auto q = static_cast<std::size_t>(next);
-        run_.insert(run_.end(), piecePoints_.begin() + static_cast<std::ptrdiff_t>(pieces_[q].from),
-                    piecePoints_.begin() + static_cast<std::ptrdiff_t>(pieces_[q].from + pieces_[q].size));
+        appendPiece(q);
         taken_[q] = 1;
         tail = q;
       }
       classifyRun(pieces_[p].before, pieces_[tail].beyond);
     }
+  }
+
+  void appendPiece(std::size_t p) {
+    const auto from = piecePoints_.begin() + static_cast<std::ptrdiff_t>(pieces_[p].from);
+    run_.insert(run_.end(), from, from + static_cast<std::ptrdiff_t>(pieces_[p].size));
   }
 
   // The piece of the same line that continues piece p's surface across a gap, or -1.
@@ -398,8 +403,7 @@ class LatticeVote {
     if (width > widest) {  // wide whatever lies beyond its ends
       for (int i : run_) ++wideDirections_[static_cast<std::size_t>(i)];
       if (columns_ && joining_) markFlat();  // flatness only tells surfaces (run), not slenderShare
-    } else if (run_.size() >= 2 && bounded(first, before) && bounded(last, beyond)) {
-      // (a lone pixel shows no width: a member must span two to be seen as one)
+    } else if (bounded(first, before) && bounded(last, beyond)) {  // (a lone pixel left above)
       for (int i : run_) slender_[static_cast<std::size_t>(i)] = 1;
     }
     run_.clear();
@@ -1169,7 +1173,7 @@ class LatticeVote {
   std::vector<int> objectOf_;                // per point: its object before splitFailedObjects (-1: none)
   std::vector<std::uint8_t> objectPasses_;   // per object root: its vote passed
   std::vector<int> line_, run_;
-  // walk(): the line's runs before occluders are bridged, their points, and per line position
+  // walk(): the line's runs before gaps (occluders, cracks) are bridged, their points, and per line position
   // the piece starting there (-1: none).
   struct Piece {
     std::size_t from, size;  // their points in piecePoints_

@@ -3,7 +3,8 @@
 # widest member section, raised from 0.4 m to 0.6 m. 0.3-0.4 m sections (industrial frames, pipe
 # racks, heavy towers) no longer need it: improved.yaml takes a box seen across its corner by the
 # two faces it shows. On light lattices beside trees this keeps more tree parts (0.4-0.6 m trunks
-# are member-wide here) (segmenter/README.md, "Heavy members").
+# are member-wide here) (segmenter/README.md, "Heavy members"). Gaps in a line
+# (objects.bridge_gaps, on in improved.yaml) are off here: not measured with it.
 name: improved_heavy
 implementation: fast          # reference (PCL classes) | fast (shared range-image neighbourhood)
 coarse:
@@ -34,6 +35,7 @@ objects:
   max_member_width: 0.6       # m: widest member section (corner runs up to 0.85 m)
   min_slender_fraction: 0.5   # an object is structure when at least half of its points are slender
   reject_lone_members: true   # ...and it is more than one straight member (not a post, wire, person)
+  bridge_gaps: false          # off: gaps in a line (improved.yaml) are not measured with this config
   link_pixels: 3              # neighbouring pixels are one surface within 3 pixel footprints...
   min_link: 0.1               # m ...or this
   join_distance: 0.3          # m: pieces of one object split by an occluder are joined in 3D

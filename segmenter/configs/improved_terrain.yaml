@@ -5,7 +5,8 @@
 # ground), and the ground as a surface over 1 m cells that takes terrain seen through a lattice.
 # Better on rolling / rough / sloped terrain and members lying on the ground (girder_pratt,
 # spaceframe_thin, mast_square_x, footbridge_warren, pylon, transmission_tower), worse on
-# mast_triangular_warren and terrain_reticular (see notes/h10ground.md): not the default yet.
+# mast_triangular_warren and terrain_reticular (segmenter/README.md, "Not done"): not the default
+# yet. Gaps in a line (objects.bridge_gaps, on in improved.yaml) are off here: not measured with it.
 name: improved_terrain
 implementation: fast          # reference (PCL classes) | fast (shared range-image neighbourhood)
 coarse:
@@ -43,6 +44,7 @@ objects:
                               #   0.6 for lattices of 0.3-0.4 m members (segmenter/README.md)
   min_slender_fraction: 0.5   # an object is structure when at least half of its points are slender
   reject_lone_members: true   # ...and it is more than one straight member (not a post, wire, person)
+  bridge_gaps: false          # off: gaps in a line (improved.yaml) are not measured with this config
   link_pixels: 3              # neighbouring pixels are one surface within 3 pixel footprints...
   min_link: 0.1               # m ...or this
   join_distance: 0.3          # m: pieces of one object split by an occluder are joined in 3D

@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
@@ -50,6 +51,11 @@ DatasetInfo datasetInfo(const GenerateArgs& args, const SensorSpec& sensor, cons
     const fs::path relative = normal.lexically_relative(sceneFolder);
     info.sceneInputs.push_back({(relative.empty() ? normal : relative).generic_string(), sha256OfFile(input)});
   }
+  // In the order of the stored paths, each once: the same files give the same list from any
+  // working folder (two spellings of one file are one input).
+  const auto byPath = [](const DatasetInfo::Input& a, const DatasetInfo::Input& b) { return a.path < b.path; };
+  std::sort(info.sceneInputs.begin(), info.sceneInputs.end(), byPath);
+  info.sceneInputs.erase(std::unique(info.sceneInputs.begin(), info.sceneInputs.end()), info.sceneInputs.end());
   info.sensorFile = readWholeFile(args.sensor);
   const std::string metadata = sensorMetadataPath(args.sensor);
   if (!metadata.empty()) info.sensorMetadataFile = readWholeFile(metadata);

@@ -48,7 +48,8 @@ struct DatasetInfo {
   // The other files the scene reads (meshes, a URDF and its meshes), by content: a path relative
   // to the scene file's folder and the file's SHA-256. `sceneInputsKnown` is false when
   // dataset.yaml lists none (a scene without meshes, or a folder made before Trellis recorded
-  // them): then they are not compared.
+  // them): then they are not compared. Files assimp reads beside a mesh on its own (an OBJ's
+  // .mtl, a glTF's .bin) are not listed: only the files the scene and its URDF name.
   struct Input {
     std::string path;
     std::string sha256;

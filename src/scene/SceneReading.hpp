@@ -3,6 +3,7 @@
 // read with "FILE:LINE: what is wrong (the fix)" errors.
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "trellis/core/Yaml.hpp"
 #include "trellis/scene/Param.hpp"

@@ -34,6 +34,7 @@ DatasetInfo expectedInfo() {
   d.sceneFile = "# a scene\nground: {z: 0}\n\nsensor:\n  region: {min: [0, 0, 1], max: [1, 1, 2]}\n";
   d.sensorFile = "  leading spaces: kept\n\n\n";  // starts with a space, ends in blank lines
   d.sensorMetadataFile = "{\"beam_altitude_angles\": [1, 2]}";  // no final newline
+  d.sceneInputs = {{"../meshes/oak.ply", std::string(64, 'a')}, {"my tree: v2.obj", std::string(64, 'b')}};
   return d;
 }
 
@@ -55,6 +56,11 @@ void expectSame(const DatasetInfo& read, const DatasetInfo& expected) {
   EXPECT_EQ(read.sceneFile, expected.sceneFile);
   EXPECT_EQ(read.sensorFile, expected.sensorFile);
   EXPECT_EQ(read.sensorMetadataFile, expected.sensorMetadataFile);
+  ASSERT_EQ(read.sceneInputs.size(), expected.sceneInputs.size());
+  for (std::size_t i = 0; i < read.sceneInputs.size(); ++i) {
+    EXPECT_EQ(read.sceneInputs[i].path, expected.sceneInputs[i].path);
+    EXPECT_EQ(read.sceneInputs[i].sha256, expected.sceneInputs[i].sha256);
+  }
   EXPECT_TRUE(read == expected);
 }
 
