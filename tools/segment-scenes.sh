@@ -17,9 +17,8 @@
 # --suite holdout is scenes/validation/holdout/ (see scenes/validation/README.md before using
 # it); --suite final is scenes/validation/final/, the unseen set of the last session (now seen);
 # --suite blind is scenes/validation/blind/, the unseen set of the first 2026-12-21 session (run
-# once at its end, seen since); --suite unseen is scenes/validation/unseen/, the unseen set: do not
-# run it until the segmenter's design is frozen, then once at the end of a design round
-# (scenes/validation/unseen/README.md).
+# once at its end, seen since); --suite unseen is scenes/validation/unseen/, the unseen set of the
+# second 2026-12-21 session (run once at its end; scenes/validation/unseen/README.md).
 # --scenes and --suite may be given together and repeated; the lists are joined.
 # Defaults: improved, fast, 50 clouds, seed 99, all cores, out/segment-scenes,
 # scenes eval_reticular truss_orthogonal truss_crossed pylon. TRELLIS=path picks the binary.
