@@ -668,8 +668,9 @@ class LatticeVote {
       if (!isWide(point)) continue;
       const auto r = static_cast<std::size_t>(patchOf[static_cast<std::size_t>(rootOf(point))]);
       surface_[i] = flatArea[r] > kSurfaceArea && flatFacing[r] >= kSurfaceFlatShare * area[r];
-      patch_[i] = rootOf(point);
+      patch_[i] = static_cast<int>(r);
     }
+    patchCount_ = patches;
   }
   bool isSurface(int i) const { return surface_[static_cast<std::size_t>(i)] != 0; }
 
@@ -1064,8 +1065,8 @@ class LatticeVote {
       solver.computeDirect(total.outer / total.n - mean * mean.transpose(), Eigen::EigenvaluesOnly);
       sheetLike[e] = std::sqrt(12.0 * std::max(solver.eigenvalues()[1], 0.0)) > section;
     }
-    // Per patch (at its root): its wide points, and how many are sheet-like.
-    std::vector<int> wide(n, 0), sheetLikeCount(n, 0);
+    // Per patch: its wide points, and how many are sheet-like.
+    std::vector<int> wide(patchCount_, 0), sheetLikeCount(patchCount_, 0);
     for (const int i : candidates_) {
       const int e = entryOf[static_cast<std::size_t>(i)];
       if (e < 0) continue;
@@ -1076,7 +1077,7 @@ class LatticeVote {
     for (const int i : candidates_) {
       if (entryOf[static_cast<std::size_t>(i)] < 0) continue;
       const auto r = static_cast<std::size_t>(patch_[static_cast<std::size_t>(i)]);
-      sheet_[static_cast<std::size_t>(i)] = sheetLikeCount[r] > 0 && sheetLikeCount[r] >= kSheetShare * wide[r];
+      sheet_[static_cast<std::size_t>(i)] = sheetLikeCount[r] >= kSheetShare * wide[r];
     }
   }
 
@@ -1167,7 +1168,8 @@ class LatticeVote {
   std::vector<std::pair<int, int>> links_;    // neighbours on one surface, joined after the walks
   std::vector<std::uint8_t> surface_;         // per point: on a surface (findSurfaces)
   std::vector<std::uint8_t> fringe_;          // per point: near a surface (markFringe)
-  std::vector<int> patch_;                    // per wide point: its patch's root (findSurfaces), else -1
+  std::vector<int> patch_;                    // per wide point: its patch's compact id (findSurfaces), else -1
+  std::size_t patchCount_ = 0;
   std::vector<std::uint8_t> sheet_;           // per point: in a patch that is a sheet (markSheets)
   std::vector<int> parent_;
   std::vector<int> objectOf_;                // per point: its object before splitFailedObjects (-1: none)
