@@ -480,7 +480,7 @@ objects:
       - {from: r-0.5a, to: r-0.5b, profile: {type: round_tube, size: [0.042, 0.042], thickness: 0.003}}
       - {from: r0.5a, to: r0.5b, profile: {type: round_tube, size: [0.042, 0.042], thickness: 0.003}}
     ambiguous: true
-    position: [{uniform: [-19, 19]}, 0, 0]
+    position: [{uniform: [-12, 12]}, 0, 0]
 sensor:
   placement: on_structure
   members: {objects: [bridge]}

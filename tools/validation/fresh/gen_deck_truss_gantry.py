@@ -81,7 +81,7 @@ for x in (-0.5, 0.5):
     g.node(f"r{x}b", [x, 7.5, GZ + 1.1])
     g.member(f"r{x}a", f"r{x}b", profile=profile("round_tube", 0.042, 0.042, 0.003))
 gantry = ambiguous(g.obj())
-gantry["position"] = Flow([uniform(-19.0, 19.0), 0, 0])
+gantry["position"] = Flow([uniform(-12.0, 12.0), 0, 0])
 objs.append(gantry)
 header = [
     "Fresh validation family N3 - Warren deck-truss road bridge with an under-bridge inspection gantry.",

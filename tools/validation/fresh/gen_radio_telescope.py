@@ -129,6 +129,7 @@ xs = [-20.0 + 3.0 * j for j in range(14)]
 ys = [-15.0 + 3.0 * j for j in range(11)]
 ring = ([(x, -15.0) for x in xs] + [(19.0, y) for y in ys] + [(x, 15.0) for x in reversed(xs)]
         + [(-20.0, y) for y in reversed(ys)])
+ring = [p for j, p in enumerate(ring) if p != ring[j - 1]]  # the corners once (the last one is the first)
 for j, (x, y) in enumerate(ring):
     fence.node(f"p{j}a", [x, y, -0.1])
     fence.node(f"p{j}b", [x, y, 1.9])
