@@ -1190,12 +1190,15 @@ objects:
   - type: trees
     species: {choice: [oak, pine]}
     count: {uniform: [6, 12]}
-    distance: {uniform: [22, 45]}
+    distance: {uniform: [12, 30]}
     scale: [{uniform: [0.6, 1.1]}, {uniform: [0.6, 1.1]}, {uniform: [0.6, 1.3]}]
     centre:
       - 0
-      - 18
+      - 34
       - 0
+    keep_out:
+      - grandstand
+    keep_out_margin: 2
 sensor:
   placement: on_structure
   members: {objects: [grandstand]}

@@ -976,7 +976,7 @@ objects:
     joints: false
     nodes:
       a: [0, 0, -0.3]
-      b: [0, 0, 0]
+      b: [0, 0, 0.15]
     members:
       - {from: a, to: b}
   - type: box

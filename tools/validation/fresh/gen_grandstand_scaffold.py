@@ -120,7 +120,7 @@ objs += [
     Comment("the pitch: a 1 m advertising-board line 6 m in front, goal frame far off, trees behind the stand"),
     box([0.0, -6.0, 0.5], [40.0, 0.15, 1.0], reflectivity=0.6),
     box([0.0, -40.0, 1.22], [7.3, 0.12, 2.44], reflectivity=0.8),
-    trees(uniform(6, 12), 22, 45, s=(0.6, 1.1), centre=[0, 18, 0]),
+    trees(uniform(6, 12), 12, 30, s=(0.6, 1.1), centre=[0, 34, 0], keep_out=["grandstand"], keep_out_margin=2.0),
 ]
 header = [
     "Fresh validation family N5 - temporary tube-and-fitting grandstand beside a pitch.",

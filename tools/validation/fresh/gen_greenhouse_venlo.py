@@ -17,6 +17,7 @@ GUT = profile("hollow_box", 0.16, 0.12, 0.004)
 BAR = profile("hollow_box", 0.04, 0.06, 0.003)
 X0, Y0 = -SPANS * SPAN / 2, -BAYS * BAY / 2
 LX, LY = SPANS * SPAN, BAYS * BAY
+GLAZING = 15   # the glazing bars' own part id (scenes/README.md, "Labels": a member's own part)
 
 lat = Lattice(**{"class": "structure", "reflectivity": 0.55, "profile": LACE, "joints": False})
 lat.comment("columns (100 mm boxes) at every span line and bay, the gutters (160 x 120) on their heads")
@@ -62,7 +63,7 @@ for i in range(SPANS):
             for side, xg in (("w", xr - 2.0), ("e", xr + 2.0)):
                 lat.node(f"r{i}{r}{side}{k}g", [xg, y, HG + 0.06])
                 lat.node(f"r{i}{r}{side}{k}r", [xr, y, HG + RISE * 0.5])
-                lat.member(f"r{i}{r}{side}{k}g", f"r{i}{r}{side}{k}r", profile=BAR, part=3)
+                lat.member(f"r{i}{r}{side}{k}g", f"r{i}{r}{side}{k}r", profile=BAR, part=GLAZING)
 lat.comment("wind bracing: 30 mm X rods in the two end bays of both long walls")
 for i in (0, SPANS):
     for j in (0, BAYS - 1):
@@ -70,7 +71,8 @@ for i in (0, SPANS):
         lat.member(f"c{i}_{j + 1}a", f"c{i}_{j}b", part=3)
 objs = [dict(lat.obj(), name="greenhouse")]
 
-objs.append(Comment("glass (other, 5 mm drawn 20 mm): the roof slopes, the four walls above a 0.6 m plinth"))
+objs.append(Comment("glass (other, 5 mm drawn 20 mm): the roof slopes and the two gable walls above a 0.6 m "
+                    "plinth; the long side walls' roll-up screens are open (plinth only)"))
 slope = math.degrees(math.atan2(RISE * 0.5, 2.0))
 L = math.hypot(2.0, RISE * 0.5)
 for i in range(SPANS):
@@ -80,7 +82,6 @@ for i in range(SPANS):
             objs.append(box([xr + s * 1.0, 0.0, HG + RISE * 0.25 + 0.1], [L, LY, 0.02],
                             rotation_deg=[0, s * slope, 0], reflectivity=0.1))
 for s in (-1, 1):
-    objs.append(box([s * (LX / 2 + 0.07), 0.0, 0.6 + (HG - 0.6) / 2], [0.02, LY, HG - 0.6], reflectivity=0.1))
     objs.append(box([0.0, s * (LY / 2 + 0.07), 0.6 + (HG - 0.6) / 2], [LX, 0.02, HG - 0.6], reflectivity=0.1))
     objs.append(box([s * (LX / 2 + 0.1), 0.0, 0.3], [0.1, LY, 0.6], reflectivity=0.4))
     objs.append(box([0.0, s * (LY / 2 + 0.1), 0.3], [LX, 0.1, 0.6], reflectivity=0.4))
@@ -156,21 +157,24 @@ header = [
     "Stands for: a 32 x 27 m Venlo greenhouse of 4 spans of 8 m (two roof ridges each) by 6 bays of",
     "4.5 m, gutter 4.5 m up: 100 mm box columns, 160 x 120 gutters, lattice girders across every",
     "span at every bay line (60 x 40 box chords, 0.5 m deep, 30 mm round-bar Warren lacing), ridge",
-    "bars and 40 x 60 glazing bars every 0.75 m, 30 mm X rods in the end bays. Glass (other, 20 mm,",
-    "reflectivity 0.1) on the roof and walls above a 0.6 m plinth; 32 benches with 8-16 plants each",
+    "bars and 40 x 60 glazing bars (part 15) every 0.75 m, 30 mm X rods in the end bays. Glass (other,",
+    "20 mm, reflectivity 0.1) on the roof and the gable walls above a 0.6 m plinth (the long sides'",
+    "roll-up screens open); 32 benches with 8-16 plants each",
     "(drawn per cloud); trolleys, workers; outside a van, a shed and trees. Flat ground.",
     "Ambiguous (class other, ambiguous: true): the heating pipes (51 mm tubes in pairs on the floor",
     "under every bench row, a 76 mm header) - members lying on the ground, parallel to the columns'",
     "grid - the irrigation boom's two 50 mm rails under the girders, and the irrigation boom (a 7.6 m triangular 30-50 mm tube truss hung under the girders",
     "of the second span, its y drawn per cloud). Not ambiguous: glass, plinth, benches, plants,",
     "trolleys, people, van, shed, trees.",
-    "Sensor: on_structure on any greenhouse member (face_normal, 20 cm off): on its side on a column,",
-    "on the girders' thin chords and lacing 4-4.5 m up, on glazing bars just under the glass.",
+    "Sensor: on_structure on a column, a girder's bottom chord or lacing or a wind rod (parts 1, 3, 9;",
+    "not the gutters, ridges, top chords or glazing bars, whose top faces are within 0.2 m of the",
+    "glass: a robot there is out on the roof; face_normal, 20 cm off): on its side on a column, on",
+    "the girders' thin chords and lacing 4-4.5 m up, under the glass.",
     "Exercises: the thinnest members of the suites (30-60 mm) in a dense, regular grid, under and",
     "beside glass sheets, over a floor of benches and plants; parallel pipes on the floor.",
     *generator_line("gen_greenhouse_venlo.py"),
 ]
-sensor = {"placement": "on_structure", "members": Flow({"objects": ["greenhouse"]}),
+sensor = {"placement": "on_structure", "members": Flow({"objects": ["greenhouse"], "parts": [1, 3, 9]}),
           "orientation": "face_normal", "mount_height": 0.2, "jitter": 0.02, "clearance": 0.05}
 write_scene(path("greenhouse_venlo"), header, "fresh_greenhouse_venlo", {"type": "plane", "size": [120, 120], "reflectivity": 0.25},
             objs, sensor)

@@ -94,7 +94,7 @@ objs += [
     cylinder([0.0, -8.6, HA], [0.0, 8.6, HA], 0.9, reflectivity=0.5),
     box([0.0, -8.0, HA - 0.4], [1.6, 1.2, 0.8], reflectivity=0.4),
     box([0.0, 8.0, HA - 0.4], [1.6, 1.2, 0.8], reflectivity=0.4),
-    cylinder([0.0, 0.0, -0.3], [0.0, 0.0, 0.0], 22.0, reflectivity=0.3, segments=48),
+    cylinder([0.0, 0.0, -0.3], [0.0, 0.0, 0.15], 22.0, reflectivity=0.3, segments=48),
     box(world([-1.0, 0.0, AXLE_LOCAL - 1.2]), [3.0, 3.0, 2.0], rotation_deg=[0, TILT, 0], reflectivity=0.35),
     box([4.0, 0.0, 1.5], [3.0, 2.5, 3.0], reflectivity=0.55),
     Comment("80 surface panels (aluminium, 40 mm) on the top chords, one per rib bay and ring"),
