@@ -11,7 +11,8 @@
 # Ambiguous (class other, ambiguous: true): the quadripod (four 320 mm tubes from the rim to the
 # focus: members bigger than the chords, joined to the rim) and the compound fence (posts and
 # rails). Not ambiguous: panels, axle, cabins, buildings, dish, cars, people, stones, trees.
-# Sensor: on_structure on any dish or alidade member (face_normal, 30 cm off): under the
+# Sensor: on_structure on a dish or alidade member but the top chords (part 8) and top hoops
+# (part 16), whose panels are nearer than the 0.3 m mount (face_normal, 30 cm off): under the
 # backing truss looking up into it and the panels, on a rib's side, on its side on an alidade leg.
 # Exercises: a curved, radial lattice (no member level or vertical in the dish) under a nearly
 # continuous curved sheet; tube sizes 89-168 mm beside 300-400 mm boxes.
@@ -565,237 +566,237 @@ objects:
       - {from: u4_15, to: t5_15, part: 3}
       - {from: t5_15, to: u5_15, part: 1}
       # hoops: top and bottom rings at every station (300 mm box at the hub ring), and one diagonal per bay between ribs in the bottom layer
-      - {from: t0_0, to: t0_1, profile: {type: hollow_box, size: [0.3, 0.3], thickness: 0.014}, part: 2}
+      - {from: t0_0, to: t0_1, profile: {type: hollow_box, size: [0.3, 0.3], thickness: 0.014}, part: 16}
       - {from: u0_0, to: u0_1, profile: {type: hollow_box, size: [0.3, 0.3], thickness: 0.014}, part: 2}
       - {from: u0_0, to: u1_1, part: 3}
-      - {from: t0_1, to: t0_2, profile: {type: hollow_box, size: [0.3, 0.3], thickness: 0.014}, part: 2}
+      - {from: t0_1, to: t0_2, profile: {type: hollow_box, size: [0.3, 0.3], thickness: 0.014}, part: 16}
       - {from: u0_1, to: u0_2, profile: {type: hollow_box, size: [0.3, 0.3], thickness: 0.014}, part: 2}
-      - {from: t0_2, to: t0_3, profile: {type: hollow_box, size: [0.3, 0.3], thickness: 0.014}, part: 2}
+      - {from: t0_2, to: t0_3, profile: {type: hollow_box, size: [0.3, 0.3], thickness: 0.014}, part: 16}
       - {from: u0_2, to: u0_3, profile: {type: hollow_box, size: [0.3, 0.3], thickness: 0.014}, part: 2}
       - {from: u0_2, to: u1_3, part: 3}
-      - {from: t0_3, to: t0_4, profile: {type: hollow_box, size: [0.3, 0.3], thickness: 0.014}, part: 2}
+      - {from: t0_3, to: t0_4, profile: {type: hollow_box, size: [0.3, 0.3], thickness: 0.014}, part: 16}
       - {from: u0_3, to: u0_4, profile: {type: hollow_box, size: [0.3, 0.3], thickness: 0.014}, part: 2}
-      - {from: t0_4, to: t0_5, profile: {type: hollow_box, size: [0.3, 0.3], thickness: 0.014}, part: 2}
+      - {from: t0_4, to: t0_5, profile: {type: hollow_box, size: [0.3, 0.3], thickness: 0.014}, part: 16}
       - {from: u0_4, to: u0_5, profile: {type: hollow_box, size: [0.3, 0.3], thickness: 0.014}, part: 2}
       - {from: u0_4, to: u1_5, part: 3}
-      - {from: t0_5, to: t0_6, profile: {type: hollow_box, size: [0.3, 0.3], thickness: 0.014}, part: 2}
+      - {from: t0_5, to: t0_6, profile: {type: hollow_box, size: [0.3, 0.3], thickness: 0.014}, part: 16}
       - {from: u0_5, to: u0_6, profile: {type: hollow_box, size: [0.3, 0.3], thickness: 0.014}, part: 2}
-      - {from: t0_6, to: t0_7, profile: {type: hollow_box, size: [0.3, 0.3], thickness: 0.014}, part: 2}
+      - {from: t0_6, to: t0_7, profile: {type: hollow_box, size: [0.3, 0.3], thickness: 0.014}, part: 16}
       - {from: u0_6, to: u0_7, profile: {type: hollow_box, size: [0.3, 0.3], thickness: 0.014}, part: 2}
       - {from: u0_6, to: u1_7, part: 3}
-      - {from: t0_7, to: t0_8, profile: {type: hollow_box, size: [0.3, 0.3], thickness: 0.014}, part: 2}
+      - {from: t0_7, to: t0_8, profile: {type: hollow_box, size: [0.3, 0.3], thickness: 0.014}, part: 16}
       - {from: u0_7, to: u0_8, profile: {type: hollow_box, size: [0.3, 0.3], thickness: 0.014}, part: 2}
-      - {from: t0_8, to: t0_9, profile: {type: hollow_box, size: [0.3, 0.3], thickness: 0.014}, part: 2}
+      - {from: t0_8, to: t0_9, profile: {type: hollow_box, size: [0.3, 0.3], thickness: 0.014}, part: 16}
       - {from: u0_8, to: u0_9, profile: {type: hollow_box, size: [0.3, 0.3], thickness: 0.014}, part: 2}
       - {from: u0_8, to: u1_9, part: 3}
-      - {from: t0_9, to: t0_10, profile: {type: hollow_box, size: [0.3, 0.3], thickness: 0.014}, part: 2}
+      - {from: t0_9, to: t0_10, profile: {type: hollow_box, size: [0.3, 0.3], thickness: 0.014}, part: 16}
       - {from: u0_9, to: u0_10, profile: {type: hollow_box, size: [0.3, 0.3], thickness: 0.014}, part: 2}
-      - {from: t0_10, to: t0_11, profile: {type: hollow_box, size: [0.3, 0.3], thickness: 0.014}, part: 2}
+      - {from: t0_10, to: t0_11, profile: {type: hollow_box, size: [0.3, 0.3], thickness: 0.014}, part: 16}
       - {from: u0_10, to: u0_11, profile: {type: hollow_box, size: [0.3, 0.3], thickness: 0.014}, part: 2}
       - {from: u0_10, to: u1_11, part: 3}
-      - {from: t0_11, to: t0_12, profile: {type: hollow_box, size: [0.3, 0.3], thickness: 0.014}, part: 2}
+      - {from: t0_11, to: t0_12, profile: {type: hollow_box, size: [0.3, 0.3], thickness: 0.014}, part: 16}
       - {from: u0_11, to: u0_12, profile: {type: hollow_box, size: [0.3, 0.3], thickness: 0.014}, part: 2}
-      - {from: t0_12, to: t0_13, profile: {type: hollow_box, size: [0.3, 0.3], thickness: 0.014}, part: 2}
+      - {from: t0_12, to: t0_13, profile: {type: hollow_box, size: [0.3, 0.3], thickness: 0.014}, part: 16}
       - {from: u0_12, to: u0_13, profile: {type: hollow_box, size: [0.3, 0.3], thickness: 0.014}, part: 2}
       - {from: u0_12, to: u1_13, part: 3}
-      - {from: t0_13, to: t0_14, profile: {type: hollow_box, size: [0.3, 0.3], thickness: 0.014}, part: 2}
+      - {from: t0_13, to: t0_14, profile: {type: hollow_box, size: [0.3, 0.3], thickness: 0.014}, part: 16}
       - {from: u0_13, to: u0_14, profile: {type: hollow_box, size: [0.3, 0.3], thickness: 0.014}, part: 2}
-      - {from: t0_14, to: t0_15, profile: {type: hollow_box, size: [0.3, 0.3], thickness: 0.014}, part: 2}
+      - {from: t0_14, to: t0_15, profile: {type: hollow_box, size: [0.3, 0.3], thickness: 0.014}, part: 16}
       - {from: u0_14, to: u0_15, profile: {type: hollow_box, size: [0.3, 0.3], thickness: 0.014}, part: 2}
       - {from: u0_14, to: u1_15, part: 3}
-      - {from: t0_15, to: t0_0, profile: {type: hollow_box, size: [0.3, 0.3], thickness: 0.014}, part: 2}
+      - {from: t0_15, to: t0_0, profile: {type: hollow_box, size: [0.3, 0.3], thickness: 0.014}, part: 16}
       - {from: u0_15, to: u0_0, profile: {type: hollow_box, size: [0.3, 0.3], thickness: 0.014}, part: 2}
-      - {from: t1_0, to: t1_1, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
+      - {from: t1_0, to: t1_1, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 16}
       - {from: u1_0, to: u1_1, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
-      - {from: t1_1, to: t1_2, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
+      - {from: t1_1, to: t1_2, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 16}
       - {from: u1_1, to: u1_2, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
       - {from: u1_1, to: u2_2, part: 3}
-      - {from: t1_2, to: t1_3, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
+      - {from: t1_2, to: t1_3, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 16}
       - {from: u1_2, to: u1_3, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
-      - {from: t1_3, to: t1_4, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
+      - {from: t1_3, to: t1_4, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 16}
       - {from: u1_3, to: u1_4, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
       - {from: u1_3, to: u2_4, part: 3}
-      - {from: t1_4, to: t1_5, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
+      - {from: t1_4, to: t1_5, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 16}
       - {from: u1_4, to: u1_5, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
-      - {from: t1_5, to: t1_6, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
+      - {from: t1_5, to: t1_6, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 16}
       - {from: u1_5, to: u1_6, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
       - {from: u1_5, to: u2_6, part: 3}
-      - {from: t1_6, to: t1_7, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
+      - {from: t1_6, to: t1_7, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 16}
       - {from: u1_6, to: u1_7, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
-      - {from: t1_7, to: t1_8, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
+      - {from: t1_7, to: t1_8, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 16}
       - {from: u1_7, to: u1_8, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
       - {from: u1_7, to: u2_8, part: 3}
-      - {from: t1_8, to: t1_9, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
+      - {from: t1_8, to: t1_9, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 16}
       - {from: u1_8, to: u1_9, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
-      - {from: t1_9, to: t1_10, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
+      - {from: t1_9, to: t1_10, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 16}
       - {from: u1_9, to: u1_10, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
       - {from: u1_9, to: u2_10, part: 3}
-      - {from: t1_10, to: t1_11, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
+      - {from: t1_10, to: t1_11, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 16}
       - {from: u1_10, to: u1_11, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
-      - {from: t1_11, to: t1_12, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
+      - {from: t1_11, to: t1_12, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 16}
       - {from: u1_11, to: u1_12, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
       - {from: u1_11, to: u2_12, part: 3}
-      - {from: t1_12, to: t1_13, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
+      - {from: t1_12, to: t1_13, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 16}
       - {from: u1_12, to: u1_13, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
-      - {from: t1_13, to: t1_14, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
+      - {from: t1_13, to: t1_14, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 16}
       - {from: u1_13, to: u1_14, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
       - {from: u1_13, to: u2_14, part: 3}
-      - {from: t1_14, to: t1_15, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
+      - {from: t1_14, to: t1_15, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 16}
       - {from: u1_14, to: u1_15, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
-      - {from: t1_15, to: t1_0, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
+      - {from: t1_15, to: t1_0, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 16}
       - {from: u1_15, to: u1_0, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
       - {from: u1_15, to: u2_0, part: 3}
-      - {from: t2_0, to: t2_1, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
+      - {from: t2_0, to: t2_1, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 16}
       - {from: u2_0, to: u2_1, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
       - {from: u2_0, to: u3_1, part: 3}
-      - {from: t2_1, to: t2_2, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
+      - {from: t2_1, to: t2_2, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 16}
       - {from: u2_1, to: u2_2, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
-      - {from: t2_2, to: t2_3, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
+      - {from: t2_2, to: t2_3, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 16}
       - {from: u2_2, to: u2_3, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
       - {from: u2_2, to: u3_3, part: 3}
-      - {from: t2_3, to: t2_4, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
+      - {from: t2_3, to: t2_4, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 16}
       - {from: u2_3, to: u2_4, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
-      - {from: t2_4, to: t2_5, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
+      - {from: t2_4, to: t2_5, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 16}
       - {from: u2_4, to: u2_5, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
       - {from: u2_4, to: u3_5, part: 3}
-      - {from: t2_5, to: t2_6, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
+      - {from: t2_5, to: t2_6, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 16}
       - {from: u2_5, to: u2_6, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
-      - {from: t2_6, to: t2_7, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
+      - {from: t2_6, to: t2_7, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 16}
       - {from: u2_6, to: u2_7, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
       - {from: u2_6, to: u3_7, part: 3}
-      - {from: t2_7, to: t2_8, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
+      - {from: t2_7, to: t2_8, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 16}
       - {from: u2_7, to: u2_8, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
-      - {from: t2_8, to: t2_9, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
+      - {from: t2_8, to: t2_9, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 16}
       - {from: u2_8, to: u2_9, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
       - {from: u2_8, to: u3_9, part: 3}
-      - {from: t2_9, to: t2_10, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
+      - {from: t2_9, to: t2_10, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 16}
       - {from: u2_9, to: u2_10, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
-      - {from: t2_10, to: t2_11, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
+      - {from: t2_10, to: t2_11, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 16}
       - {from: u2_10, to: u2_11, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
       - {from: u2_10, to: u3_11, part: 3}
-      - {from: t2_11, to: t2_12, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
+      - {from: t2_11, to: t2_12, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 16}
       - {from: u2_11, to: u2_12, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
-      - {from: t2_12, to: t2_13, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
+      - {from: t2_12, to: t2_13, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 16}
       - {from: u2_12, to: u2_13, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
       - {from: u2_12, to: u3_13, part: 3}
-      - {from: t2_13, to: t2_14, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
+      - {from: t2_13, to: t2_14, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 16}
       - {from: u2_13, to: u2_14, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
-      - {from: t2_14, to: t2_15, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
+      - {from: t2_14, to: t2_15, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 16}
       - {from: u2_14, to: u2_15, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
       - {from: u2_14, to: u3_15, part: 3}
-      - {from: t2_15, to: t2_0, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
+      - {from: t2_15, to: t2_0, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 16}
       - {from: u2_15, to: u2_0, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
-      - {from: t3_0, to: t3_1, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
+      - {from: t3_0, to: t3_1, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 16}
       - {from: u3_0, to: u3_1, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
-      - {from: t3_1, to: t3_2, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
+      - {from: t3_1, to: t3_2, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 16}
       - {from: u3_1, to: u3_2, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
       - {from: u3_1, to: u4_2, part: 3}
-      - {from: t3_2, to: t3_3, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
+      - {from: t3_2, to: t3_3, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 16}
       - {from: u3_2, to: u3_3, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
-      - {from: t3_3, to: t3_4, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
+      - {from: t3_3, to: t3_4, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 16}
       - {from: u3_3, to: u3_4, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
       - {from: u3_3, to: u4_4, part: 3}
-      - {from: t3_4, to: t3_5, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
+      - {from: t3_4, to: t3_5, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 16}
       - {from: u3_4, to: u3_5, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
-      - {from: t3_5, to: t3_6, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
+      - {from: t3_5, to: t3_6, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 16}
       - {from: u3_5, to: u3_6, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
       - {from: u3_5, to: u4_6, part: 3}
-      - {from: t3_6, to: t3_7, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
+      - {from: t3_6, to: t3_7, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 16}
       - {from: u3_6, to: u3_7, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
-      - {from: t3_7, to: t3_8, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
+      - {from: t3_7, to: t3_8, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 16}
       - {from: u3_7, to: u3_8, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
       - {from: u3_7, to: u4_8, part: 3}
-      - {from: t3_8, to: t3_9, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
+      - {from: t3_8, to: t3_9, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 16}
       - {from: u3_8, to: u3_9, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
-      - {from: t3_9, to: t3_10, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
+      - {from: t3_9, to: t3_10, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 16}
       - {from: u3_9, to: u3_10, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
       - {from: u3_9, to: u4_10, part: 3}
-      - {from: t3_10, to: t3_11, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
+      - {from: t3_10, to: t3_11, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 16}
       - {from: u3_10, to: u3_11, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
-      - {from: t3_11, to: t3_12, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
+      - {from: t3_11, to: t3_12, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 16}
       - {from: u3_11, to: u3_12, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
       - {from: u3_11, to: u4_12, part: 3}
-      - {from: t3_12, to: t3_13, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
+      - {from: t3_12, to: t3_13, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 16}
       - {from: u3_12, to: u3_13, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
-      - {from: t3_13, to: t3_14, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
+      - {from: t3_13, to: t3_14, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 16}
       - {from: u3_13, to: u3_14, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
       - {from: u3_13, to: u4_14, part: 3}
-      - {from: t3_14, to: t3_15, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
+      - {from: t3_14, to: t3_15, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 16}
       - {from: u3_14, to: u3_15, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
-      - {from: t3_15, to: t3_0, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
+      - {from: t3_15, to: t3_0, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 16}
       - {from: u3_15, to: u3_0, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
       - {from: u3_15, to: u4_0, part: 3}
-      - {from: t4_0, to: t4_1, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
+      - {from: t4_0, to: t4_1, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 16}
       - {from: u4_0, to: u4_1, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
       - {from: u4_0, to: u5_1, part: 3}
-      - {from: t4_1, to: t4_2, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
+      - {from: t4_1, to: t4_2, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 16}
       - {from: u4_1, to: u4_2, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
-      - {from: t4_2, to: t4_3, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
+      - {from: t4_2, to: t4_3, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 16}
       - {from: u4_2, to: u4_3, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
       - {from: u4_2, to: u5_3, part: 3}
-      - {from: t4_3, to: t4_4, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
+      - {from: t4_3, to: t4_4, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 16}
       - {from: u4_3, to: u4_4, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
-      - {from: t4_4, to: t4_5, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
+      - {from: t4_4, to: t4_5, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 16}
       - {from: u4_4, to: u4_5, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
       - {from: u4_4, to: u5_5, part: 3}
-      - {from: t4_5, to: t4_6, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
+      - {from: t4_5, to: t4_6, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 16}
       - {from: u4_5, to: u4_6, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
-      - {from: t4_6, to: t4_7, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
+      - {from: t4_6, to: t4_7, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 16}
       - {from: u4_6, to: u4_7, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
       - {from: u4_6, to: u5_7, part: 3}
-      - {from: t4_7, to: t4_8, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
+      - {from: t4_7, to: t4_8, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 16}
       - {from: u4_7, to: u4_8, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
-      - {from: t4_8, to: t4_9, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
+      - {from: t4_8, to: t4_9, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 16}
       - {from: u4_8, to: u4_9, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
       - {from: u4_8, to: u5_9, part: 3}
-      - {from: t4_9, to: t4_10, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
+      - {from: t4_9, to: t4_10, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 16}
       - {from: u4_9, to: u4_10, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
-      - {from: t4_10, to: t4_11, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
+      - {from: t4_10, to: t4_11, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 16}
       - {from: u4_10, to: u4_11, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
       - {from: u4_10, to: u5_11, part: 3}
-      - {from: t4_11, to: t4_12, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
+      - {from: t4_11, to: t4_12, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 16}
       - {from: u4_11, to: u4_12, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
-      - {from: t4_12, to: t4_13, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
+      - {from: t4_12, to: t4_13, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 16}
       - {from: u4_12, to: u4_13, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
       - {from: u4_12, to: u5_13, part: 3}
-      - {from: t4_13, to: t4_14, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
+      - {from: t4_13, to: t4_14, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 16}
       - {from: u4_13, to: u4_14, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
-      - {from: t4_14, to: t4_15, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
+      - {from: t4_14, to: t4_15, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 16}
       - {from: u4_14, to: u4_15, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
       - {from: u4_14, to: u5_15, part: 3}
-      - {from: t4_15, to: t4_0, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
+      - {from: t4_15, to: t4_0, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 16}
       - {from: u4_15, to: u4_0, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
-      - {from: t5_0, to: t5_1, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
+      - {from: t5_0, to: t5_1, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 16}
       - {from: u5_0, to: u5_1, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
-      - {from: t5_1, to: t5_2, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
+      - {from: t5_1, to: t5_2, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 16}
       - {from: u5_1, to: u5_2, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
-      - {from: t5_2, to: t5_3, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
+      - {from: t5_2, to: t5_3, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 16}
       - {from: u5_2, to: u5_3, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
-      - {from: t5_3, to: t5_4, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
+      - {from: t5_3, to: t5_4, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 16}
       - {from: u5_3, to: u5_4, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
-      - {from: t5_4, to: t5_5, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
+      - {from: t5_4, to: t5_5, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 16}
       - {from: u5_4, to: u5_5, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
-      - {from: t5_5, to: t5_6, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
+      - {from: t5_5, to: t5_6, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 16}
       - {from: u5_5, to: u5_6, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
-      - {from: t5_6, to: t5_7, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
+      - {from: t5_6, to: t5_7, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 16}
       - {from: u5_6, to: u5_7, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
-      - {from: t5_7, to: t5_8, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
+      - {from: t5_7, to: t5_8, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 16}
       - {from: u5_7, to: u5_8, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
-      - {from: t5_8, to: t5_9, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
+      - {from: t5_8, to: t5_9, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 16}
       - {from: u5_8, to: u5_9, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
-      - {from: t5_9, to: t5_10, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
+      - {from: t5_9, to: t5_10, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 16}
       - {from: u5_9, to: u5_10, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
-      - {from: t5_10, to: t5_11, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
+      - {from: t5_10, to: t5_11, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 16}
       - {from: u5_10, to: u5_11, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
-      - {from: t5_11, to: t5_12, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
+      - {from: t5_11, to: t5_12, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 16}
       - {from: u5_11, to: u5_12, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
-      - {from: t5_12, to: t5_13, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
+      - {from: t5_12, to: t5_13, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 16}
       - {from: u5_12, to: u5_13, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
-      - {from: t5_13, to: t5_14, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
+      - {from: t5_13, to: t5_14, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 16}
       - {from: u5_13, to: u5_14, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
-      - {from: t5_14, to: t5_15, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
+      - {from: t5_14, to: t5_15, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 16}
       - {from: u5_14, to: u5_15, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
-      - {from: t5_15, to: t5_0, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
+      - {from: t5_15, to: t5_0, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 16}
       - {from: u5_15, to: u5_0, profile: {type: round_tube, size: [0.1, 0.1], thickness: 0.006}, part: 2}
       # cradle: the hub ring and the second ring onto the two axle bearings (300 mm boxes)
       - {from: ax-1, to: u1_12, profile: {type: hollow_box, size: [0.3, 0.3], thickness: 0.014}, part: 3}
@@ -1900,7 +1901,7 @@ objects:
     scale: [{uniform: [0.7, 1.2]}, {uniform: [0.7, 1.2]}, {uniform: [0.7, 1.4]}]
 sensor:
   placement: on_structure
-  members: {objects: [dish, alidade]}
+  members: {objects: [dish, alidade], parts: [1, 2, 3, 9]}
   orientation: face_normal
   mount_height: 0.3
   jitter: 0.03

@@ -5,8 +5,8 @@
 # L 120 chords, L 75 braces) out of both faces, an earth-wire peak; the legs run on down their own
 # lines to four footings on the ridge's two flanks (its crest 1.5 m off the axis: the ground falls ~2.3 m across the base, 45 deg beyond).
 # Tension strings along the line from every arm tip, jumper loops, six sagging conductors and two
-# earth wires out 60 m along the ridge; pines, four of them 2-3 m outside the feet (crowns within
-# 1 m of the legs and braces), a stand of 14-24 within 9-30 m and more beyond; rocks.
+# earth wires out 60 m along the ridge; pines, eight of them 2-4 m outside the feet (crowns within
+# 1 m of the legs and braces), a stand of 28-40 within 8-30 m and more beyond; rocks.
 # Fixed tower, lines and terrain (ridge of bumps, heights computed in the generator); trees, rocks
 # and the sensor vary.
 # Ambiguous (class other, ambiguous: true): the strings, jumpers, conductors and earth wires (round
@@ -699,7 +699,17 @@ objects:
   - type: trees
     species: pine
     count: 1
+    position: [{uniform: [2.1765, 3.1765]}, {uniform: [8.6221, 9.6221]}, 0]
+    scale: [{uniform: [0.8, 1]}, {uniform: [0.8, 1]}, {uniform: [0.9, 1.4]}]
+  - type: trees
+    species: pine
+    count: 1
     position: [{uniform: [-6.4419, -5.4419]}, {uniform: [5.4419, 6.4419]}, 0]
+    scale: [{uniform: [0.8, 1]}, {uniform: [0.8, 1]}, {uniform: [0.9, 1.4]}]
+  - type: trees
+    species: pine
+    count: 1
+    position: [{uniform: [-9.139, -8.139]}, {uniform: [2.0347, 3.0347]}, 0]
     scale: [{uniform: [0.8, 1]}, {uniform: [0.8, 1]}, {uniform: [0.9, 1.4]}]
   - type: trees
     species: pine
@@ -709,12 +719,22 @@ objects:
   - type: trees
     species: pine
     count: 1
+    position: [{uniform: [-3.0467, -2.0467]}, {uniform: [-9.1797, -8.1797]}, 0]
+    scale: [{uniform: [0.8, 1]}, {uniform: [0.8, 1]}, {uniform: [0.9, 1.4]}]
+  - type: trees
+    species: pine
+    count: 1
     position: [{uniform: [5.8304, 6.8304]}, {uniform: [-6.8304, -5.8304]}, 0]
     scale: [{uniform: [0.8, 1]}, {uniform: [0.8, 1]}, {uniform: [0.9, 1.4]}]
   - type: trees
     species: pine
-    count: {uniform: [14, 24]}
-    distance: {uniform: [9, 30]}
+    count: 1
+    position: [{uniform: [8.6662, 9.6662]}, {uniform: [-3.1894, -2.1894]}, 0]
+    scale: [{uniform: [0.8, 1]}, {uniform: [0.8, 1]}, {uniform: [0.9, 1.4]}]
+  - type: trees
+    species: pine
+    count: {uniform: [28, 40]}
+    distance: {uniform: [8, 30]}
     scale: [{uniform: [0.7, 1.2]}, {uniform: [0.7, 1.2]}, {uniform: [0.7, 1.4]}]
     keep_out:
       - tower

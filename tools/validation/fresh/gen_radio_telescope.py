@@ -19,6 +19,8 @@ BOT = profile("round_tube", 0.14, 0.14, 0.008)
 WEB = profile("round_tube", 0.089, 0.089, 0.006)
 HOOP = profile("round_tube", 0.1, 0.1, 0.006)
 HUB = profile("hollow_box", 0.3, 0.3, 0.014)
+TOP_HOOP = 16   # the top-layer hoops' own part id: with the top chords (8) they carry the panels, 0.14 m
+#                 over them, so the sensor's stances skip both (a robot there would be out on the reflector)
 ca, sa = math.cos(math.radians(TILT)), math.sin(math.radians(TILT))
 
 
@@ -63,7 +65,7 @@ for i in range(len(RADII)):
     for k in range(RIBS):
         n = (k + 1) % RIBS
         prof = HUB if i == 0 else HOOP
-        dish.member(f"t{i}_{k}", f"t{i}_{n}", profile=prof, part=2)
+        dish.member(f"t{i}_{k}", f"t{i}_{n}", profile=prof, part=TOP_HOOP)
         dish.member(f"u{i}_{k}", f"u{i}_{n}", profile=prof, part=2)
         if i + 1 < len(RADII) and (i + k) % 2 == 0:
             dish.member(f"u{i}_{k}", f"u{i + 1}_{n}", part=3)
@@ -167,13 +169,14 @@ header = [
     "Ambiguous (class other, ambiguous: true): the quadripod (four 320 mm tubes from the rim to the",
     "focus: members bigger than the chords, joined to the rim) and the compound fence (posts and",
     "rails). Not ambiguous: panels, axle, cabins, buildings, dish, cars, people, stones, trees.",
-    "Sensor: on_structure on any dish or alidade member (face_normal, 30 cm off): under the",
+    "Sensor: on_structure on a dish or alidade member but the top chords (part 8) and top hoops",
+    "(part 16), whose panels are nearer than the 0.3 m mount (face_normal, 30 cm off): under the",
     "backing truss looking up into it and the panels, on a rib's side, on its side on an alidade leg.",
     "Exercises: a curved, radial lattice (no member level or vertical in the dish) under a nearly",
     "continuous curved sheet; tube sizes 89-168 mm beside 300-400 mm boxes.",
     *generator_line("gen_radio_telescope.py"),
 ]
-sensor = {"placement": "on_structure", "members": Flow({"objects": ["dish", "alidade"]}),
+sensor = {"placement": "on_structure", "members": Flow({"objects": ["dish", "alidade"], "parts": [1, 2, 3, 9]}),
           "orientation": "face_normal", "mount_height": 0.3, "jitter": 0.03, "clearance": 0.08}
 write_scene(path("radio_telescope"), header, "fresh_radio_telescope", {"type": "plane", "size": [160, 160], "reflectivity": 0.22},
             objs, sensor)

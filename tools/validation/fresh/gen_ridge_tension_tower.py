@@ -93,14 +93,15 @@ objs += [
             "on both flanks - and rocks; a track along the ridge"),
 ]
 for k, f in enumerate(feet):
-    ang = math.atan2(f[1], f[0])
-    r = math.hypot(f[0], f[1]) + 2.6
-    objs.append({"type": "trees", "species": "pine", "count": 1,
-                 "position": Flow([uniform(r * math.cos(ang) - 0.5, r * math.cos(ang) + 0.5),
-                                   uniform(r * math.sin(ang) - 0.5, r * math.sin(ang) + 0.5), 0]),
-                 "scale": Flow([uniform(0.8, 1.0), uniform(0.8, 1.0), uniform(0.9, 1.4)])})
+    for dr, da in ((2.6, 0.0), (3.2, 0.5)):
+        ang = math.atan2(f[1], f[0]) + da
+        r = math.hypot(f[0], f[1]) + dr
+        objs.append({"type": "trees", "species": "pine", "count": 1,
+                     "position": Flow([uniform(r * math.cos(ang) - 0.5, r * math.cos(ang) + 0.5),
+                                       uniform(r * math.sin(ang) - 0.5, r * math.sin(ang) + 0.5), 0]),
+                     "scale": Flow([uniform(0.8, 1.0), uniform(0.8, 1.0), uniform(0.9, 1.4)])})
 objs += [
-    trees(uniform(14, 24), 9, 30, species="pine", s=(0.7, 1.2), keep_out=["tower"], keep_out_margin=0.3),
+    trees(uniform(28, 40), 8, 30, species="pine", s=(0.7, 1.2), keep_out=["tower"], keep_out_margin=0.3),
     trees(uniform(10, 18), 30, 60, species="pine", s=(0.8, 1.3)),
     crates(uniform(6, 14), [-25, -25, 0], [25, 25, 0], [uniform(0.4, 1.8), uniform(0.4, 1.5), uniform(0.3, 1.0)],
            rocks=True, reflectivity=0.3, keep_out=["tower"], keep_out_margin=0.5),
@@ -113,8 +114,8 @@ header = [
     "L 120 chords, L 75 braces) out of both faces, an earth-wire peak; the legs run on down their own",
     "lines to four footings on the ridge's two flanks (its crest 1.5 m off the axis: the ground falls ~2.3 m across the base, 45 deg beyond).",
     "Tension strings along the line from every arm tip, jumper loops, six sagging conductors and two",
-    "earth wires out 60 m along the ridge; pines, four of them 2-3 m outside the feet (crowns within",
-    "1 m of the legs and braces), a stand of 14-24 within 9-30 m and more beyond; rocks.",
+    "earth wires out 60 m along the ridge; pines, eight of them 2-4 m outside the feet (crowns within",
+    "1 m of the legs and braces), a stand of 28-40 within 8-30 m and more beyond; rocks.",
     "Fixed tower, lines and terrain (ridge of bumps, heights computed in the generator); trees, rocks",
     "and the sensor vary.",
     "Ambiguous (class other, ambiguous: true): the strings, jumpers, conductors and earth wires (round",
