@@ -10,7 +10,7 @@
 # Usage: tools/segment-scenes.sh [--config NAME|FILE] [--implementation fast|reference]
 #                                [--count N] [--seed S] [--threads T] [--out DIR]
 #                                [--sensor FILE]   (sensors/..., from the repository root)
-#                                [--scenes "a b ..."] [--suite validation|holdout|final|blind|unseen]
+#                                [--scenes "a b ..."] [--suite validation|holdout|final|blind|unseen|fresh]
 # --scenes takes scene names (pylon = scenes/pylon.yaml), paths to scene YAML files
 # (scenes/validation/mast_square_x.yaml) and folders (every *.yaml directly inside, not
 # recursive). --suite validation is every scene in scenes/validation/ (not its holdout/);
@@ -18,7 +18,9 @@
 # it); --suite final is scenes/validation/final/, the unseen set of the last session (now seen);
 # --suite blind is scenes/validation/blind/, the unseen set of the first 2026-12-21 session (run
 # once at its end, seen since); --suite unseen is scenes/validation/unseen/, the unseen set of the
-# second 2026-12-21 session (run once at its end; scenes/validation/unseen/README.md).
+# second 2026-12-21 session (run once at its end; scenes/validation/unseen/README.md); --suite fresh
+# is scenes/validation/fresh/, the unseen set of the third 2026-12-21 session, to be run once, with
+# the design frozen, at the end of a design round (scenes/validation/fresh/README.md).
 # --scenes and --suite may be given together and repeated; the lists are joined.
 # Defaults: improved, fast, 50 clouds, seed 99, all cores, out/segment-scenes,
 # scenes eval_reticular truss_orthogonal truss_crossed pylon. TRELLIS=path picks the binary.
@@ -50,7 +52,8 @@ while [ $# -gt 0 ]; do
         final) words+=("$root/scenes/validation/final") ;;
         blind) words+=("$root/scenes/validation/blind") ;;
         unseen) words+=("$root/scenes/validation/unseen") ;;
-        *) echo "segment-scenes.sh: unknown suite '$2' (validation, holdout, final, blind or unseen)" >&2; exit 2 ;;
+        fresh) words+=("$root/scenes/validation/fresh") ;;
+        *) echo "segment-scenes.sh: unknown suite '$2' (validation, holdout, final, blind, unseen or fresh)" >&2; exit 2 ;;
       esac
       shift 2 ;;
     *) echo "segment-scenes.sh: unknown option $1 (see the header of $0)" >&2; exit 2 ;;

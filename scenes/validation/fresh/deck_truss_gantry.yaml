@@ -6,7 +6,8 @@
 # chords, bearings, abutments, back walls and approach embankments (other); a car and a truck on
 # the deck; the river, boulders, oaks and pines on the banks. An inspection gantry (a 15 m box
 # truss, 100 mm chords, 48 mm lacing, hung 2.6 m under the bottom chords) at a station drawn per
-# cloud (walkway boards and trolleys ride in it). Fixed bridge and terrain (slope + bumps, heights computed in the generator).
+# cloud (walkway boards and trolleys ride in it). Fixed bridge and terrain (slope + bumps,
+# heights computed in the generator).
 # Ambiguous (class other, ambiguous: true): the gantry - a small lattice joined to the bridge's
 # bottom chords by hangers and running across it. Not ambiguous: slab, parapets, abutments,
 # bearings, embankments, river, boulders, vehicles, trees.

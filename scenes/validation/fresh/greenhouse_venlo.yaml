@@ -8,7 +8,8 @@
 # (drawn per cloud); trolleys, workers; outside a van, a shed and trees. Flat ground.
 # Ambiguous (class other, ambiguous: true): the heating pipes (51 mm tubes in pairs on the floor
 # under every bench row, a 76 mm header) - members lying on the ground, parallel to the columns'
-# grid - the irrigation boom's two 50 mm rails under the girders, and the irrigation boom (a 7.6 m triangular 30-50 mm tube truss hung under the girders
+# grid - the irrigation boom's two 50 mm rails under the girders, and the irrigation boom (a
+# 7.6 m triangular 30-50 mm tube truss hung under the girders
 # of the second span, its y drawn per cloud). Not ambiguous: glass, plinth, benches, plants,
 # trolleys, people, van, shed, trees.
 # Sensor: on_structure on a column, a girder's bottom chord or lacing or a wind rod (parts 1, 3, 9;

@@ -3,7 +3,8 @@
 # 26 m (8 panels; L 200 x 20 legs heel out, L 100 X bracing), top 2.4 -> 2.0 m over 12 m
 # (L 150 legs, L 75 zig-zag), three levels of heavy short cross-arms (reach 5.5 / 6.5 / 5.5 m,
 # L 120 chords, L 75 braces) out of both faces, an earth-wire peak; the legs run on down their own
-# lines to four footings on the ridge's two flanks (its crest 1.5 m off the axis: the ground falls ~2.3 m across the base, 45 deg beyond).
+# lines to four footings on the ridge's two flanks (its crest 1.5 m off the axis: the feet at
+# four heights, 3.6 m apart; the flanks 45 deg a few metres out).
 # Tension strings along the line from every arm tip, jumper loops, six sagging conductors and two
 # earth wires out 60 m along the ridge; pines, eight of them 2-4 m outside the feet (crowns within
 # 1 m of the legs and braces), a stand of 28-40 within 8-30 m and more beyond; rocks.

@@ -60,7 +60,8 @@ lat.comment("bracing: alternate facade braces on the back face and on the two en
 back = len(YS) - 1
 for i in range(BAYS):
     for k in range(1, len(levels[back])):
-        a, b = (f"s{i}_{back}_{k - 1}", f"s{i + 1}_{back}_{k}") if (i + k) % 2 else (f"s{i + 1}_{back}_{k - 1}", f"s{i}_{back}_{k}")
+        lo, hi = (i, i + 1) if (i + k) % 2 else (i + 1, i)
+        a, b = f"s{lo}_{back}_{k - 1}", f"s{hi}_{back}_{k}"
         lat.member(a, b, part=3)
 for i in (0, BAYS):
     for j in range(len(YS) - 1):

@@ -145,7 +145,8 @@ bo["position"] = Flow([0, uniform(-12.0, 12.0), 0])
 objs.append(bo)
 objs += [
     Comment("trolleys and bins on the path, workers; outside: a yard, a van, a shed, trees"),
-    crates(uniform(2, 6), [X0 + 1, -0.6, 0], [X0 + LX - 1, 0.6, 0], [uniform(0.8, 1.4), uniform(0.5, 0.7), uniform(0.9, 1.8)],
+    crates(uniform(2, 6), [X0 + 1, -0.6, 0], [X0 + LX - 1, 0.6, 0],
+           [uniform(0.8, 1.4), uniform(0.5, 0.7), uniform(0.9, 1.8)],
            reflectivity=0.5),
     people(uniform(0, 4), [X0 + 1, -0.6, 0], [X0 + LX - 1, 0.6, 0]),
     vehicle([5.0, 2.0, 2.2], uniform(-12, 12), uniform(-22, -18), uniform(-10, 10)),
@@ -163,7 +164,8 @@ header = [
     "(drawn per cloud); trolleys, workers; outside a van, a shed and trees. Flat ground.",
     "Ambiguous (class other, ambiguous: true): the heating pipes (51 mm tubes in pairs on the floor",
     "under every bench row, a 76 mm header) - members lying on the ground, parallel to the columns'",
-    "grid - the irrigation boom's two 50 mm rails under the girders, and the irrigation boom (a 7.6 m triangular 30-50 mm tube truss hung under the girders",
+    "grid - the irrigation boom's two 50 mm rails under the girders, and the irrigation boom (a",
+    "7.6 m triangular 30-50 mm tube truss hung under the girders",
     "of the second span, its y drawn per cloud). Not ambiguous: glass, plinth, benches, plants,",
     "trolleys, people, van, shed, trees.",
     "Sensor: on_structure on a column, a girder's bottom chord or lacing or a wind rod (parts 1, 3, 9;",
@@ -176,6 +178,7 @@ header = [
 ]
 sensor = {"placement": "on_structure", "members": Flow({"objects": ["greenhouse"], "parts": [1, 3, 9]}),
           "orientation": "face_normal", "mount_height": 0.2, "jitter": 0.02, "clearance": 0.05}
-write_scene(path("greenhouse_venlo"), header, "fresh_greenhouse_venlo", {"type": "plane", "size": [120, 120], "reflectivity": 0.25},
+write_scene(path("greenhouse_venlo"), header, "fresh_greenhouse_venlo",
+            {"type": "plane", "size": [120, 120], "reflectivity": 0.25},
             objs, sensor)
 print(f"{lat.count()} members, {pipes.count()} pipes, {boom.count()} boom")

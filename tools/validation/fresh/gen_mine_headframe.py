@@ -46,7 +46,8 @@ for side, y in (("l", -WT / 2), ("r", WT / 2)):
     legs.append((foot, head, tag))
     lat.comment(f"back leg {side}: its head ring to the tower's back post and the deck")
     for cc in ("bs", "bn", "ts", "tn"):
-        lat.member(f"{tag}_12{cc}", col(6 if y < 0 else 6, 2 if y < 0 else 1) if cc[0] == "b" else col(8, 2 if y < 0 else 1),
+        post = 2 if y < 0 else 1   # the tower's back post on that side (CORNERS: 1 is -x +y, 2 is -x -y)
+        lat.member(f"{tag}_12{cc}", col(6, post) if cc[0] == "b" else col(8, post),
                    profile=CH, part=3)
 lat.comment("struts between the two back legs at a third and two thirds of their length (250 mm box)")
 for i in (4, 8):

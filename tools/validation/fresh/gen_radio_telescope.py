@@ -178,7 +178,8 @@ header = [
 ]
 sensor = {"placement": "on_structure", "members": Flow({"objects": ["dish", "alidade"], "parts": [1, 2, 3, 9]}),
           "orientation": "face_normal", "mount_height": 0.3, "jitter": 0.03, "clearance": 0.08}
-write_scene(path("radio_telescope"), header, "fresh_radio_telescope", {"type": "plane", "size": [160, 160], "reflectivity": 0.22},
+write_scene(path("radio_telescope"), header, "fresh_radio_telescope",
+            {"type": "plane", "size": [160, 160], "reflectivity": 0.22},
             objs, sensor)
 zs = [p[2] for p in dish.nodes.values()]
 print(f"{dish.count()} dish members, {alid.count()} alidade, dish z {min(zs):.1f}-{max(zs):.1f}")
