@@ -2,15 +2,15 @@
 # Stands for: a 32 x 27 m Venlo greenhouse of 4 spans of 8 m (two roof ridges each) by 6 bays of
 # 4.5 m, gutter 4.5 m up: 100 mm box columns, 160 x 120 gutters, lattice girders across every
 # span at every bay line (60 x 40 box chords, 0.5 m deep, 30 mm round-bar Warren lacing), ridge
-# bars and 40 x 60 glazing bars (part 15) every 0.75 m, 30 mm X rods in the end bays. Glass (other,
-# 20 mm, reflectivity 0.1) on the roof and the gable walls above a 0.6 m plinth (the long sides'
-# roll-up screens open); 32 benches with 8-16 plants each
-# (drawn per cloud); trolleys, workers; outside a van, a shed and trees. Flat ground.
+# bars and 40 x 60 glazing bars (part 15) every 0.75 m, 30 mm X rods in the end bays. Glass
+# (other, 20 mm, reflectivity 0.1) on the roof and the gable walls above a 0.6 m plinth (the long
+# sides' roll-up screens open); 32 benches with 8-16 plants each (drawn per cloud); trolleys,
+# workers; outside a van, a shed and trees. Flat ground.
 # Ambiguous (class other, ambiguous: true): the heating pipes (51 mm tubes in pairs on the floor
 # under every bench row, a 76 mm header) - members lying on the ground, parallel to the columns'
 # grid - the irrigation boom's two 50 mm rails under the girders, and the irrigation boom (a
-# 7.6 m triangular 30-50 mm tube truss hung under the girders
-# of the second span, its y drawn per cloud). Not ambiguous: glass, plinth, benches, plants,
+# 7.6 m triangular 30-50 mm tube truss hung under the girders of the second span, its y drawn
+# per cloud). Not ambiguous: glass, plinth, benches, plants,
 # trolleys, people, van, shed, trees.
 # Sensor: on_structure on a column, a girder's bottom chord or lacing or a wind rod (parts 1, 3, 9;
 # not the gutters, ridges, top chords or glazing bars, whose top faces are within 0.2 m of the
