@@ -3,8 +3,8 @@
 # 4.5 m, gutter 4.5 m up: 100 mm box columns, 160 x 120 gutters, lattice girders across every
 # span at every bay line (60 x 40 box chords, 0.5 m deep, 30 mm round-bar Warren lacing), ridge
 # bars and 40 x 60 glazing bars (part 15) every 0.75 m, 30 mm X rods in the end bays. Glass
-# (other, 20 mm, reflectivity 0.1) on the roof and the gable walls above a 0.6 m plinth (the long
-# sides' roll-up screens open); 32 benches with 8-16 plants each (drawn per cloud); trolleys,
+# (other, 20 mm, reflectivity 0.1) on the roof; the walls' roll-up screens open over a 0.6 m
+# plinth; 32 benches with 8-16 plants each (drawn per cloud); trolleys,
 # workers; outside a van, a shed and trees. Flat ground.
 # Ambiguous (class other, ambiguous: true): the heating pipes (51 mm tubes in pairs on the floor
 # under every bench row, a 76 mm header) - members lying on the ground, parallel to the columns'
@@ -3240,7 +3240,7 @@ objects:
       - {from: c4_5a, to: c4_6b, part: 3}
       - {from: c4_6a, to: c4_5b, part: 3}
     name: greenhouse
-  # glass (other, 5 mm drawn 20 mm): the roof slopes and the two gable walls above a 0.6 m plinth; the long side walls' roll-up screens are open (plinth only)
+  # glass (other, 5 mm drawn 20 mm) on the roof slopes; the walls' roll-up screens are open (a 0.6 m plinth only): glass on a wall would stand inside the 0.2 m mount of a stance on the wall line
   - type: box
     class: other
     size: [2.1541, 27, 0.02]
@@ -3339,11 +3339,6 @@ objects:
     reflectivity: 0.1
   - type: box
     class: other
-    size: [32, 0.02, 3.9]
-    position: [0, -13.57, 2.55]
-    reflectivity: 0.1
-  - type: box
-    class: other
     size: [0.1, 27, 0.6]
     position: [-16.1, 0, 0.3]
     reflectivity: 0.4
@@ -3352,11 +3347,6 @@ objects:
     size: [32, 0.1, 0.6]
     position: [0, -13.6, 0.3]
     reflectivity: 0.4
-  - type: box
-    class: other
-    size: [32, 0.02, 3.9]
-    position: [0, 13.57, 2.55]
-    reflectivity: 0.1
   - type: box
     class: other
     size: [0.1, 27, 0.6]

@@ -71,8 +71,9 @@ for i in (0, SPANS):
         lat.member(f"c{i}_{j + 1}a", f"c{i}_{j}b", part=3)
 objs = [dict(lat.obj(), name="greenhouse")]
 
-objs.append(Comment("glass (other, 5 mm drawn 20 mm): the roof slopes and the two gable walls above a 0.6 m "
-                    "plinth; the long side walls' roll-up screens are open (plinth only)"))
+objs.append(Comment("glass (other, 5 mm drawn 20 mm) on the roof slopes; the walls' roll-up screens are open "
+                    "(a 0.6 m plinth only): glass on a wall would stand inside the 0.2 m mount of a stance "
+                    "on the wall line"))
 slope = math.degrees(math.atan2(RISE * 0.5, 2.0))
 L = math.hypot(2.0, RISE * 0.5)
 for i in range(SPANS):
@@ -82,7 +83,6 @@ for i in range(SPANS):
             objs.append(box([xr + s * 1.0, 0.0, HG + RISE * 0.25 + 0.1], [L, LY, 0.02],
                             rotation_deg=[0, s * slope, 0], reflectivity=0.1))
 for s in (-1, 1):
-    objs.append(box([0.0, s * (LY / 2 + 0.07), 0.6 + (HG - 0.6) / 2], [LX, 0.02, HG - 0.6], reflectivity=0.1))
     objs.append(box([s * (LX / 2 + 0.1), 0.0, 0.3], [0.1, LY, 0.6], reflectivity=0.4))
     objs.append(box([0.0, s * (LY / 2 + 0.1), 0.3], [LX, 0.1, 0.6], reflectivity=0.4))
 objs.append(Comment("benches (1.6 m wide, 0.8 m high) with plants, in rows along y; a 1.5 m path along x"))
@@ -159,8 +159,8 @@ header = [
     "4.5 m, gutter 4.5 m up: 100 mm box columns, 160 x 120 gutters, lattice girders across every",
     "span at every bay line (60 x 40 box chords, 0.5 m deep, 30 mm round-bar Warren lacing), ridge",
     "bars and 40 x 60 glazing bars (part 15) every 0.75 m, 30 mm X rods in the end bays. Glass",
-    "(other, 20 mm, reflectivity 0.1) on the roof and the gable walls above a 0.6 m plinth (the long",
-    "sides' roll-up screens open); 32 benches with 8-16 plants each (drawn per cloud); trolleys,",
+    "(other, 20 mm, reflectivity 0.1) on the roof; the walls' roll-up screens open over a 0.6 m",
+    "plinth; 32 benches with 8-16 plants each (drawn per cloud); trolleys,",
     "workers; outside a van, a shed and trees. Flat ground.",
     "Ambiguous (class other, ambiguous: true): the heating pipes (51 mm tubes in pairs on the floor",
     "under every bench row, a 76 mm header) - members lying on the ground, parallel to the columns'",
