@@ -1088,9 +1088,11 @@ class LatticeVote {
   std::vector<std::uint8_t> keepLatticeObjects() {
     const std::size_t n = cloud_.points.size();
     std::vector<int> seen(n, 0), slender(n, 0), size(n, 0);
-    // The object reaches the top or bottom of the view, or a surface: its joints to the rest of
-    // its lattice may be out of view, or merged with the surface it touches (a ledger under a
-    // scaffold board).
+    // The object reaches the top or bottom of the view: its joints to the rest of its lattice may
+    // be out of view. Touching a surface does not cut it (segmenter/README.md, rule 9): a surface
+    // is never structure and joins no object, so nothing beyond it is the object's lattice, and
+    // what touches one is mostly clutter - a trunk under its crown's flat facets, a post under a
+    // canopy, a pole by a wall.
     std::vector<std::uint8_t> cut(n, 0);
     for (const int point : candidates_) {
       const auto i = static_cast<std::size_t>(point);
@@ -1100,7 +1102,7 @@ class LatticeVote {
       slender[r] += votesSlender(i);
       ++size[r];
       const int row = image_.rowOf(static_cast<int>(i));
-      cut[r] |= row == 0 || row == image_.height - 1 || fringe_[i];
+      cut[r] |= row == 0 || row == image_.height - 1;
     }
     std::vector<std::uint8_t> lattice(n, 0);
     for (const int object : candidates_) {  // roots are candidates
@@ -1126,8 +1128,8 @@ class LatticeVote {
 
   // A lattice is members joined at nodes in more than one direction. An object whose points all
   // lie within a member's width of one line is one straight member on its own - a lamp post, a
-  // guy wire, a person, a pipe, a loose beam on the ground - and not a lattice. Unless it is cut
-  // (by the view, or by a surface it touches): it may be joined to the rest of a lattice there.
+  // guy wire, a person, a pipe, a loose beam on the ground, a trunk under its crown - and not a
+  // lattice. Unless the view cuts it: it may be joined to the rest of a lattice out of view.
   void rejectLoneMembers(const std::vector<int>& size, const std::vector<std::uint8_t>& cut,
                          std::vector<std::uint8_t>& lattice) {
     const std::size_t n = cloud_.points.size();

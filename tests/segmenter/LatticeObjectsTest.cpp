@@ -177,6 +177,33 @@ TEST(LatticeObjects, LoneMembersAreNotLattices) {
   }
 }
 
+// A post carrying a slab on its top (a canopy; as a trunk carries its crown's flat facets, which
+// the generator's low-poly crowns are): the slab is a surface and goes, and the post is one
+// straight member on its own. Touching a surface does not excuse it from the lone-member test as
+// the view's edge does (rule 9): it was kept, "cut" by the slab.
+TEST(LatticeObjects, ALoneMemberTouchingASurfaceIsStillALoneMember) {
+  const float ground = -1.8f;
+  constexpr std::uint32_t kPost = 6, kSlab = 3;
+  std::vector<trellis::test::Box> boxes = trellis::test::barsAndBeam(ground);
+  boxes.push_back({{-0.075f, -5.075f, ground}, {0.075f, -4.925f, ground + 2.8f}, kPost});  // a post 5 m away
+  boxes.push_back({{-1.5f, -6.5f, ground + 2.8f}, {1.5f, -3.5f, ground + 3.0f}, kSlab});      // a slab on it
+  const trellis::LabelledCloud cloud = trellis::test::scanScene(boxes, {}, -ground, 1);
+  const std::vector<std::uint8_t> candidate = offTheGround(cloud);
+  const std::vector<std::uint8_t> kept = latticeObjects(cloud, scanGridOf(cloud, ObjectConfig{}), candidate, ObjectConfig{});
+  std::size_t structure = 0, structureKept = 0, post = 0, postKept = 0, slab = 0, slabKept = 0;
+  for (std::size_t i = 0; i < cloud.points.size(); ++i) {
+    if (!candidate[i]) continue;
+    const std::uint32_t c = cloud.classes[i];
+    (c == kStructure ? structure : c == kPost ? post : slab) += 1;
+    (c == kStructure ? structureKept : c == kPost ? postKept : slabKept) += kept[i];
+  }
+  ASSERT_GT(post, 100u);
+  ASSERT_GT(slab, 1000u);
+  EXPECT_GT(static_cast<double>(structureKept), 0.98 * static_cast<double>(structure));
+  EXPECT_EQ(postKept, 0u);
+  EXPECT_EQ(slabKept, 0u);
+}
+
 // A hoarding of boards (class other) 1.3 m in front of the sensor, fixed to a frame behind it:
 // the 5 mm cracks between the boards show the ground through one pixel, so each board was a
 // bounded 0.22 m run across - a flat bar, slender - and the boards passed with the frame. Bridged
