@@ -392,15 +392,22 @@ class LatticeVote {
     const float r = 0.5f * (range(first) + range(last));
     const float width = (at(first) - at(last)).norm() + footprint_ * r;
     const float widest = std::max(static_cast<float>(config_.maxMemberWidth), 2.0f * footprint_ * r);
-    const bool corner = width > widest && showsCorner(width, r);
-    for (int i : run_) narrow_[static_cast<std::size_t>(i)] = width <= widest || corner;
+    // A member's face seen square-on is as wide as its section, and the estimate is off by up to
+    // a footprint either way by the phase of the pixels on it (a post has one phase for all its
+    // rows: all slender or all wide). A flat run bounded at both ends and within a footprint of the
+    // widest section is such a face, as each face of a corner is (showsCorner); a trunk's arc or a
+    // crown's lump is not flat. Cut by an occluder or the view it shows no width and stays wide.
+    const bool face = width > widest && width <= static_cast<float>(config_.maxMemberWidth) + footprint_ * r &&
+                      straightFace(0, run_.size() - 1) && bounded(first, before) && bounded(last, beyond);
+    const bool corner = width > widest && !face && showsCorner(width, r);
+    for (int i : run_) narrow_[static_cast<std::size_t>(i)] = width <= widest || face || corner;
     if (corner) {  // decided once the lines beside it are known (settleCorners)
       cornerRuns_.push_back({cornerPoints_.size(), run_.size(), bounded(first, before) && bounded(last, beyond)});
       cornerPoints_.insert(cornerPoints_.end(), run_.begin(), run_.end());
       run_.clear();
       return;
     }
-    if (width > widest) {  // wide whatever lies beyond its ends
+    if (width > widest && !face) {  // wide whatever lies beyond its ends
       for (int i : run_) ++wideDirections_[static_cast<std::size_t>(i)];
       if (columns_ && joining_) markFlat();  // flatness only tells surfaces (run), not slenderShare
     } else if (bounded(first, before) && bounded(last, beyond)) {  // (a lone pixel left above)
@@ -434,21 +441,27 @@ class LatticeVote {
     }
     if (corner + 1 < kFacePoints || corner + kFacePoints > n) return false;
     const auto flatFace = [&](std::size_t from, std::size_t to) {
-      const Eigen::Vector3f p = at(run_[from]), q = at(run_[to]);
-      if ((q - p).norm() > face) return false;
-      const Eigen::Vector3f u = (q - p).normalized();
-      float sum = 0;
-      for (std::size_t k = from + 1; k < to; ++k) {
-        const Eigen::Vector3f d = at(run_[k]) - p;
-        sum += (d - d.dot(u) * u).squaredNorm();
-      }
-      return sum <= kFlatTolerance * kFlatTolerance * static_cast<float>(to - from - 1);
+      return (at(run_[to]) - at(run_[from])).norm() <= face && straightFace(from, to);
     };
     // ...and the faces turn at the corner, by at least kCornerTurn: a box's corner is 90 deg
     // (seen along any line across the member, well off straight), a strip of one flat face 0.
     const Eigen::Vector3f c = at(run_[corner]);
     if ((a - c).normalized().dot((b - c).normalized()) < -std::cos(kCornerTurn)) return false;
     return flatFace(0, corner) && flatFace(corner, n - 1);
+  }
+
+  // Points run_[from .. to] of the open run are one flat face: at least kFacePoints of them, within
+  // kFlatTolerance (RMS) of the chord between the first and the last.
+  bool straightFace(std::size_t from, std::size_t to) const {
+    if (to < from + kFacePoints - 1) return false;
+    const Eigen::Vector3f p = at(run_[from]), q = at(run_[to]);
+    const Eigen::Vector3f u = (q - p).normalized();
+    float sum = 0;
+    for (std::size_t k = from + 1; k < to; ++k) {
+      const Eigen::Vector3f d = at(run_[k]) - p;
+      sum += (d - d.dot(u) * u).squaredNorm();
+    }
+    return sum <= kFlatTolerance * kFlatTolerance * static_cast<float>(to - from - 1);
   }
 
   // A member is a prism: the lines on both sides of a run across it cross it as narrow. A run that

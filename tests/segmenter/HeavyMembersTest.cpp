@@ -94,6 +94,40 @@ TEST(HeavyMembers, BoxSeenAcrossItsCornerIsSlenderRoundTrunkIsNot) {
   EXPECT_LT(slenderShare(cloud, grid, big, config), 0.1);
 }
 
+// A 0.4 m box post seen square-on shows one flat face, 0.4 m wide. The run across it spans the
+// pixels that hit it: its chord is up to a pixel footprint short of the face, and the width
+// estimate (chord + one footprint) is off by up to a footprint either way, by the phase of the
+// columns on the face. A vertical post has one phase for all its rows, so the whole post was
+// slender or wide by that phase alone: at 2.5, 3.2, 4.0 and 5.0 m (these posts) every row's
+// estimate is 0.41-0.42 m and each post was wide (segmenter/README.md, rule 5: a member is
+// member-wide when its chord is at most max_member_width). 0.55 m posts stay wide.
+TEST(HeavyMembers, AFaceAsWideAsTheWidestMemberIsSlenderAtAnyPhase) {
+  const float ground = -kDepth;
+  constexpr std::uint32_t kWide = 5;
+  std::vector<trellis::test::Box> boxes;
+  // Faces towards the sensor: each post on an axis, its front face square to the ray.
+  const auto post = [&](Eigen::Vector2f centre, float side, std::uint32_t label) {
+    boxes.push_back({{centre.x() - side / 2, centre.y() - side / 2, ground},
+                     {centre.x() + side / 2, centre.y() + side / 2, ground + 4.0f}, label});
+  };
+  post({2.5f, 0.0f}, 0.4f, kBox);
+  post({-3.2f, 0.0f}, 0.4f, kBox);
+  post({0.0f, 4.0f}, 0.4f, kBox);
+  post({0.0f, -5.0f}, 0.4f, kBox);
+  post({3.5f, 1.8f}, 0.55f, kWide);  // 0.55 m sections, a face and a side in view: wider than any member
+  post({-1.8f, -3.5f}, 0.55f, kWide);
+  const trellis::LabelledCloud cloud = trellis::test::scanScene(boxes, {}, kDepth, 6);
+  const ObjectConfig config;
+  const ScanGrid grid = scanGridOf(cloud, config);
+  const std::vector<std::uint8_t> box = ofClass(cloud, kBox), wide = ofClass(cloud, kWide);
+  ASSERT_GT(std::count(box.begin(), box.end(), 1), 1000);
+  ASSERT_GT(std::count(wide.begin(), wide.end(), 1), 500);
+  // Rows cross the posts (slender), columns run along them (wide): about half in rows and
+  // columns, as the corner test above.
+  EXPECT_GT(slenderShare(cloud, grid, box, config), 0.8);
+  EXPECT_LT(slenderShare(cloud, grid, wide, config), 0.1);
+}
+
 // The plane check (GroundChoice.hpp) asks slenderShare whether a band is a lattice face. A beam
 // 0.15 m above the sensor fills the top of the view: rows run along it (wide), columns cross it
 // but end at the image border, so no run through it is bounded; it is neither slender nor wide
