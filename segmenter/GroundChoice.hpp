@@ -22,9 +22,10 @@ struct GroundChoice {
   float band = 0;        // near-ground half band, m
 };
 
-// fitPlane(voxels) -> PlaneFit: the implementation's RANSAC.
+// fitPlane(voxels) -> PlaneFit: the implementation's RANSAC. `image`: the cloud's scan image
+// (scanImageOf), read only with reject_lattice_planes; one image serves every plane's check.
 template <typename FitPlane>
-GroundChoice chooseGround(const LabelledCloud& cloud, const ScanGrid& grid, std::vector<Eigen::Vector3f> voxels, const CoarseConfig& coarse,
+GroundChoice chooseGround(const LabelledCloud& cloud, const ScanImage& image, std::vector<Eigen::Vector3f> voxels, const CoarseConfig& coarse,
                           const ObjectConfig& objects, FitPlane fitPlane) {
   GroundChoice choice;
   const int attempts = coarse.rejectLatticePlanes ? coarse.planeAttempts : 1;
@@ -37,7 +38,7 @@ GroundChoice chooseGround(const LabelledCloud& cloud, const ScanGrid& grid, std:
       std::vector<std::uint8_t> inBand(cloud.points.size(), 0);
       for (std::size_t i = 0; i < cloud.points.size(); ++i)
         inBand[i] = cloud.hasReturn(i) && std::fabs(height(cloud.points[i])) <= band;
-      if (slenderShare(cloud, grid, inBand, objects) > objects.minSlenderFraction) {
+      if (slenderShare(cloud, image, inBand, objects) > objects.minSlenderFraction) {
         const float drop = scoreBand(coarse);
         std::vector<Eigen::Vector3f> rest;
         for (const auto& v : voxels)

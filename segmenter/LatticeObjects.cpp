@@ -17,50 +17,6 @@ namespace trellis::segmenter {
 
 namespace {
 
-// The scan as a range image: which point sits in each pixel, and the angular pixel spacing.
-struct ScanImage {
-  int width = 0, height = 0;
-  std::vector<int> point;   // pixel -> point index, -1 = empty
-  std::vector<int> owner;   // point -> the point holding its pixel (itself, or the nearer one); dense only
-  double rowStep = 0, colStep = 0;  // rad
-  // An empty pixel of an organized scan is a ray without a return: sky, or beyond the range. In
-  // a projected dense cloud it may just as well be a point someone dropped (the authors cut the
-  // ground to 25k points), so it says nothing.
-  bool emptyIsSky = true;
-  bool organized = true;     // pixel i holds point i (else a dense cloud projected: pixelOf)
-  std::vector<int> pixelOf;  // projected dense clouds: point -> pixel (empty when organized)
-  // An organized cloud's point holds its own pixel: its owner is `point` (no copy of it).
-  int ownerOf(std::size_t i) const { return organized ? point[i] : owner[i]; }
-  int rowOf(int i) const {
-    return (pixelOf.empty() ? i : pixelOf[static_cast<std::size_t>(i)]) / width;
-  }
-};
-
-ScanImage imageOf(const LabelledCloud& cloud, const ScanGrid& grid) {
-  ScanImage image;
-  const std::size_t n = cloud.points.size();
-  image.width = grid.columns;
-  image.height = grid.rows;
-  image.rowStep = grid.rowStep;
-  image.colStep = grid.colStep;
-  if (grid.organized) {
-    image.point.assign(n, -1);
-    for (std::size_t i = 0; i < n; ++i)
-      if (cloud.hasReturn(i)) image.point[i] = static_cast<int>(i);
-    return image;
-  }
-  // A projected dense cloud: the nearer of two points in a pixel holds it, the other follows
-  // its decision.
-  image.emptyIsSky = false;
-  image.organized = false;
-  image.point = grid.pointAt;
-  image.pixelOf = grid.pixelOf;
-  image.owner.assign(n, -1);
-  for (std::size_t i = 0; i < n; ++i)
-    if (grid.pixelOf[i] >= 0) image.owner[i] = grid.pointAt[static_cast<std::size_t>(grid.pixelOf[i])];
-  return image;
-}
-
 struct Direction {
   int dr, dc;
 };
@@ -146,19 +102,15 @@ constexpr std::array<std::array<int, 3>, 13> kHalfNeighbours = {{{1, -1, -1}, {1
 
 class LatticeVote {
  public:
-  LatticeVote(const LabelledCloud& cloud, const ScanGrid& grid, const std::vector<std::uint8_t>& candidate,
+  LatticeVote(const LabelledCloud& cloud, const ScanImage& image, const std::vector<std::uint8_t>& candidate,
               const ObjectConfig& config)
-      : cloud_(cloud), candidate_(candidate), config_(config), image_(imageOf(cloud, grid)),
-        range_(cloud.points.size()), candidateHere_(cloud.points.size(), 0), slender_(cloud.points.size(), 0),
+      : cloud_(cloud), candidate_(candidate), config_(config), image_(image),
+        candidateHere_(cloud.points.size(), 0), slender_(cloud.points.size(), 0),
         wideDirections_(cloud.points.size(), 0) {
-    // Only candidates are ever joined or asked their range (a non-candidate's, beyond a run's end,
-    // is taken from its point: bounded), so only theirs are set.
     candidates_.reserve(cloud.points.size());
     for (std::size_t i = 0; i < cloud.points.size(); ++i) {
       candidateHere_[i] = candidate[i] && image_.ownerOf(i) == static_cast<int>(i);
-      if (!candidateHere_[i]) continue;
-      candidates_.push_back(static_cast<int>(i));
-      range_[i] = cloud.points[i].norm();
+      if (candidateHere_[i]) candidates_.push_back(static_cast<int>(i));
     }
     // The walks look at every pixel of every line in four directions; a byte per pixel finds a
     // line's candidates without following point indices (walkLines). An organized cloud's pixel
@@ -210,7 +162,7 @@ class LatticeVote {
   // A candidate that holds its own pixel (in a projected dense cloud the nearer of two does).
   bool isCandidate(int i) const { return i >= 0 && candidateHere_[static_cast<std::size_t>(i)]; }
   const Eigen::Vector3f& at(int i) const { return cloud_.points[static_cast<std::size_t>(i)]; }
-  float range(int i) const { return range_[static_cast<std::size_t>(i)]; }
+  float range(int i) const { return image_.range[static_cast<std::size_t>(i)]; }
   // How far apart two neighbouring pixels along the current direction may be on one surface.
   float limit(int i) const {
     return std::max(static_cast<float>(config_.minLink),
@@ -243,7 +195,7 @@ class LatticeVote {
     if (beyond == kBorder) return false;
     if (beyond == kEmpty) return image_.emptyIsSky;
     if (isCandidate(beyond)) return range(beyond) > range(end) + limit(end);
-    return at(beyond).norm() > range(end) - limit(end);
+    return range(beyond) > range(end) - limit(end);
   }
 
   // Splits one line of entries into runs of linked candidates, records the links between their
@@ -340,7 +292,7 @@ class LatticeVote {
     const Piece& a = pieces_[p];
     const int last = piecePoints_[a.from + a.size - 1];
     const float l = limit(last), nearer = range(last) - l;
-    const auto rangeOf = [&](int e) { return isCandidate(e) ? range(e) : at(e).norm(); };
+    const auto rangeOf = [&](int e) { return range(e); };  // e holds a pixel: a return
     const int n = static_cast<int>(pieceAt_.size());
     int k = a.lastK + 1;
     bool crack = false;
@@ -655,7 +607,7 @@ class LatticeVote {
       const auto i = static_cast<std::size_t>(point);
       if (!isWide(point)) continue;
       const auto r = static_cast<std::size_t>(patchOf[static_cast<std::size_t>(rootOf(point))]);
-      const double facing = pixel * range_[i] * range_[i];
+      const double facing = pixel * image_.range[i] * image_.range[i];
       area[r] += facing;
       if (!flat_[i]) continue;
       flatFacing[r] += facing;
@@ -1159,8 +1111,7 @@ class LatticeVote {
   const LabelledCloud& cloud_;
   const std::vector<std::uint8_t>& candidate_;
   const ObjectConfig& config_;
-  ScanImage image_;
-  std::vector<float> range_;
+  const ScanImage& image_;
   std::vector<std::uint8_t> candidateHere_;
   std::vector<std::uint8_t> slender_;         // per point: some run through it is slender
   std::vector<std::uint8_t> wideDirections_;  // per point: directions whose run is wider than a member
@@ -1215,14 +1166,52 @@ class LatticeVote {
 
 }  // namespace
 
+ScanImage scanImageOf(const LabelledCloud& cloud, const ScanGrid& grid) {
+  ScanImage image;
+  const std::size_t n = cloud.points.size();
+  image.width = grid.columns;
+  image.height = grid.rows;
+  image.rowStep = grid.rowStep;
+  image.colStep = grid.colStep;
+  image.range.assign(n, 0.0f);
+  for (std::size_t i = 0; i < n; ++i)
+    if (cloud.hasReturn(i)) image.range[i] = cloud.points[i].norm();
+  if (grid.organized) {
+    image.point.assign(n, -1);
+    for (std::size_t i = 0; i < n; ++i)
+      if (cloud.hasReturn(i)) image.point[i] = static_cast<int>(i);
+    return image;
+  }
+  // A projected dense cloud: the nearer of two points in a pixel holds it, the other follows
+  // its decision.
+  image.emptyIsSky = false;
+  image.organized = false;
+  image.point = grid.pointAt;
+  image.pixelOf = grid.pixelOf;
+  image.owner.assign(n, -1);
+  for (std::size_t i = 0; i < n; ++i)
+    if (grid.pixelOf[i] >= 0) image.owner[i] = grid.pointAt[static_cast<std::size_t>(grid.pixelOf[i])];
+  return image;
+}
+
+std::vector<std::uint8_t> latticeObjects(const LabelledCloud& cloud, const ScanImage& image,
+                                         const std::vector<std::uint8_t>& candidate, const ObjectConfig& config) {
+  return LatticeVote(cloud, image, candidate, config).run();
+}
+
+double slenderShare(const LabelledCloud& cloud, const ScanImage& image, const std::vector<std::uint8_t>& mask,
+                    const ObjectConfig& config) {
+  return LatticeVote(cloud, image, mask, config).slenderShare();
+}
+
 std::vector<std::uint8_t> latticeObjects(const LabelledCloud& cloud, const ScanGrid& grid,
                                          const std::vector<std::uint8_t>& candidate, const ObjectConfig& config) {
-  return LatticeVote(cloud, grid, candidate, config).run();
+  return latticeObjects(cloud, scanImageOf(cloud, grid), candidate, config);
 }
 
 double slenderShare(const LabelledCloud& cloud, const ScanGrid& grid, const std::vector<std::uint8_t>& mask,
                     const ObjectConfig& config) {
-  return LatticeVote(cloud, grid, mask, config).slenderShare();
+  return slenderShare(cloud, scanImageOf(cloud, grid), mask, config);
 }
 
 }  // namespace trellis::segmenter

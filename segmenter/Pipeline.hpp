@@ -150,6 +150,9 @@ SegmentResult runPipeline(const SegmenterConfig& config, const LabelledCloud& cl
   sets.reset(cloud);
   const ScanGrid grid = scanGridOf(cloud, config.objects);
   Backend backend(cloud, config, grid, sets);
+  // The range image the plane check and the object test vote on, built once for both.
+  const bool votes = (config.coarse.enabled && config.coarse.rejectLatticePlanes) || config.objects.enabled;
+  const ScanImage image = votes ? scanImageOf(cloud, grid) : ScanImage{};
   clock.mark("prepare");
 
   float band = 0;  // near-ground half band, m
@@ -158,7 +161,7 @@ SegmentResult runPipeline(const SegmenterConfig& config, const LabelledCloud& cl
     clock.mark("voxel");
     const double solidAngle = grid.pixelSolidAngle();
     const GroundChoice ground =
-        chooseGround(cloud, grid, std::move(voxels), config.coarse, config.objects,
+        chooseGround(cloud, image, std::move(voxels), config.coarse, config.objects,
                      [&](const std::vector<Eigen::Vector3f>& v) { return backend.fitPlane(v, config.coarse, solidAngle); });
     clock.mark("ransac");
     result.groundFound = ground.fit.found;
@@ -196,7 +199,7 @@ SegmentResult runPipeline(const SegmenterConfig& config, const LabelledCloud& cl
     clock.mark("flood");
   }
   if (config.objects.enabled) {
-    sets.structure = latticeObjects(cloud, grid, sets.structure, config.objects);
+    sets.structure = latticeObjects(cloud, image, sets.structure, config.objects);
     clock.mark("objects");
   }
   if (config.feet.enabled && floodsCanRun && enoughFor(sets.validIds.size(), config.feet.normalsK)) {
