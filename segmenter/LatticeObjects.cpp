@@ -234,18 +234,15 @@ class LatticeVote {
  private:
   // A candidate that holds its own pixel (in a projected dense cloud the nearer of two does).
   bool isCandidate(int i) const { return i >= 0 && candidateHere_[static_cast<std::size_t>(i)]; }
-  const Eigen::Vector3f& at(int i) const { return cloud_.points[static_cast<std::size_t>(i)]; }
-  float range(int i) const { return image_.range[static_cast<std::size_t>(i)]; }
+  const Eigen::Vector3f& at(int i) const { return points_[static_cast<std::size_t>(i)]; }
+  float range(int i) const { return ranges_[static_cast<std::size_t>(i)]; }
   // How far apart two neighbouring pixels along the current direction may be on one surface.
-  float limit(int i) const {
-    return std::max(static_cast<float>(config_.minLink),
-                    static_cast<float>(config_.linkPixels) * footprint_ * range(i));
-  }
+  float limit(int i) const { return std::max(minLink_, linkScale_ * range(i)); }
   // The point in row r, column c; c may be up to one image width outside [0, width): it wraps.
   int pixel(int r, int c) const {
-    if (c < 0) c += image_.width;
-    else if (c >= image_.width) c -= image_.width;
-    return image_.point[static_cast<std::size_t>(r * image_.width + c)];
+    if (c < 0) c += width_;
+    else if (c >= width_) c -= width_;
+    return pixels_[static_cast<std::size_t>(r * width_ + c)];
   }
 
   // b follows a (`pixels` steps on) on one surface: close in 3D, or in line with the point before
@@ -255,7 +252,7 @@ class LatticeVote {
     const float l = limit(a), l2 = l * l, steps = static_cast<float>(pixels * pixels);
     const float gap2 = (at(a) - at(b)).squaredNorm();
     if (gap2 <= l2 * steps) return true;
-    const float grazing = kGrazingFootprints * footprint_ * range(a);
+    const float grazing = grazingScale_ * range(a);
     if (gap2 > grazing * grazing * steps) return false;
     if (before >= 0 && (at(b) - 2 * at(a) + at(before)).squaredNorm() <= l2) return true;
     return after >= 0 && (at(after) - 2 * at(b) + at(a)).squaredNorm() <= l2;
@@ -418,7 +415,9 @@ class LatticeVote {
     const float width = (at(first) - at(last)).norm() + footprint_ * r;
     const float widest = std::max(static_cast<float>(config_.maxMemberWidth), 2.0f * footprint_ * r);
     const bool corner = width > widest && showsCorner(width, r);
-    for (int i : run_) narrow_[static_cast<std::size_t>(i)] = width <= widest || corner;
+    const std::uint8_t narrow = width <= widest || corner;
+    std::uint8_t* const narrowOut = narrow_;  // a local: the byte stores cannot move it
+    for (int i : run_) narrowOut[static_cast<std::size_t>(i)] = narrow;
     if (corner) {  // decided once the lines beside it are known (settleCorners)
       cornerRuns_.push_back({cornerPoints_.size(), run_.size(), bounded(first, before) && bounded(last, beyond)});
       cornerPoints_.insert(cornerPoints_.end(), run_.begin(), run_.end());
@@ -426,10 +425,12 @@ class LatticeVote {
       return;
     }
     if (width > widest) {  // wide whatever lies beyond its ends
-      for (int i : run_) ++wideDirections_[static_cast<std::size_t>(i)];
+      std::uint8_t* const wide = wideDirections_;
+      for (int i : run_) ++wide[static_cast<std::size_t>(i)];
       if (columns_ && joining_) markFlat();  // flatness only tells surfaces (run), not slenderShare
     } else if (bounded(first, before) && bounded(last, beyond)) {  // (a lone pixel left above)
-      for (int i : run_) slender_[static_cast<std::size_t>(i)] = 1;
+      std::uint8_t* const slender = slender_;
+      for (int i : run_) slender[static_cast<std::size_t>(i)] = 1;
     }
     run_.clear();
   }
@@ -521,6 +522,8 @@ class LatticeVote {
   // Walks every line of the image along d; with `join`, linked neighbours join one object.
   void walkLines(const Direction& d, bool join) {
     footprint_ = static_cast<float>(std::hypot(d.dr * image_.rowStep, d.dc * image_.colStep));
+    linkScale_ = static_cast<float>(config_.linkPixels) * footprint_;  // (the products limit() took)
+    grazingScale_ = kGrazingFootprints * footprint_;
     joining_ = join;
     columns_ = d.dr == 1 && d.dc == 0;
     rowsWalk_ = d.dr == 0;
@@ -1237,6 +1240,14 @@ class LatticeVote {
   std::vector<int> cornerPoints_;
   std::uint8_t* narrow_ = nullptr;  // per point: its run along the current direction is member-wide
   float footprint_ = 0;  // pixel footprint per metre of range along the current direction
+  float linkScale_ = 0, grazingScale_ = 0;  // link_pixels and kGrazingFootprints footprints of it
+  // Hot reads held as plain pointers and values (through the references they are reloaded after
+  // every byte store).
+  const Eigen::Vector3f* points_ = cloud_.points.data();
+  const float* ranges_ = image_.range.data();
+  const int* pixels_ = image_.point.data();
+  int width_ = image_.width;
+  float minLink_ = static_cast<float>(config_.minLink);
 };
 
 }  // namespace
