@@ -7,8 +7,7 @@
 
 namespace trellis::segmenter {
 
-// Centroids of points[ids[..]] per cubic leaf of side `leaf`, in the order of the hash table's
-// slots (fixed for given points; RANSAC's samples index this list).
+// Centroids of points[ids[..]] per cubic leaf of side `leaf` (order unspecified).
 void voxelCentroids(const std::vector<Eigen::Vector3f>& points, const std::vector<int>& ids,
                     float leaf, std::vector<Eigen::Vector3f>& centroids);
 
