@@ -100,63 +100,18 @@ constexpr std::array<std::array<int, 3>, 13> kHalfNeighbours = {{{1, -1, -1}, {1
                                                                  {0, 1, -1},  {0, 1, 0},  {0, 1, 1},
                                                                  {0, 0, 1}}};
 
-// The vote's per-point arrays (about 80 bytes a pixel), kept per thread across calls: clearing
-// all of them per call cost more than the work at the candidates, which are all that is ever
-// read. Between calls every entry holds its default; a vote readies them (a full clear only when
-// the cloud's size changed) and on leaving resets the entries it touched - only candidates'.
-// Arrays marked "any" are written before they are read at every candidate: no default.
-struct PointBuffers {
-  std::vector<std::uint8_t> candidateHere;                        // any
-  std::vector<std::uint8_t> slender, wideDirections, narrow;      // 0
-  std::vector<std::uint8_t> flat, surface, fringe, sheet;         // 0
-  std::vector<std::uint8_t> objectPasses, cut, lattice;           // 0
-  std::vector<std::uint8_t> side;                                 // 2
-  std::vector<int> patch, objectOf, joinCellOf, reachCellOf, entryOf;  // -1
-  std::vector<int> seen, slenderCount, size;                      // 0
-  std::vector<int> parent, surfaceParent, patchOf, start, fill;   // any
-};
-
-template <typename T>
-void ready(std::vector<T>& v, std::size_t n, T value) {
-  if (v.size() != n) v.assign(n, value);
-}
-
 class LatticeVote {
  public:
   LatticeVote(const LabelledCloud& cloud, const ScanImage& image, const std::vector<std::uint8_t>& candidate,
               const ObjectConfig& config)
-      : cloud_(cloud), candidate_(candidate), config_(config), image_(image), b_(buffers()) {
-    const std::size_t n = cloud.points.size();
-    for (auto* v : {&b_.slender, &b_.wideDirections, &b_.narrow, &b_.flat, &b_.surface, &b_.fringe, &b_.sheet,
-                    &b_.objectPasses, &b_.cut, &b_.lattice})
-      ready(*v, n, std::uint8_t{0});
-    ready(b_.side, n, std::uint8_t{2});
-    for (auto* v : {&b_.patch, &b_.objectOf, &b_.joinCellOf, &b_.reachCellOf, &b_.entryOf}) ready(*v, n, -1);
-    for (auto* v : {&b_.seen, &b_.slenderCount, &b_.size}) ready(*v, n, 0);
-    b_.candidateHere.resize(n);
-    for (auto* v : {&b_.parent, &b_.surfaceParent, &b_.patchOf, &b_.start, &b_.fill}) v->resize(n);
-    // Raw pointers, not references to the vectors: after a byte store the compiler must reload
-    // whatever it may alias, and a vector's data pointer through a reference is two loads.
-    candidateHere_ = b_.candidateHere.data();
-    slender_ = b_.slender.data();
-    wideDirections_ = b_.wideDirections.data();
-    flat_ = b_.flat.data();
-    surface_ = b_.surface.data();
-    fringe_ = b_.fringe.data();
-    patch_ = b_.patch.data();
-    sheet_ = b_.sheet.data();
-    parent_ = b_.parent.data();
-    objectOf_ = b_.objectOf.data();
-    objectPasses_ = b_.objectPasses.data();
-    joinCellOf_ = b_.joinCellOf.data();
-    reachCellOf_ = b_.reachCellOf.data();
-    narrow_ = b_.narrow.data();
+      : cloud_(cloud), candidate_(candidate), config_(config), image_(image),
+        candidateHere_(cloud.points.size(), 0), slender_(cloud.points.size(), 0),
+        wideDirections_(cloud.points.size(), 0) {
     candidates_.reserve(cloud.points.size());
     for (std::size_t i = 0; i < cloud.points.size(); ++i) {
       candidateHere_[i] = candidate[i] && image_.ownerOf(i) == static_cast<int>(i);
       if (candidateHere_[i]) candidates_.push_back(static_cast<int>(i));
     }
-    // (candidatePixel_ below)
     // The walks look at every pixel of every line in four directions; a byte per pixel finds a
     // line's candidates without following point indices (walkLines). An organized cloud's pixel
     // is its point: the candidate flags are that image already.
@@ -166,38 +121,10 @@ class LatticeVote {
     }
   }
 
-  LatticeVote(const LatticeVote&) = delete;
-  LatticeVote& operator=(const LatticeVote&) = delete;
-  // Puts the buffers back as found: every entry the vote touched (a candidate's) at its default.
-  ~LatticeVote() {
-    // Raw pointers: a byte store through a vector would make the compiler reload every vector's
-    // data pointer after it.
-    std::uint8_t *const slender = b_.slender.data(), *const wide = b_.wideDirections.data(), *const narrow = b_.narrow.data();
-    if (!ranObjects_) {
-      for (const int point : candidates_) {
-        const auto i = static_cast<std::size_t>(point);
-        slender[i] = wide[i] = narrow[i] = 0;
-      }
-      return;
-    }
-    std::uint8_t *const flat = b_.flat.data(), *const surface = b_.surface.data(), *const fringe = b_.fringe.data(),
-                        *const sheet = b_.sheet.data(), *const passes = b_.objectPasses.data(), *const cut = b_.cut.data(),
-                        *const lattice = b_.lattice.data(), *const side = b_.side.data();
-    int *const patch = b_.patch.data(), *const objectOf = b_.objectOf.data(), *const joinCell = b_.joinCellOf.data(),
-              *const reachCell = b_.reachCellOf.data(), *const entryOf = b_.entryOf.data(), *const seen = b_.seen.data(),
-              *const slenderCount = b_.slenderCount.data(), *const size = b_.size.data();
-    for (const int point : candidates_) {
-      const auto i = static_cast<std::size_t>(point);
-      slender[i] = wide[i] = narrow[i] = flat[i] = surface[i] = fringe[i] = sheet[i] = passes[i] = cut[i] = lattice[i] = 0;
-      side[i] = 2;
-      patch[i] = objectOf[i] = joinCell[i] = reachCell[i] = entryOf[i] = -1;
-      seen[i] = slenderCount[i] = size[i] = 0;
-    }
-  }
-
   std::vector<std::uint8_t> run() {
-    ranObjects_ = true;
     // Flatness and objects are the object test's only (slenderShare needs neither).
+    flat_.assign(cloud_.points.size(), 0);
+    parent_.resize(cloud_.points.size());
     for (const int i : candidates_) parent_[static_cast<std::size_t>(i)] = i;
     links_.reserve(4 * candidates_.size());  // at most one link per candidate and direction
     for (const Direction& d : kDirections) walkLines(d, true);
@@ -416,7 +343,7 @@ class LatticeVote {
     const float widest = std::max(static_cast<float>(config_.maxMemberWidth), 2.0f * footprint_ * r);
     const bool corner = width > widest && showsCorner(width, r);
     const std::uint8_t narrow = width <= widest || corner;
-    std::uint8_t* const narrowOut = narrow_;  // a local: the byte stores cannot move it
+    std::uint8_t* const narrowOut = narrow_.data();  // a local: the byte stores cannot move it
     for (int i : run_) narrowOut[static_cast<std::size_t>(i)] = narrow;
     if (corner) {  // decided once the lines beside it are known (settleCorners)
       cornerRuns_.push_back({cornerPoints_.size(), run_.size(), bounded(first, before) && bounded(last, beyond)});
@@ -425,11 +352,11 @@ class LatticeVote {
       return;
     }
     if (width > widest) {  // wide whatever lies beyond its ends
-      std::uint8_t* const wide = wideDirections_;
+      std::uint8_t* const wide = wideDirections_.data();
       for (int i : run_) ++wide[static_cast<std::size_t>(i)];
       if (columns_ && joining_) markFlat();  // flatness only tells surfaces (run), not slenderShare
     } else if (bounded(first, before) && bounded(last, beyond)) {  // (a lone pixel left above)
-      std::uint8_t* const slender = slender_;
+      std::uint8_t* const slender = slender_.data();
       for (int i : run_) slender[static_cast<std::size_t>(i)] = 1;
     }
     run_.clear();
@@ -527,13 +454,12 @@ class LatticeVote {
     joining_ = join;
     columns_ = d.dr == 1 && d.dc == 0;
     rowsWalk_ = d.dr == 0;
-    // narrow_ needs no clearing between directions: every candidate lies on one of the lines
-    // walked and classifyRun sets it for every point of every run.
+    narrow_.assign(cloud_.points.size(), 0);
     const int w = image_.width, h = image_.height;
     // Each line is handed to walk() only from its first to its last candidate, between the
     // entries beyond them as sentinels: before the first and after the last candidate walk()
     // only skips entries, so the runs are the same as over the whole line.
-    const std::uint8_t* candidate = image_.organized ? candidateHere_ : candidatePixel_.data();
+    const std::uint8_t* candidate = image_.organized ? candidateHere_.data() : candidatePixel_.data();
     if (d.dr == 0) {  // rows wrap around 360 deg: each starts at a pixel that is no candidate
       for (int r = 0; r < h; ++r) {
         const std::uint8_t* row = candidate + static_cast<std::ptrdiff_t>(r) * w;
@@ -652,7 +578,8 @@ class LatticeVote {
   // and gussets are wide and flat too, but small; a crown or a boulder is wide but not flat. No
   // member is a surface, and no lattice is mostly one, so a surface is never structure.
   void findSurfaces() {
-    int* const parent = b_.surfaceParent.data();
+    const std::size_t n = cloud_.points.size();
+    std::vector<int> parent(n);
     for (const int i : candidates_) parent[static_cast<std::size_t>(i)] = i;  // only wide candidates join
     const auto rootOf = [&](int a) {
       while (parent[static_cast<std::size_t>(a)] != a)
@@ -674,7 +601,7 @@ class LatticeVote {
     // Summed per patch at a compact id of its root (not per point: 24 bytes a pixel to clear).
     // Candidates ascend and a root is its patch's smallest index, so it is seen first.
     const double pixel = image_.rowStep * image_.colStep;
-    int* const patchOf = b_.patchOf.data();  // read only at roots
+    std::vector<int> patchOf(n);
     std::size_t patches = 0;
     for (const int point : candidates_)
       if (isWide(point) && rootOf(point) == point) patchOf[static_cast<std::size_t>(point)] = static_cast<int>(patches++);
@@ -689,6 +616,8 @@ class LatticeVote {
       flatFacing[r] += facing;
       flatArea[r] += pixelArea(static_cast<int>(i));
     }
+    surface_.assign(n, 0);
+    patch_.assign(n, -1);
     for (const int point : candidates_) {
       const auto i = static_cast<std::size_t>(point);
       if (!isWide(point)) continue;
@@ -704,8 +633,10 @@ class LatticeVote {
   // cut off with it, and on its own could look slender. Points within about kFringe of a surface
   // (in the same or a neighbouring kFringe cell) are its fringe: they vote wide.
   void markFringe() {
+    const std::size_t n = cloud_.points.size();
     std::size_t count = 0;
     for (const int i : candidates_) count += surface_[static_cast<std::size_t>(i)];
+    fringe_.assign(n, 0);
     if (count == 0) return;
     // The surface's cells, then those cells grown by one cell each way: a point is fringe when
     // its own cell is in the grown set (one lookup per point instead of 27).
@@ -751,8 +682,9 @@ class LatticeVote {
   // own. A neighbourhood with fewer than kNeighbourhoodEvidence seen points keeps the object's
   // verdict. An object that passes is not split: its joints are wide neighbourhoods, and stay.
   void splitFailedObjects() {
-    int* const seen = b_.seen.data();
-    int* const slender = b_.slenderCount.data();
+    const std::size_t n = cloud_.points.size();
+    std::vector<int> seen(n, 0), slender(n, 0);
+    objectOf_.assign(n, -1);
     for (const int point : candidates_) {
       const auto i = static_cast<std::size_t>(point);
       if (isSurface(point)) continue;
@@ -761,7 +693,7 @@ class LatticeVote {
       seen[r] += votesSlender(i) || votesWide(i);
       slender[r] += votesSlender(i);
     }
-    // objectPasses_: read only at objects' roots, which are candidates
+    objectPasses_.assign(n, 0);  // read only at objects' roots, which are candidates
     bool anyFailed = false;
     for (const int object : candidates_) {
       const auto r = static_cast<std::size_t>(object);
@@ -793,7 +725,7 @@ class LatticeVote {
       if (sl + wi >= kNeighbourhoodEvidence) cellVerdict[id] = sl >= config_.minSlenderFraction * (sl + wi);
     }
     // side: 2 for every point of a passing object (it stays whole), else the point's verdict.
-    std::uint8_t* const side = b_.side.data();
+    std::vector<std::uint8_t> side(n, 2);
     for (const int point : candidates_) {
       const auto i = static_cast<std::size_t>(point);
       if (objectOf_[i] < 0 || objectPasses_[static_cast<std::size_t>(objectOf_[i])]) continue;
@@ -860,8 +792,9 @@ class LatticeVote {
   // each such candidate's cell id in cellOfPoint (-1 for every other point), and the ids by key
   // in `table` (sized for the candidates).
   template <typename Take>
-  std::vector<Cell> binCandidates(float leaf, Take take, CellTable& table, int* cellOfPoint) const {
-    std::vector<Cell> cells;  // cellOfPoint: -1 at every point on entry
+  std::vector<Cell> binCandidates(float leaf, Take take, CellTable& table, std::vector<int>& cellOfPoint) const {
+    cellOfPoint.assign(cloud_.points.size(), -1);
+    std::vector<Cell> cells;
     for (const int i : candidates_) {
       if (!take(i)) continue;
       const Cell c = cellOf(at(i), leaf);
@@ -1030,6 +963,8 @@ class LatticeVote {
   // at least kSheetShare of whose points are sheet-like is a sheet: not structure, whatever its
   // object's vote (the vote itself is unchanged).
   void markSheets() {
+    const std::size_t n = cloud_.points.size();
+    sheet_.assign(n, 0);
     const auto takes = [this](int i) { return isWide(i) && !isSurface(i); };
     std::size_t count = 0;
     for (const int i : candidates_) count += takes(i);
@@ -1046,8 +981,7 @@ class LatticeVote {
     };
     CellTable table(count);
     std::vector<Moments> moments;
-    std::vector<int> entryCell, entryPatch;
-    int* const entryOf = b_.entryOf.data();
+    std::vector<int> entryCell, entryPatch, entryOf(n, -1);
     for (const int i : candidates_) {
       if (!takes(i)) continue;
       const int cell = joinCellOf_[static_cast<std::size_t>(i)], patch = patch_[static_cast<std::size_t>(i)];
@@ -1108,15 +1042,11 @@ class LatticeVote {
   // the field of view, is neither, so it does not outvote the members seen around it.
   std::vector<std::uint8_t> keepLatticeObjects() {
     const std::size_t n = cloud_.points.size();
-    // (splitFailedObjects is done with its counts: reset at the candidates, they serve here.)
-    int* const seen = b_.seen.data();
-    int* const slender = b_.slenderCount.data();
-    int* const size = b_.size.data();
-    for (const int point : candidates_) seen[static_cast<std::size_t>(point)] = slender[static_cast<std::size_t>(point)] = 0;
+    std::vector<int> seen(n, 0), slender(n, 0), size(n, 0);
     // The object reaches the top or bottom of the view, or a surface: its joints to the rest of
     // its lattice may be out of view, or merged with the surface it touches (a ledger under a
     // scaffold board).
-    std::uint8_t* const cut = b_.cut.data();
+    std::vector<std::uint8_t> cut(n, 0);
     for (const int point : candidates_) {
       const auto i = static_cast<std::size_t>(point);
       if (isSurface(point)) continue;
@@ -1127,7 +1057,7 @@ class LatticeVote {
       const int row = image_.rowOf(static_cast<int>(i));
       cut[r] |= row == 0 || row == image_.height - 1 || fringe_[i];
     }
-    std::uint8_t* const lattice = b_.lattice.data();
+    std::vector<std::uint8_t> lattice(n, 0);
     for (const int object : candidates_) {  // roots are candidates
       const auto r = static_cast<std::size_t>(object);
       // An object whose shape was nowhere seen cannot be told from a lattice: kept.
@@ -1153,18 +1083,19 @@ class LatticeVote {
   // lie within a member's width of one line is one straight member on its own - a lamp post, a
   // guy wire, a person, a pipe, a loose beam on the ground - and not a lattice. Unless it is cut
   // (by the view, or by a surface it touches): it may be joined to the rest of a lattice there.
-  void rejectLoneMembers(const int* size, const std::uint8_t* cut, std::uint8_t* lattice) {
+  void rejectLoneMembers(const std::vector<int>& size, const std::vector<std::uint8_t>& cut,
+                         std::vector<std::uint8_t>& lattice) {
+    const std::size_t n = cloud_.points.size();
     // Each lattice root's members at members[start[r] ..), roots in ascending order (roots are
     // candidates).
-    int* const start = b_.start.data();
+    std::vector<int> start(n, 0);
     int total = 0;
     for (const int r : candidates_) {
       start[static_cast<std::size_t>(r)] = total;
       total += lattice[static_cast<std::size_t>(r)] ? size[static_cast<std::size_t>(r)] : 0;
     }
     std::vector<int> members(static_cast<std::size_t>(total));
-    int* const fill = b_.fill.data();
-    for (const int r : candidates_) fill[static_cast<std::size_t>(r)] = start[static_cast<std::size_t>(r)];
+    std::vector<int> fill(start);
     for (const int i : candidates_) {
       if (isSurface(i)) continue;
       const auto r = static_cast<std::size_t>(root(i));
@@ -1184,25 +1115,19 @@ class LatticeVote {
   const std::vector<std::uint8_t>& candidate_;
   const ObjectConfig& config_;
   const ScanImage& image_;
-  static PointBuffers& buffers() {
-    thread_local PointBuffers b;
-    return b;
-  }
-  PointBuffers& b_;  // one vote at a time per thread
-  bool ranObjects_ = false;  // run() touched the object test's buffers too
-  std::uint8_t* candidateHere_ = nullptr;
-  std::uint8_t* slender_ = nullptr;         // per point: some run through it is slender
-  std::uint8_t* wideDirections_ = nullptr;  // per point: directions whose run is wider than a member
-  std::uint8_t* flat_ = nullptr;            // per point: its wide column run is straight
+  std::vector<std::uint8_t> candidateHere_;
+  std::vector<std::uint8_t> slender_;         // per point: some run through it is slender
+  std::vector<std::uint8_t> wideDirections_;  // per point: directions whose run is wider than a member
+  std::vector<std::uint8_t> flat_;            // per point: its wide column run is straight
   std::vector<std::pair<int, int>> links_;    // neighbours on one surface, joined after the walks
-  std::uint8_t* surface_ = nullptr;         // per point: on a surface (findSurfaces)
-  std::uint8_t* fringe_ = nullptr;          // per point: near a surface (markFringe)
-  int* patch_ = nullptr;                    // per wide point: its patch's compact id (findSurfaces), else -1
+  std::vector<std::uint8_t> surface_;         // per point: on a surface (findSurfaces)
+  std::vector<std::uint8_t> fringe_;          // per point: near a surface (markFringe)
+  std::vector<int> patch_;                    // per wide point: its patch's compact id (findSurfaces), else -1
   std::size_t patchCount_ = 0;
-  std::uint8_t* sheet_ = nullptr;           // per point: in a patch that is a sheet (markSheets)
-  int* parent_ = nullptr;
-  int* objectOf_ = nullptr;                // per point: its object before splitFailedObjects (-1: none)
-  std::uint8_t* objectPasses_ = nullptr;   // per object root: its vote passed
+  std::vector<std::uint8_t> sheet_;           // per point: in a patch that is a sheet (markSheets)
+  std::vector<int> parent_;
+  std::vector<int> objectOf_;                // per point: its object before splitFailedObjects (-1: none)
+  std::vector<std::uint8_t> objectPasses_;   // per object root: its vote passed
   std::vector<int> line_, run_;
   // walk(): the line's runs before gaps (occluders, cracks) are bridged, their points, and per line position
   // the piece starting there (-1: none).
@@ -1219,12 +1144,12 @@ class LatticeVote {
   std::vector<std::uint8_t> candidatePixel_;  // per pixel: it holds a candidate
   // joinCells: per point its join_distance cell (-1: no candidate), per cell its neighbours.
   bool joinCellsBuilt_ = false;
-  int* joinCellOf_ = nullptr;
+  std::vector<int> joinCellOf_;
   std::vector<std::array<int, 26>> cellNeighbours_;
   std::vector<int> cellHolder_, occupied_;  // joinInSpace's scratch
   // reachCells: per point its joinWithin cell (-1: none), the cells' count, the pairs to compare.
   bool reachBuilt_ = false;
-  int* reachCellOf_ = nullptr;
+  std::vector<int> reachCellOf_;
   std::size_t reachCellCount_ = 0;
   std::vector<std::pair<int, int>> reachPairs_;
   std::vector<float> arc_;  // length along the open run up to each of its points
@@ -1238,7 +1163,7 @@ class LatticeVote {
   };
   std::vector<CornerRun> cornerRuns_;
   std::vector<int> cornerPoints_;
-  std::uint8_t* narrow_ = nullptr;  // per point: its run along the current direction is member-wide
+  std::vector<std::uint8_t> narrow_;  // per point: its run along the current direction is member-wide
   float footprint_ = 0;  // pixel footprint per metre of range along the current direction
   float linkScale_ = 0, grazingScale_ = 0;  // link_pixels and kGrazingFootprints footprints of it
   // Hot reads held as plain pointers and values (through the references they are reloaded after
