@@ -17,50 +17,6 @@ namespace trellis::segmenter {
 
 namespace {
 
-// The scan as a range image: which point sits in each pixel, and the angular pixel spacing.
-struct ScanImage {
-  int width = 0, height = 0;
-  std::vector<int> point;   // pixel -> point index, -1 = empty
-  std::vector<int> owner;   // point -> the point holding its pixel (itself, or the nearer one); dense only
-  double rowStep = 0, colStep = 0;  // rad
-  // An empty pixel of an organized scan is a ray without a return: sky, or beyond the range. In
-  // a projected dense cloud it may just as well be a point someone dropped (the authors cut the
-  // ground to 25k points), so it says nothing.
-  bool emptyIsSky = true;
-  bool organized = true;     // pixel i holds point i (else a dense cloud projected: pixelOf)
-  std::vector<int> pixelOf;  // projected dense clouds: point -> pixel (empty when organized)
-  // An organized cloud's point holds its own pixel: its owner is `point` (no copy of it).
-  int ownerOf(std::size_t i) const { return organized ? point[i] : owner[i]; }
-  int rowOf(int i) const {
-    return (pixelOf.empty() ? i : pixelOf[static_cast<std::size_t>(i)]) / width;
-  }
-};
-
-ScanImage imageOf(const LabelledCloud& cloud, const ScanGrid& grid) {
-  ScanImage image;
-  const std::size_t n = cloud.points.size();
-  image.width = grid.columns;
-  image.height = grid.rows;
-  image.rowStep = grid.rowStep;
-  image.colStep = grid.colStep;
-  if (grid.organized) {
-    image.point.assign(n, -1);
-    for (std::size_t i = 0; i < n; ++i)
-      if (cloud.hasReturn(i)) image.point[i] = static_cast<int>(i);
-    return image;
-  }
-  // A projected dense cloud: the nearer of two points in a pixel holds it, the other follows
-  // its decision.
-  image.emptyIsSky = false;
-  image.organized = false;
-  image.point = grid.pointAt;
-  image.pixelOf = grid.pixelOf;
-  image.owner.assign(n, -1);
-  for (std::size_t i = 0; i < n; ++i)
-    if (grid.pixelOf[i] >= 0) image.owner[i] = grid.pointAt[static_cast<std::size_t>(grid.pixelOf[i])];
-  return image;
-}
-
 struct Direction {
   int dr, dc;
 };
@@ -146,19 +102,15 @@ constexpr std::array<std::array<int, 3>, 13> kHalfNeighbours = {{{1, -1, -1}, {1
 
 class LatticeVote {
  public:
-  LatticeVote(const LabelledCloud& cloud, const ScanGrid& grid, const std::vector<std::uint8_t>& candidate,
+  LatticeVote(const LabelledCloud& cloud, const ScanImage& image, const std::vector<std::uint8_t>& candidate,
               const ObjectConfig& config)
-      : cloud_(cloud), candidate_(candidate), config_(config), image_(imageOf(cloud, grid)),
-        range_(cloud.points.size()), candidateHere_(cloud.points.size(), 0), slender_(cloud.points.size(), 0),
+      : cloud_(cloud), candidate_(candidate), config_(config), image_(image),
+        candidateHere_(cloud.points.size(), 0), slender_(cloud.points.size(), 0),
         wideDirections_(cloud.points.size(), 0) {
-    // Only candidates are ever joined or asked their range (a non-candidate's, beyond a run's end,
-    // is taken from its point: bounded), so only theirs are set.
     candidates_.reserve(cloud.points.size());
     for (std::size_t i = 0; i < cloud.points.size(); ++i) {
       candidateHere_[i] = candidate[i] && image_.ownerOf(i) == static_cast<int>(i);
-      if (!candidateHere_[i]) continue;
-      candidates_.push_back(static_cast<int>(i));
-      range_[i] = cloud.points[i].norm();
+      if (candidateHere_[i]) candidates_.push_back(static_cast<int>(i));
     }
     // The walks look at every pixel of every line in four directions; a byte per pixel finds a
     // line's candidates without following point indices (walkLines). An organized cloud's pixel
@@ -209,18 +161,15 @@ class LatticeVote {
  private:
   // A candidate that holds its own pixel (in a projected dense cloud the nearer of two does).
   bool isCandidate(int i) const { return i >= 0 && candidateHere_[static_cast<std::size_t>(i)]; }
-  const Eigen::Vector3f& at(int i) const { return cloud_.points[static_cast<std::size_t>(i)]; }
-  float range(int i) const { return range_[static_cast<std::size_t>(i)]; }
+  const Eigen::Vector3f& at(int i) const { return points_[static_cast<std::size_t>(i)]; }
+  float range(int i) const { return ranges_[static_cast<std::size_t>(i)]; }
   // How far apart two neighbouring pixels along the current direction may be on one surface.
-  float limit(int i) const {
-    return std::max(static_cast<float>(config_.minLink),
-                    static_cast<float>(config_.linkPixels) * footprint_ * range(i));
-  }
+  float limit(int i) const { return std::max(minLink_, linkScale_ * range(i)); }
   // The point in row r, column c; c may be up to one image width outside [0, width): it wraps.
   int pixel(int r, int c) const {
-    if (c < 0) c += image_.width;
-    else if (c >= image_.width) c -= image_.width;
-    return image_.point[static_cast<std::size_t>(r * image_.width + c)];
+    if (c < 0) c += width_;
+    else if (c >= width_) c -= width_;
+    return pixels_[static_cast<std::size_t>(r * width_ + c)];
   }
 
   // b follows a (`pixels` steps on) on one surface: close in 3D, or in line with the point before
@@ -230,7 +179,7 @@ class LatticeVote {
     const float l = limit(a), l2 = l * l, steps = static_cast<float>(pixels * pixels);
     const float gap2 = (at(a) - at(b)).squaredNorm();
     if (gap2 <= l2 * steps) return true;
-    const float grazing = kGrazingFootprints * footprint_ * range(a);
+    const float grazing = grazingScale_ * range(a);
     if (gap2 > grazing * grazing * steps) return false;
     if (before >= 0 && (at(b) - 2 * at(a) + at(before)).squaredNorm() <= l2) return true;
     return after >= 0 && (at(after) - 2 * at(b) + at(a)).squaredNorm() <= l2;
@@ -243,7 +192,7 @@ class LatticeVote {
     if (beyond == kBorder) return false;
     if (beyond == kEmpty) return image_.emptyIsSky;
     if (isCandidate(beyond)) return range(beyond) > range(end) + limit(end);
-    return at(beyond).norm() > range(end) - limit(end);
+    return range(beyond) > range(end) - limit(end);
   }
 
   // Splits one line of entries into runs of linked candidates, records the links between their
@@ -340,7 +289,7 @@ class LatticeVote {
     const Piece& a = pieces_[p];
     const int last = piecePoints_[a.from + a.size - 1];
     const float l = limit(last), nearer = range(last) - l;
-    const auto rangeOf = [&](int e) { return isCandidate(e) ? range(e) : at(e).norm(); };
+    const auto rangeOf = [&](int e) { return range(e); };  // e holds a pixel: a return
     const int n = static_cast<int>(pieceAt_.size());
     int k = a.lastK + 1;
     bool crack = false;
@@ -400,7 +349,9 @@ class LatticeVote {
     const bool face = width > widest && width <= static_cast<float>(config_.maxMemberWidth) + footprint_ * r &&
                       straightFace(0, run_.size() - 1) && bounded(first, before) && bounded(last, beyond);
     const bool corner = width > widest && !face && showsCorner(width, r);
-    for (int i : run_) narrow_[static_cast<std::size_t>(i)] = width <= widest || face || corner;
+    const std::uint8_t narrow = width <= widest || face || corner;
+    std::uint8_t* const narrowOut = narrow_.data();  // a local: the byte stores cannot move it
+    for (int i : run_) narrowOut[static_cast<std::size_t>(i)] = narrow;
     if (corner) {  // decided once the lines beside it are known (settleCorners)
       cornerRuns_.push_back({cornerPoints_.size(), run_.size(), bounded(first, before) && bounded(last, beyond)});
       cornerPoints_.insert(cornerPoints_.end(), run_.begin(), run_.end());
@@ -408,10 +359,12 @@ class LatticeVote {
       return;
     }
     if (width > widest && !face) {  // wide whatever lies beyond its ends
-      for (int i : run_) ++wideDirections_[static_cast<std::size_t>(i)];
+      std::uint8_t* const wide = wideDirections_.data();
+      for (int i : run_) ++wide[static_cast<std::size_t>(i)];
       if (columns_ && joining_) markFlat();  // flatness only tells surfaces (run), not slenderShare
     } else if (bounded(first, before) && bounded(last, beyond)) {  // (a lone pixel left above)
-      for (int i : run_) slender_[static_cast<std::size_t>(i)] = 1;
+      std::uint8_t* const slender = slender_.data();
+      for (int i : run_) slender[static_cast<std::size_t>(i)] = 1;
     }
     run_.clear();
   }
@@ -509,6 +462,8 @@ class LatticeVote {
   // Walks every line of the image along d; with `join`, linked neighbours join one object.
   void walkLines(const Direction& d, bool join) {
     footprint_ = static_cast<float>(std::hypot(d.dr * image_.rowStep, d.dc * image_.colStep));
+    linkScale_ = static_cast<float>(config_.linkPixels) * footprint_;  // (the products limit() took)
+    grazingScale_ = kGrazingFootprints * footprint_;
     joining_ = join;
     columns_ = d.dr == 1 && d.dc == 0;
     rowsWalk_ = d.dr == 0;
@@ -668,7 +623,7 @@ class LatticeVote {
       const auto i = static_cast<std::size_t>(point);
       if (!isWide(point)) continue;
       const auto r = static_cast<std::size_t>(patchOf[static_cast<std::size_t>(rootOf(point))]);
-      const double facing = pixel * range_[i] * range_[i];
+      const double facing = pixel * image_.range[i] * image_.range[i];
       area[r] += facing;
       if (!flat_[i]) continue;
       flatFacing[r] += facing;
@@ -1174,8 +1129,7 @@ class LatticeVote {
   const LabelledCloud& cloud_;
   const std::vector<std::uint8_t>& candidate_;
   const ObjectConfig& config_;
-  ScanImage image_;
-  std::vector<float> range_;
+  const ScanImage& image_;
   std::vector<std::uint8_t> candidateHere_;
   std::vector<std::uint8_t> slender_;         // per point: some run through it is slender
   std::vector<std::uint8_t> wideDirections_;  // per point: directions whose run is wider than a member
@@ -1226,18 +1180,64 @@ class LatticeVote {
   std::vector<int> cornerPoints_;
   std::vector<std::uint8_t> narrow_;  // per point: its run along the current direction is member-wide
   float footprint_ = 0;  // pixel footprint per metre of range along the current direction
+  float linkScale_ = 0, grazingScale_ = 0;  // link_pixels and kGrazingFootprints footprints of it
+  // Hot reads held as plain pointers and values (through the references they are reloaded after
+  // every byte store).
+  const Eigen::Vector3f* points_ = cloud_.points.data();
+  const float* ranges_ = image_.range.data();
+  const int* pixels_ = image_.point.data();
+  int width_ = image_.width;
+  float minLink_ = static_cast<float>(config_.minLink);
 };
 
 }  // namespace
 
+ScanImage scanImageOf(const LabelledCloud& cloud, const ScanGrid& grid) {
+  ScanImage image;
+  const std::size_t n = cloud.points.size();
+  image.width = grid.columns;
+  image.height = grid.rows;
+  image.rowStep = grid.rowStep;
+  image.colStep = grid.colStep;
+  image.range.assign(n, 0.0f);
+  for (std::size_t i = 0; i < n; ++i)
+    if (cloud.hasReturn(i)) image.range[i] = cloud.points[i].norm();
+  if (grid.organized) {
+    image.point.assign(n, -1);
+    for (std::size_t i = 0; i < n; ++i)
+      if (cloud.hasReturn(i)) image.point[i] = static_cast<int>(i);
+    return image;
+  }
+  // A projected dense cloud: the nearer of two points in a pixel holds it, the other follows
+  // its decision.
+  image.emptyIsSky = false;
+  image.organized = false;
+  image.point = grid.pointAt;
+  image.pixelOf = grid.pixelOf;
+  image.owner.assign(n, -1);
+  for (std::size_t i = 0; i < n; ++i)
+    if (grid.pixelOf[i] >= 0) image.owner[i] = grid.pointAt[static_cast<std::size_t>(grid.pixelOf[i])];
+  return image;
+}
+
+std::vector<std::uint8_t> latticeObjects(const LabelledCloud& cloud, const ScanImage& image,
+                                         const std::vector<std::uint8_t>& candidate, const ObjectConfig& config) {
+  return LatticeVote(cloud, image, candidate, config).run();
+}
+
+double slenderShare(const LabelledCloud& cloud, const ScanImage& image, const std::vector<std::uint8_t>& mask,
+                    const ObjectConfig& config) {
+  return LatticeVote(cloud, image, mask, config).slenderShare();
+}
+
 std::vector<std::uint8_t> latticeObjects(const LabelledCloud& cloud, const ScanGrid& grid,
                                          const std::vector<std::uint8_t>& candidate, const ObjectConfig& config) {
-  return LatticeVote(cloud, grid, candidate, config).run();
+  return latticeObjects(cloud, scanImageOf(cloud, grid), candidate, config);
 }
 
 double slenderShare(const LabelledCloud& cloud, const ScanGrid& grid, const std::vector<std::uint8_t>& mask,
                     const ObjectConfig& config) {
-  return LatticeVote(cloud, grid, mask, config).slenderShare();
+  return slenderShare(cloud, scanImageOf(cloud, grid), mask, config);
 }
 
 }  // namespace trellis::segmenter
