@@ -83,6 +83,19 @@ constexpr float kCornerTurn = static_cast<float>(M_PI / 4);
 // A lattice's widest flat patch is a joint or gusset, about a member width squared (0.4 m
 // members: 0.16-0.3 m^2); a deck, wall, abutment or panel is bigger than this.
 constexpr double kSurfaceArea = 1.0;  // m^2
+// A flat patch smaller than that is a *flat board* when it is bigger than any node of members
+// meeting in one plane and spreads both ways beyond a member's section (rejectLoneMembers'
+// sqrt(2) x max_member_width): a box's face, a board, a slab or a lamp fixed to the members. It is
+// not structure, as a sheet (markSheets): its object and the vote are unchanged (made a surface,
+// its removal from the vote and its fringe cost spaceframe_roof and warehouse_howe FP).
+// jointArea: two member faces max_member_width wide crossing in one plane over the 0.9 m
+// neighbourhood (3 join cells) markSheets looks at - a beam's web framing into a column's flange:
+// 2 x 0.4 x 0.9 - 0.4^2 = 0.56 m^2 at 0.4 m. A member's own flat face of any area (a web or a
+// flange seen face-on) lies within its section of one line.
+double jointArea(const ObjectConfig& config) {
+  const double w = config.maxMemberWidth, reach = 3.0 * config.joinDistance;
+  return 2.0 * w * reach - w * w;
+}
 // ...and nearly all flat: a crown of flat facets (a low-poly tree) still bends between them.
 constexpr double kSurfaceFlatShare = 0.8;
 // A surface's fringe (markFringe): about a member width from it.
@@ -94,6 +107,33 @@ constexpr int kNeighbourhoodEvidence = 40;  // points
 // A wide patch at least half of whose points spread like a sheet (markSheets) is carried, not
 // built of members: the same share as the vote.
 constexpr double kSheetShare = 0.5;
+
+// The first and second moments of a set of points, for the width of the strip they spread over
+// across their main axis: sqrt(12 x lambda1), the width of a uniform strip with the points' middle
+// principal variance (markSheets, findSurfaces).
+struct PointMoments {
+  double n = 0;
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d outer = Eigen::Matrix3d::Zero();
+  void add(const Eigen::Vector3f& p) {
+    const Eigen::Vector3d x = p.cast<double>();
+    n += 1;
+    sum += x;
+    outer += x * x.transpose();
+  }
+  void add(const PointMoments& m) {
+    n += m.n;
+    sum += m.sum;
+    outer += m.outer;
+  }
+  double spread() const {
+    if (n < 1) return 0.0;
+    const Eigen::Vector3d mean = sum / n;
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver;
+    solver.computeDirect(outer / n - mean * mean.transpose(), Eigen::EigenvaluesOnly);
+    return std::sqrt(12.0 * std::max(solver.eigenvalues()[1], 0.0));
+  }
+};
 
 // 3D cells of side `leaf`, keyed for an open-addressing table (21 bits per axis).
 using Cell = std::array<std::int64_t, 3>;
@@ -619,7 +659,8 @@ class LatticeVote {
     return std::clamp(spanned, facing, static_cast<double>(kGrazingFootprints) * facing);
   }
   // A surface: a connected patch of points wider than a member in every direction, mostly flat
-  // and more than kSurfaceArea of it - a deck, a wall, an abutment, a panel. A lattice's joints
+  // and more than kSurfaceArea of it - a deck, a wall, an abutment, a panel (a smaller flat patch
+  // spreading both ways beyond a member's section, over jointArea, is a flat board). A lattice's joints
   // and gussets are wide and flat too, but small; a crown or a boulder is wide but not flat. No
   // member is a surface, and no lattice is mostly one, so a surface is never structure.
   void findSurfaces() {
@@ -651,15 +692,26 @@ class LatticeVote {
     for (const int point : candidates_)
       if (isWide(point) && rootOf(point) == point) patchOf[static_cast<std::size_t>(point)] = static_cast<int>(patches++);
     std::vector<double> flatArea(patches, 0.0), area(patches, 0.0), flatFacing(patches, 0.0);
+    // The moments of each patch's wide points, for its spread (a board's two ways, a face's one).
+    std::vector<PointMoments> moments(patches);
     for (const int point : candidates_) {
       const auto i = static_cast<std::size_t>(point);
       if (!isWide(point)) continue;
       const auto r = static_cast<std::size_t>(patchOf[static_cast<std::size_t>(rootOf(point))]);
       const double facing = pixel * range_[i] * range_[i];
       area[r] += facing;
+      moments[r].add(at(point));
       if (!flat_[i]) continue;
       flatFacing[r] += facing;
       flatArea[r] += pixelArea(static_cast<int>(i));
+    }
+    const double section = std::sqrt(2.0) * config_.maxMemberWidth, joint = jointArea(config_);
+    std::vector<std::uint8_t> isSurfacePatch(patches, 0);
+    flatBoard_.assign(patches, 0);
+    for (std::size_t r = 0; r < patches; ++r) {
+      if (flatFacing[r] < kSurfaceFlatShare * area[r]) continue;
+      isSurfacePatch[r] = flatArea[r] > kSurfaceArea;
+      flatBoard_[r] = !isSurfacePatch[r] && flatArea[r] > joint && moments[r].spread() > section;
     }
     surface_.assign(n, 0);
     patch_.assign(n, -1);
@@ -667,7 +719,7 @@ class LatticeVote {
       const auto i = static_cast<std::size_t>(point);
       if (!isWide(point)) continue;
       const auto r = static_cast<std::size_t>(patchOf[static_cast<std::size_t>(rootOf(point))]);
-      surface_[i] = flatArea[r] > kSurfaceArea && flatFacing[r] >= kSurfaceFlatShare * area[r];
+      surface_[i] = isSurfacePatch[r];
       patch_[i] = static_cast<int>(r);
     }
     patchCount_ = patches;
@@ -1019,13 +1071,8 @@ class LatticeVote {
     const auto keyOf = [](int cell, int patch) {
       return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(cell)) << 32) | static_cast<std::uint32_t>(patch);
     };
-    struct Moments {
-      double n = 0;
-      Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-      Eigen::Matrix3d outer = Eigen::Matrix3d::Zero();
-    };
     CellTable table(count);
-    std::vector<Moments> moments;
+    std::vector<PointMoments> moments;
     std::vector<int> entryCell, entryPatch, entryOf(n, -1);
     for (const int i : candidates_) {
       if (!takes(i)) continue;
@@ -1040,30 +1087,20 @@ class LatticeVote {
       }
       const int e = table.holder(s);
       entryOf[static_cast<std::size_t>(i)] = e;
-      Moments& m = moments[static_cast<std::size_t>(e)];
-      const Eigen::Vector3d x = at(i).cast<double>();
-      m.n += 1;
-      m.sum += x;
-      m.outer += x * x.transpose();
+      moments[static_cast<std::size_t>(e)].add(at(i));
     }
     const double section = std::sqrt(2.0) * config_.maxMemberWidth;
     std::vector<std::uint8_t> sheetLike(moments.size(), 0);
     for (std::size_t e = 0; e < moments.size(); ++e) {
-      Moments total = moments[e];
+      PointMoments total = moments[e];
       for (const int other : cellNeighbours_[static_cast<std::size_t>(entryCell[e])]) {
         if (other < 0) continue;
         const std::size_t s = table.slotOf(keyOf(other, entryPatch[e]));
         if (!table.holds(s)) continue;
-        const Moments& m = moments[static_cast<std::size_t>(table.holder(s))];
-        total.n += m.n;
-        total.sum += m.sum;
-        total.outer += m.outer;
+        total.add(moments[static_cast<std::size_t>(table.holder(s))]);
       }
       if (total.n < kNeighbourhoodEvidence) continue;
-      const Eigen::Vector3d mean = total.sum / total.n;
-      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver;
-      solver.computeDirect(total.outer / total.n - mean * mean.transpose(), Eigen::EigenvaluesOnly);
-      sheetLike[e] = std::sqrt(12.0 * std::max(solver.eigenvalues()[1], 0.0)) > section;
+      sheetLike[e] = total.spread() > section;
     }
     // Per patch: its wide points, and how many are sheet-like.
     std::vector<int> wide(patchCount_, 0), sheetLikeCount(patchCount_, 0);
@@ -1119,6 +1156,8 @@ class LatticeVote {
     for (std::size_t i = 0; i < n; ++i) {
       if (!candidate_[i] || !isCandidate(image_.ownerOf(i))) continue;  // its pixel holds something else
       if (isSurface(image_.ownerOf(i)) || sheet_[static_cast<std::size_t>(image_.ownerOf(i))]) continue;
+      const int patch = patch_[static_cast<std::size_t>(image_.ownerOf(i))];  // a flat board (findSurfaces)
+      if (patch >= 0 && flatBoard_[static_cast<std::size_t>(patch)]) continue;
       keep[i] = lattice[static_cast<std::size_t>(root(image_.ownerOf(i)))];
     }
     return keep;
@@ -1170,6 +1209,7 @@ class LatticeVote {
   std::vector<std::uint8_t> fringe_;          // per point: near a surface (markFringe)
   std::vector<int> patch_;                    // per wide point: its patch's compact id (findSurfaces), else -1
   std::size_t patchCount_ = 0;
+  std::vector<std::uint8_t> flatBoard_;       // per patch: flat, bigger than a joint, spread both ways
   std::vector<std::uint8_t> sheet_;           // per point: in a patch that is a sheet (markSheets)
   std::vector<int> parent_;
   std::vector<int> objectOf_;                // per point: its object before splitFailedObjects (-1: none)

@@ -358,3 +358,25 @@ TEST(Improved, SeparatesLatticeFromCrownsInBothImplementations) {
   EXPECT_GT(f1[1], 0.98);
   EXPECT_NEAR(f1[0], f1[1], 0.005);
 }
+
+// A lamp's board fixed to the front of a frame's rails: 0.8 x 0.8 m, flat, facing the sensor 5 m
+// off. Its 0.64 m^2 are under a surface's 1 m^2, so it joined the frame's object and rode on its
+// vote (all of it kept). It is bigger than a node of members meeting in one plane (0.56 m^2 at 0.4 m members) and
+// spreads both ways beyond a member's section: a flat board, not structure (its rim, not wide,
+// still rides: ~19 %). The frame - posts, rails and a 0.4 m box beam running towards the sensor,
+// whose flank is flat but within a member's section of its axis - stays (segmenter/README.md,
+// rule 8).
+TEST(LatticeObjects, AFlatBoardCarriedByAPassingLatticeIsNotStructure) {
+  const float ground = -1.8f;
+  std::vector<trellis::test::Box> boxes;
+  for (const float y : {-3.0f, -1.5f, 0.0f, 1.5f, 3.0f})
+    boxes.push_back({{4.9f, y - 0.1f, ground}, {5.1f, y + 0.1f, ground + 4.0f}});
+  for (const float z : {1.0f, 2.2f, 3.4f}) boxes.push_back({{4.9f, -3.0f, ground + z}, {5.1f, 3.0f, ground + z + 0.2f}});
+  boxes.push_back({{4.85f, 0.35f, ground + 1.3f}, {4.9f, 1.15f, ground + 2.1f}, 6});  // the board, on the rails
+  boxes.push_back({{3.0f, -2.9f, ground + 3.6f}, {4.9f, -2.5f, ground + 4.0f}});  // a 0.4 m beam towards the sensor
+  const trellis::LabelledCloud cloud = trellis::test::scanScene(boxes, {}, -ground, 1);
+  const KeptShares kept = keptWithGaps(cloud, true);
+  ASSERT_GT(kept.others, 300u);
+  EXPECT_GT(kept.structure, 0.95);
+  EXPECT_LT(kept.other, 0.2);
+}
