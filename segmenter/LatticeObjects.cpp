@@ -692,27 +692,32 @@ class LatticeVote {
     for (const int point : candidates_)
       if (isWide(point) && rootOf(point) == point) patchOf[static_cast<std::size_t>(point)] = static_cast<int>(patches++);
     std::vector<double> flatArea(patches, 0.0), area(patches, 0.0), flatFacing(patches, 0.0);
-    // The moments of each patch's wide points, for its spread (a board's two ways, a face's one).
-    std::vector<PointMoments> moments(patches);
     for (const int point : candidates_) {
       const auto i = static_cast<std::size_t>(point);
       if (!isWide(point)) continue;
       const auto r = static_cast<std::size_t>(patchOf[static_cast<std::size_t>(rootOf(point))]);
       const double facing = pixel * range_[i] * range_[i];
       area[r] += facing;
-      moments[r].add(at(point));
       if (!flat_[i]) continue;
       flatFacing[r] += facing;
       flatArea[r] += pixelArea(static_cast<int>(i));
     }
     const double section = std::sqrt(2.0) * config_.maxMemberWidth, joint = jointArea(config_);
     std::vector<std::uint8_t> isSurfacePatch(patches, 0);
-    flatBoard_.assign(patches, 0);
+    flatBoard_.assign(patches, 0);  // first: flat and of a board's area; then: spread both ways too
     for (std::size_t r = 0; r < patches; ++r) {
       if (flatFacing[r] < kSurfaceFlatShare * area[r]) continue;
       isSurfacePatch[r] = flatArea[r] > kSurfaceArea;
-      flatBoard_[r] = !isSurfacePatch[r] && flatArea[r] > joint && moments[r].spread() > section;
+      flatBoard_[r] = !isSurfacePatch[r] && flatArea[r] > joint;
     }
+    // The spread of those patches' wide points (a board's two ways, a member's face one).
+    std::vector<PointMoments> moments(patches);
+    for (const int point : candidates_) {
+      if (!isWide(point)) continue;
+      const auto r = static_cast<std::size_t>(patchOf[static_cast<std::size_t>(rootOf(point))]);
+      if (flatBoard_[r]) moments[r].add(at(point));
+    }
+    for (std::size_t r = 0; r < patches; ++r) flatBoard_[r] = flatBoard_[r] && moments[r].spread() > section;
     surface_.assign(n, 0);
     patch_.assign(n, -1);
     for (const int point : candidates_) {
