@@ -386,13 +386,15 @@ class LatticeVote {
     // rows: all slender or all wide). A flat run bounded at both ends and within a footprint of the
     // widest section is such a face, as each face of a corner is (showsCorner); a trunk's arc or a
     // crown's lump is not flat. Cut by an occluder or the view it shows no width and stays wide.
+    // Like a corner, a face is a member's only if the lines beside it cross the same prism as
+    // narrow: a line cutting a slab's or a board's corner is a short flat chord too.
     const bool face = width > widest && width <= static_cast<float>(config_.maxMemberWidth) + footprint_ * r &&
                       straightFace(0, run_.size() - 1) && bounded(first, before) && bounded(last, beyond);
     const bool corner = width > widest && !face && showsCorner(width, r);
     const std::uint8_t narrow = width <= widest || face || corner;
     std::uint8_t* const narrowOut = narrow_.data();  // a local: the byte stores cannot move it
     for (int i : run_) narrowOut[static_cast<std::size_t>(i)] = narrow;
-    if (corner) {  // decided once the lines beside it are known (settleCorners)
+    if (corner || face) {  // decided once the lines beside it are known (settleCorners)
       cornerRuns_.push_back({cornerPoints_.size(), run_.size(), bounded(first, before) && bounded(last, beyond)});
       cornerPoints_.insert(cornerPoints_.end(), run_.begin(), run_.end());
       run_.clear();
@@ -458,7 +460,7 @@ class LatticeVote {
   }
 
   // A member is a prism: the lines on both sides of a run across it cross it as narrow. A run that
-  // shows a corner only where a line cuts a big box's vertex (the line beside it, further in,
+  // shows a corner (or one flat face, classifyRun) only where a line cuts a big box's vertex (the line beside it, further in,
   // crosses whole faces) is not a member's: it is wide. A corner run stays member-wide when some
   // point of it has, on each side, a neighbouring line's point on the same surface (within the
   // link distance) whose run is member-wide too.
@@ -1216,7 +1218,7 @@ class LatticeVote {
   bool joining_ = false;
   bool columns_ = false;  // walking the scan's columns
   bool rowsWalk_ = false;  // walking the scan's rows (the lines beside one are the rows above and below)
-  // Runs that show a box's corner, decided after their direction's walk (settleCorners).
+  // Runs that show a box's corner or one member-wide face, decided after their direction's walk (settleCorners).
   struct CornerRun {
     std::size_t from, size;  // their points in cornerPoints_
     bool bounded;            // both ends the member's own edges
