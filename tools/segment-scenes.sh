@@ -19,8 +19,8 @@
 # --suite blind is scenes/validation/blind/, the unseen set of the first 2026-12-21 session (run
 # once at its end, seen since); --suite unseen is scenes/validation/unseen/, the unseen set of the
 # second 2026-12-21 session (run once at its end; scenes/validation/unseen/README.md); --suite fresh
-# is scenes/validation/fresh/, the unseen set of the third 2026-12-21 session, to be run once, with
-# the design frozen, at the end of a design round (scenes/validation/fresh/README.md).
+# is scenes/validation/fresh/, the unseen set of the third 2026-12-21 session (run once at its end,
+# seen since; scenes/validation/fresh/README.md).
 # --scenes and --suite may be given together and repeated; the lists are joined.
 # Defaults: improved, fast, 50 clouds, seed 99, all cores, out/segment-scenes,
 # scenes eval_reticular truss_orthogonal truss_crossed pylon. TRELLIS=path picks the binary.
