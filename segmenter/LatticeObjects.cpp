@@ -400,7 +400,7 @@ class LatticeVote {
       run_.clear();
       return;
     }
-    if (width > widest && !face) {  // wide whatever lies beyond its ends
+    if (width > widest) {  // wide whatever lies beyond its ends
       std::uint8_t* const wide = wideDirections_.data();
       for (int i : run_) ++wide[static_cast<std::size_t>(i)];
       if (columns_ && joining_) markFlat();  // flatness only tells surfaces (run), not slenderShare
@@ -460,8 +460,8 @@ class LatticeVote {
   }
 
   // A member is a prism: the lines on both sides of a run across it cross it as narrow. A run that
-  // shows a corner (or one flat face, classifyRun) only where a line cuts a big box's vertex (the line beside it, further in,
-  // crosses whole faces) is not a member's: it is wide. A corner run stays member-wide when some
+  // shows a corner (or one member-wide flat face, classifyRun) only where a line cuts a big box's
+  // vertex (the line beside it, further in, crosses whole faces) is not a member's: it is wide. A corner run stays member-wide when some
   // point of it has, on each side, a neighbouring line's point on the same surface (within the
   // link distance) whose run is member-wide too.
   void settleCorners() {
