@@ -329,11 +329,10 @@ class LatticeVote {
     const Piece& a = pieces_[p];
     const int last = piecePoints_[a.from + a.size - 1];
     const float l = limit(last), nearer = range(last) - l;
-    const auto rangeOf = [&](int e) { return range(e); };  // e holds a pixel: a return
     const int n = static_cast<int>(pieceAt_.size());
     int k = a.lastK + 1;
     bool crack = false;
-    if (k + 1 < n && line[k] >= 0 && rangeOf(line[k]) > range(last) + l && pieceAt_[static_cast<std::size_t>(k + 1)] >= 0) {
+    if (k + 1 < n && line[k] >= 0 && range(line[k]) > range(last) + l && pieceAt_[static_cast<std::size_t>(k + 1)] >= 0) {
       ++k;  // a crack
       crack = true;
     } else {
@@ -341,7 +340,7 @@ class LatticeVote {
         if (k >= n) return -1;
         const int e = line[k];
         if (e < 0) return -1;  // sky or the image border: nothing in front
-        if (rangeOf(e) >= nearer) break;
+        if (range(e) >= nearer) break;  // e holds a pixel: a return
       }
       if (k == a.lastK + 1) return -1;
     }
@@ -1247,14 +1246,13 @@ ScanImage scanImageOf(const LabelledCloud& cloud, const ScanGrid& grid) {
   image.rowStep = grid.rowStep;
   image.colStep = grid.colStep;
   image.range.assign(n, 0.0f);
-  for (std::size_t i = 0; i < n; ++i)
-    if (cloud.hasReturn(i)) image.range[i] = cloud.points[i].norm();
-  if (grid.organized) {
-    image.point.assign(n, -1);
-    for (std::size_t i = 0; i < n; ++i)
-      if (cloud.hasReturn(i)) image.point[i] = static_cast<int>(i);
-    return image;
+  if (grid.organized) image.point.assign(n, -1);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!cloud.hasReturn(i)) continue;
+    image.range[i] = cloud.points[i].norm();
+    if (grid.organized) image.point[i] = static_cast<int>(i);
   }
+  if (grid.organized) return image;
   // A projected dense cloud: the nearer of two points in a pixel holds it, the other follows
   // its decision.
   image.emptyIsSky = false;
